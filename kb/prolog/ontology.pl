@@ -1,0 +1,138 @@
+:- module(kb_ontology,
+          [ kb_load_tbox/0,
+            kb_add_base_graph/1,        % +Graph
+            kb_base_graph/1,            % ?Graph
+            kb_abox_graph/1,            % -Graph
+            kb_reset_abox/0,
+            kb_new_individual/2,        % +Class, -Individual
+            kb_instance_of/2,           % ?Individual, ?Class
+            kb_number/3,                % +Subject, +Property, -Number
+            kb_assert_number/3          % +Subject, +Property, +Number
+          ]).
+
+/** <module> The kbsearch ontology in the semweb store
+
+The TBox (`owl/kbsearch.owl`) and the default shape library
+(`owl/shapes.ttl`) form the _base_ graphs, loaded once. Everything a
+mission adds (observed faces, objects, scenes, plans) goes into the ABox
+graph, which kb_reset_abox/0 empties. Shapes that a scenario adds are
+loaded into a graph of their own by shapes_load/1.
+
+Prefixes: `kbs` (the TBox), `shape` (the shape library) and `kbi` (ABox
+individuals).
+*/
+
+:- use_module(library(semweb/rdf11)).
+:- use_module(library(semweb/rdfs), [rdfs_individual_of/2]).
+:- use_module(library(error), [must_be/2]).
+
+:- rdf_register_prefix(kbs, 'http://kbsearch.org/ontology#').
+:- rdf_register_prefix(shape, 'http://kbsearch.org/shapes#').
+:- rdf_register_prefix(kbi, 'http://kbsearch.org/abox#').
+
+:- rdf_meta
+    kb_new_individual(r, -),
+    kb_instance_of(r, r),
+    kb_number(r, r, -),
+    kb_assert_number(r, r, +).
+
+:- dynamic base_graph/1.
+
+%!  kb_load_tbox is det.
+%
+%   Load the TBox into the graph `kbsearch_tbox`, once.
+
+kb_load_tbox :-
+    base_graph(kbsearch_tbox),
+    !.
+kb_load_tbox :-
+    absolute_file_name(kbsearch('owl/kbsearch.owl'), TBox, [access(read)]),
+    rdf_load(TBox, [graph(kbsearch_tbox), format(xml), silent(true)]),
+    kb_add_base_graph(kbsearch_tbox).
+
+%!  kb_add_base_graph(+Graph) is det.
+%
+%   Mark Graph as part of the KB itself rather than of a mission.
+
+kb_add_base_graph(Graph) :-
+    must_be(atom, Graph),
+    (   base_graph(Graph)
+    ->  true
+    ;   assertz(base_graph(Graph))
+    ).
+
+%!  kb_base_graph(?Graph) is nondet.
+%
+%   Graph was loaded with the KB itself (the TBox and the default shapes);
+%   snapshots leave these graphs out.
+
+kb_base_graph(Graph) :-
+    base_graph(Graph).
+
+%!  kb_abox_graph(-Graph) is det.
+%
+%   The graph that mission instances are asserted into.
+
+kb_abox_graph(kbsearch_abox).
+
+%!  kb_reset_abox is det.
+%
+%   Remove every triple that is not in a base graph: the mission's
+%   instances and any shapes a scenario added.
+
+kb_reset_abox :-
+    forall(( rdf_graph(Graph), \+ base_graph(Graph) ),
+           rdf_unload_graph(Graph)).
+
+%!  kb_new_individual(+Class, -Individual) is det.
+%
+%   Create a fresh IRI in the `kbi` namespace, named after Class, and
+%   assert that it is an instance of Class in the ABox graph.
+
+kb_new_individual(Class, Individual) :-
+    must_be(atom, Class),
+    rdf_global_id(_:Local, Class),
+    kb_abox_graph(Graph),
+    repeat,
+        flag(kb_individual, N, N+1),
+        format(atom(Name), '~w_~d', [Local, N]),
+        rdf_global_id(kbi:Name, Individual),
+        \+ rdf(Individual, _, _),
+    !,
+    rdf_assert(Individual, rdf:type, Class, Graph).
+
+%!  kb_instance_of(?Individual, ?Class) is nondet.
+%
+%   Individual is an instance of Class, or of a subclass of it.
+
+kb_instance_of(Individual, Class) :-
+    rdfs_individual_of(Individual, Class).
+
+%!  kb_number(+Subject, +Property, -Number) is semidet.
+%
+%   Subject has a numeric literal for Property, an IRI or a prefixed
+%   name such as kbs:x.
+
+kb_number(Subject, Property0, Number) :-
+    rdf_global_id(Property0, Property),
+    rdf(Subject, Property, Literal),
+    literal_number(Literal, Number).
+
+literal_number(Value^^_, Number) :-
+    number(Value),
+    !,
+    Number = Value.
+literal_number(Value^^_, Number) :-
+    string(Value),
+    catch(number_string(Number, Value), _, fail).
+
+%!  kb_assert_number(+Subject, +Property, +Number) is det.
+%
+%   Assert Number as an xsd:double literal in the ABox graph.
+
+kb_assert_number(Subject, Property0, Number) :-
+    rdf_global_id(Property0, Property),
+    must_be(number, Number),
+    Double is float(Number),
+    kb_abox_graph(Graph),
+    rdf_assert(Subject, Property, Double^^xsd:double, Graph).

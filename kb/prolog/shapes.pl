@@ -1,0 +1,226 @@
+:- module(kb_shapes,
+          [ shapes_load/1,              % +File
+            shapes_load_default/0,
+
+            is_shape/1,                 % ?Shape
+            shape_name/2,               % ?Shape, ?Name
+            shape_face/2,               % ?Shape, ?Face
+
+            face_colour/2,              % ?Face, ?Colour
+            face_size/3,                % ?Face, ?Width, ?Height
+            face_placement/2,           % ?Face, -Pose
+            face_corners/2,             % +Face, -Corners
+
+            is_colour/1,                % ?Colour
+            colour_iri/2,               % ?Colour, ?IRI
+            colour_rgb/2                % ?Colour, ?HexRGB
+          ]).
+
+/** <module> The shape library
+
+A Shape is a rigid object type made of coloured rectangular ShapeFaces. A
+face has a colour, a width and a height (metres) and a placement: the pose
+of the face frame in the object frame, with x along the width, y along the
+height and z the outward normal. Colours are the palette individuals of the
+TBox and are named here by their label atom (`red`, `green`, ...).
+
+Shape files are Turtle. shapes_load/1 checks a file before it is accepted,
+so no shape without faces, face without a colour, face of unknown colour
+or face of non-positive size reaches the rest of the KB.
+*/
+
+:- use_module(library(semweb/rdf11)).
+:- use_module(library(lists), [member/2]).
+:- use_module(library(error), [must_be/2]).
+:- use_module(ontology, [kb_number/3, kb_add_base_graph/1]).
+:- use_module(poses, [rdf_pose/2, pose_apply/3]).
+
+:- multifile prolog:message//1.
+
+:- rdf_meta
+    is_shape(r),
+    shape_face(r, r),
+    face_colour(r, ?),
+    face_size(r, ?, ?),
+    face_placement(r, -),
+    face_corners(r, -),
+    colour_iri(?, r).
+
+%!  shapes_load_default is det.
+%
+%   Load `owl/shapes.ttl`, the default library, as a base graph.
+
+shapes_load_default :-
+    absolute_file_name(kbsearch('owl/shapes.ttl'), File, [access(read)]),
+    (   rdf_graph(File)
+    ->  true
+    ;   shapes_load(File),
+        kb_add_base_graph(File)
+    ).
+
+%!  shapes_load(+File) is det.
+%
+%   Load a Turtle shape library into a graph named by its absolute path,
+%   replacing what that graph held.
+%
+%   @error kb_shape_error(File, Shape, Reason) if a shape or face is
+%          malformed; nothing of the file is kept then.
+%   @error syntax_error(Message) with the file, line and column if the
+%          file is not valid Turtle.
+
+shapes_load(File0) :-
+    must_be(text, File0),
+    absolute_file_name(File0, File, [access(read)]),
+    rdf_unload_graph(File),
+    catch(rdf_load(File, [graph(File), format(turtle), silent(true),
+                          on_error(error)]),
+          Error,
+          ( rdf_unload_graph(File), throw(Error) )),
+    (   library_problem(File, Shape, Reason)
+    ->  rdf_unload_graph(File),
+        throw(error(kb_shape_error(File, Shape, Reason), _))
+    ;   true
+    ).
+
+library_problem(Graph, Shape, Reason) :-
+    rdf(Shape, rdf:type, kbs:'Shape', Graph),
+    shape_problem(Graph, Shape, Reason).
+
+shape_problem(Graph, Shape, defined_twice(Other)) :-
+    rdf(Shape, rdf:type, kbs:'Shape', Other),
+    Other \== Graph.
+shape_problem(_, Shape, no_faces) :-
+    \+ rdf(Shape, kbs:hasFace, _).
+shape_problem(_, Shape, Reason) :-
+    rdf(Shape, kbs:hasFace, Face),
+    face_problem(Face, Reason).
+
+face_problem(Face, no_colour(Face)) :-
+    \+ rdf(Face, kbs:hasColour, _).
+face_problem(Face, unknown_colour(Face, Colour)) :-
+    rdf(Face, kbs:hasColour, Colour),
+    \+ rdf(Colour, rdf:type, kbs:'Colour').
+face_problem(Face, bad_size(Face, Property)) :-
+    member(Property, [width, height]),
+    rdf_global_id(kbs:Property, P),
+    \+ ( kb_number(Face, P, Size), Size > 0 ).
+face_problem(Face, bad_placement(Face)) :-
+    \+ ( rdf(Face, kbs:hasPlacement, Node),
+         catch(rdf_pose(Node, _), _, fail) ).
+
+%!  is_shape(?Shape) is nondet.
+%
+%   Shape is the IRI of a shape in the library.
+
+is_shape(Shape) :-
+    rdf(Shape, rdf:type, kbs:'Shape').
+
+%!  shape_name(?Shape, ?Name) is nondet.
+%
+%   Name is the label of Shape, as an atom (`'TargetBox'`).
+
+shape_name(Shape, Name) :-
+    is_shape(Shape),
+    rdf(Shape, rdfs:label, Label),
+    literal_atom(Label, Name).
+
+%!  shape_face(?Shape, ?Face) is nondet.
+%
+%   Face is one of the rectangular faces of Shape.
+
+shape_face(Shape, Face) :-
+    is_shape(Shape),
+    rdf(Shape, kbs:hasFace, Face).
+
+%!  face_colour(?Face, ?Colour) is nondet.
+%
+%   Face is painted Colour, a palette name such as `red`.
+
+face_colour(Face, Colour) :-
+    (   atom(Colour)
+    ->  colour_iri(Colour, IRI)
+    ;   true
+    ),
+    rdf(Face, kbs:hasColour, IRI),
+    colour_iri(Colour, IRI).
+
+%!  face_size(?Face, ?Width, ?Height) is nondet.
+%
+%   Face is Width by Height metres.
+
+face_size(Face, Width, Height) :-
+    rdf(Face, rdf:type, kbs:'ShapeFace'),
+    kb_number(Face, kbs:width, Width),
+    kb_number(Face, kbs:height, Height).
+
+%!  face_placement(?Face, -Pose) is nondet.
+%
+%   Pose is the face frame in the object frame of its shape.
+
+face_placement(Face, Pose) :-
+    rdf(Face, kbs:hasPlacement, Node),
+    rdf_pose(Node, Pose).
+
+%!  face_corners(+Face, -Corners) is det.
+%
+%   Corners are the four corners of Face in its shape's object frame,
+%   counter-clockwise as seen from outside.
+
+face_corners(Face, Corners) :-
+    face_size(Face, W, H),
+    face_placement(Face, Pose),
+    X is W/2, Y is H/2, NX is -X, NY is -Y,
+    maplist(pose_apply(Pose),
+            [[NX,NY,0.0], [X,NY,0.0], [X,Y,0.0], [NX,Y,0.0]],
+            Corners).
+
+%!  is_colour(?Colour) is nondet.
+%
+%   Colour is the name of a palette colour.
+
+is_colour(Colour) :-
+    colour_iri(Colour, _).
+
+%!  colour_iri(?Colour, ?IRI) is nondet.
+%
+%   IRI is the kbs:Colour individual named Colour.
+
+colour_iri(Colour, IRI) :-
+    rdf(IRI, rdf:type, kbs:'Colour'),
+    rdf(IRI, rdfs:label, Label),
+    literal_atom(Label, Colour).
+
+%!  colour_rgb(?Colour, ?HexRGB) is nondet.
+%
+%   HexRGB is the atom '#rrggbb' that Colour is painted with.
+
+colour_rgb(Colour, HexRGB) :-
+    colour_iri(Colour, IRI),
+    rdf(IRI, kbs:hexRGB, Literal),
+    literal_atom(Literal, HexRGB).
+
+literal_atom(Literal, Atom) :-
+    (   Literal = Value@_
+    ->  true
+    ;   Literal = Value^^_
+    ),
+    atom_string(Atom, Value).
+
+prolog:message(error(kb_shape_error(File, Shape, Reason), _)) -->
+    { (   rdf_global_id(_:Local, Shape)
+      ->  true
+      ;   Local = Shape
+      )
+    },
+    [ '~w: shape ~w: '-[File, Local] ],
+    shape_reason(Reason).
+
+shape_reason(no_faces) --> [ 'it has no faces' ].
+shape_reason(defined_twice(Other)) --> [ 'it is already defined in ~w'-[Other] ].
+shape_reason(no_colour(Face)) --> [ 'face ~w has no colour'-[Face] ].
+shape_reason(unknown_colour(Face, Colour)) -->
+    [ 'face ~w has unknown colour ~w'-[Face, Colour] ].
+shape_reason(bad_size(Face, Property)) -->
+    [ 'face ~w has a missing, zero or negative ~w'-[Face, Property] ].
+shape_reason(bad_placement(Face)) -->
+    [ 'face ~w has no valid placement (seven numbers, non-zero quaternion)'-[Face] ].
