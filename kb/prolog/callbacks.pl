@@ -40,7 +40,8 @@ pose_fit(ModelCorners, ObservedCorners, pose([X,Y,Z], [W,QX,QY,QZ]), Residual) :
     must_be(list, ModelCorners),
     must_be(list, ObservedCorners),
     require_callback(py_pose_fit/4),
-    py_pose_fit(ModelCorners, ObservedCorners, [X,Y,Z,W,QX,QY,QZ], Residual).
+    py_pose_fit(ModelCorners, ObservedCorners, Values, Residual),
+    Values = [X,Y,Z,W,QX,QY,QZ].
 
 require_callback(Name/Arity) :-
     (   current_predicate(kb_callbacks:Name/Arity)

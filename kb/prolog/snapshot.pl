@@ -1,7 +1,8 @@
 :- module(kb_snapshot,
           [ snapshot_save/1,            % +File
             snapshot_load/1,            % +File
-            snapshot_triple/3           % ?S, ?P, ?O
+            snapshot_triple/3,          % ?S, ?P, ?O
+            store_save/1                % +File
           ]).
 
 /** <module> Snapshots of a mission's KB
@@ -38,6 +39,15 @@ snapshot_save(File) :-
         forall(snapshot_triple(S, P, O), rdf_assert(S, P, O, Tmp)),
         rdf_save_turtle(File, [graph(Tmp), silent(true)]),
         rdf_unload_graph(Tmp)).
+
+%!  store_save(+File) is det.
+%
+%   Write every triple of the store, base graphs included, to File as
+%   Turtle; this is what the OWL export reads.
+
+store_save(File) :-
+    must_be(text, File),
+    rdf_save_turtle(File, [silent(true)]).
 
 %!  snapshot_load(+File) is det.
 %

@@ -1,0 +1,70 @@
+"""The ``kbsearch`` command.
+
+Every error a user can cause is a KbsearchError; it is printed as one line
+on stderr with exit status 2, never as a traceback.
+"""
+
+import argparse
+import sys
+from pathlib import Path
+
+from kbsearch.errors import KbsearchError
+
+
+def _open_kb(snapshot: Path | None):
+    from kbsearch.kb import KnowledgeBase
+
+    kb = KnowledgeBase()
+    if snapshot is not None:
+        kb.load_snapshot(snapshot)
+    return kb
+
+
+def cmd_repl(args: argparse.Namespace) -> int:
+    """Open the SWI-Prolog toplevel with the KB loaded and the callbacks registered."""
+    _open_kb(args.load).toplevel()
+    return 0
+
+
+def cmd_export_owl(args: argparse.Namespace) -> int:
+    """Write the TBox and ABox as OWL."""
+    from kbsearch.owl import export_owl
+
+    text = export_owl(_open_kb(args.load), args.format, args.out)
+    if args.out is None:
+        sys.stdout.write(text)
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Return the argument parser of every subcommand."""
+    parser = argparse.ArgumentParser(prog="kbsearch", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    repl = sub.add_parser("repl", help="the Prolog toplevel over the KB")
+    repl.add_argument("--load", type=Path, metavar="SNAPSHOT", help="a KB snapshot (Turtle)")
+    repl.set_defaults(run=cmd_repl)
+
+    export = sub.add_parser("export-owl", help="write the ontology (TBox and ABox) as OWL")
+    export.add_argument("--load", type=Path, metavar="SNAPSHOT", help="a KB snapshot (Turtle)")
+    export.add_argument("--format", choices=["xml", "turtle"], default="xml")
+    export.add_argument("--out", type=Path, metavar="FILE", help="default: standard output")
+    export.set_defaults(run=cmd_export_owl)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command line; return the exit status."""
+    args = build_parser().parse_args(argv)
+    try:
+        return args.run(args)
+    except KbsearchError as error:
+        print(f"kbsearch: error: {error}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("kbsearch: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

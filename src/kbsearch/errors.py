@@ -1,0 +1,42 @@
+"""Errors that a user can cause, each with a message that says what to fix.
+
+The CLI prints any KbsearchError as one line on stderr and exits with status 2.
+"""
+
+
+class KbsearchError(Exception):
+    """Base class of every error kbsearch reports to a user."""
+
+
+class KbError(KbsearchError):
+    """A goal raised an error in the knowledge base, or could not be run."""
+
+    def __init__(self, goal: str, message: str):
+        super().__init__(f"KB goal {goal!r} failed: {message}")
+        self.goal = goal
+        self.prolog_message = message
+
+
+class CallbackError(KbError):
+    """A Python callback that Prolog called raised an exception."""
+
+    def __init__(self, callback: str, goal: str, error: BaseException):
+        KbsearchError.__init__(
+            self, f"callback {callback} raised {type(error).__name__}: {error} (in goal {goal!r})"
+        )
+        self.goal = goal
+        self.callback = callback
+        self.prolog_message = str(error)
+        self.__cause__ = error
+
+
+class ShapeLibraryError(KbsearchError):
+    """A shape library file is malformed."""
+
+
+class SnapshotError(KbsearchError):
+    """A KB snapshot cannot be read or written."""
+
+
+class ExportError(KbsearchError):
+    """The ontology cannot be exported."""

@@ -1,0 +1,111 @@
+"""Rigid poses and the rigid fit of corresponding points (Kabsch/Umeyama by SVD).
+
+Units are metres and radians. Quaternions are (w, x, y, z), as MuJoCo writes
+them. This module imports nothing else from kbsearch.
+"""
+
+from typing import NamedTuple
+
+import numpy as np
+
+
+class Pose2D(NamedTuple):
+    """A pose on the floor: x, y in metres and yaw in radians, in the world frame."""
+
+    x: float
+    y: float
+    yaw: float
+
+
+class Pose(NamedTuple):
+    """A 6D pose: position (m) and unit quaternion (w, x, y, z)."""
+
+    position: np.ndarray
+    quaternion: np.ndarray
+
+    def matrix(self) -> np.ndarray:
+        """Return the 4x4 homogeneous transform."""
+        t = np.eye(4)
+        t[:3, :3] = quaternion_to_matrix(self.quaternion)
+        t[:3, 3] = self.position
+        return t
+
+    def apply(self, points: np.ndarray) -> np.ndarray:
+        """Map (N, 3) points of this pose's frame into the parent frame."""
+        points = np.asarray(points, dtype=float)
+        return points @ quaternion_to_matrix(self.quaternion).T + self.position
+
+
+class RigidFit(NamedTuple):
+    """The best rigid transform from model points onto observed points."""
+
+    pose: Pose
+    residual: float  # root-mean-square distance (m) after the fit
+
+
+def pose_from_2d(pose: Pose2D, z: float = 0.0) -> Pose:
+    """Return the 6D pose of a frame at ``pose`` on the floor, rotated by yaw about z."""
+    half = pose.yaw / 2.0
+    return Pose(np.array([pose.x, pose.y, z]), np.array([np.cos(half), 0.0, 0.0, np.sin(half)]))
+
+
+def quaternion_to_matrix(q: np.ndarray) -> np.ndarray:
+    """Return the rotation matrix of the unit quaternion (w, x, y, z)."""
+    w, x, y, z = np.asarray(q, dtype=float) / np.linalg.norm(q)
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
+def matrix_to_quaternion(r: np.ndarray) -> np.ndarray:
+    """Return the unit quaternion (w, x, y, z), with w >= 0, of a rotation matrix."""
+    r = np.asarray(r, dtype=float)
+    trace = np.trace(r)
+    if trace > 0:
+        s = 2.0 * np.sqrt(trace + 1.0)
+        q = [0.25 * s, (r[2, 1] - r[1, 2]) / s, (r[0, 2] - r[2, 0]) / s, (r[1, 0] - r[0, 1]) / s]
+    else:
+        i = int(np.argmax(np.diag(r)))
+        j, k = (i + 1) % 3, (i + 2) % 3
+        s = 2.0 * np.sqrt(1.0 + r[i, i] - r[j, j] - r[k, k])
+        q = [0.0, 0.0, 0.0, 0.0]
+        q[0] = (r[k, j] - r[j, k]) / s
+        q[1 + i] = 0.25 * s
+        q[1 + j] = (r[j, i] + r[i, j]) / s
+        q[1 + k] = (r[k, i] + r[i, k]) / s
+    q = np.array(q)
+    q /= np.linalg.norm(q)
+    return -q if q[0] < 0 else q
+
+
+def rigid_fit(model: np.ndarray, observed: np.ndarray) -> RigidFit:
+    """Fit the rotation and translation that best map ``model`` points onto ``observed``.
+
+    Kabsch/Umeyama without scale: the SVD of the cross-covariance, with the
+    reflection corrected.
+
+    Args:
+        model: (N, 3) points in the object frame, N >= 3 and not collinear.
+        observed: (N, 3) corresponding points in the world frame.
+
+    Returns:
+        The pose of the object frame in the world and the RMS residual.
+    """
+    a = np.asarray(model, dtype=float)
+    b = np.asarray(observed, dtype=float)
+    if a.shape != b.shape or a.ndim != 2 or a.shape[1] != 3 or a.shape[0] < 3:
+        raise ValueError(f"rigid_fit needs two (N, 3) arrays with N >= 3, got {a.shape}, {b.shape}")
+    if not (np.isfinite(a).all() and np.isfinite(b).all()):
+        raise ValueError("rigid_fit got non-finite points")
+    ca, cb = a.mean(axis=0), b.mean(axis=0)
+    h = (a - ca).T @ (b - cb)
+    u, _, vt = np.linalg.svd(h)
+    d = np.sign(np.linalg.det(vt.T @ u.T)) or 1.0
+    r = vt.T @ np.diag([1.0, 1.0, d]) @ u.T
+    t = cb - r @ ca
+    residual = float(np.sqrt(np.mean(np.sum((a @ r.T + t - b) ** 2, axis=1))))
+    return RigidFit(Pose(t, matrix_to_quaternion(r)), residual)

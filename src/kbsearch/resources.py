@@ -1,0 +1,44 @@
+"""Where the KB, the simulated world and the hand-written PDDL are found.
+
+A wheel carries them inside the package as ``kbsearch/data/...``; in a source
+checkout (an editable install) they are the top-level folders of the repository.
+Nothing depends on the current directory.
+"""
+
+from importlib import resources
+from pathlib import Path
+
+_SOURCE_ROOT = Path(__file__).resolve().parents[2]
+
+
+def data_root() -> Path:
+    """Return the folder that holds ``kb/``, ``sim/`` and ``planning/pddl/``."""
+    packaged = resources.files("kbsearch") / "data"
+    if packaged.is_dir():
+        return Path(str(packaged))
+    return _SOURCE_ROOT
+
+
+def kb_dir() -> Path:
+    """Return the folder of ``kbsearch.pl`` and its modules."""
+    return data_root() / "kb"
+
+
+def kb_entry() -> Path:
+    """Return the one Prolog file that loads the whole KB."""
+    return kb_dir() / "kbsearch.pl"
+
+
+def tbox_file() -> Path:
+    """Return the OWL file of the TBox."""
+    return kb_dir() / "owl" / "kbsearch.owl"
+
+
+def sim_dir() -> Path:
+    """Return the folder of the robot model and the scenarios."""
+    return data_root() / "sim"
+
+
+def pddl_dir() -> Path:
+    """Return the folder of the hand-written PDDL."""
+    return data_root() / "planning" / "pddl"

@@ -1,0 +1,31 @@
+"""Shared fixtures: the one KB of the test process, emptied around each test."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from kbsearch.kb import KnowledgeBase
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture
+def kb():
+    """The process's KB with an empty ABox."""
+    base = KnowledgeBase()
+    base.reset()
+    yield base
+    base.reset()
+
+
+def run_cli(*args: str, stdin: str | None = None, timeout: float = 120) -> subprocess.CompletedProcess:
+    """Run ``kbsearch`` in a fresh process, as a user would."""
+    return subprocess.run(
+        [sys.executable, "-m", "kbsearch", *args],
+        input=stdin,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )

@@ -1,0 +1,97 @@
+"""The Python gateway: typed asks and tells, callbacks, errors and the thread lock."""
+
+import threading
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from kbsearch.errors import CallbackError, KbError
+from kbsearch.kb import Compound, KnowledgeBase, PlString
+
+
+def test_ask_returns_typed_values(kb):
+    [row] = kb.ask("X = f(a, [1, 2.5], %p), Y = %p", PlString("text"), True)
+    assert row["X"] == Compound("f", ("a", [1, 2.5], "text"))
+    assert row["Y"] == "true"
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.text(alphabet=st.characters(blacklist_categories=("Cs",), blacklist_characters="\x00")))
+def test_any_atom_round_trips(text):
+    kb = KnowledgeBase()
+    assert kb.tell("atom_length(%p, N), X = %p", text, text) == {"N": len(text), "X": text}
+
+
+def test_non_finite_numbers_are_refused(kb):
+    with pytest.raises(ValueError, match="non-finite"):
+        kb.ask("X = %p", float("nan"))
+
+
+def test_prolog_error_names_goal_and_message(kb):
+    with pytest.raises(KbError) as caught:
+        kb.ask("atom_length(X, Y)")
+    assert "atom_length(X, Y)" in str(caught.value)
+    assert "not sufficiently instantiated" in caught.value.prolog_message
+
+
+def test_failed_tell_is_an_error(kb):
+    with pytest.raises(KbError, match="the goal failed"):
+        kb.tell("member(x, [a, b])")
+
+
+def test_pose_fit_callback_through_prolog(kb):
+    model = [[0.0, 0.0, 0.0], [0.3, 0.0, 0.0], [0.3, 0.4, 0.0], [0.0, 0.4, 0.0]]
+    seen = [[x + 1.0, y + 2.0, z + 0.5] for x, y, z in model]
+    row = kb.tell("pose_fit(%p, %p, P, R)", model, seen)
+    position, quaternion = row["P"].args
+    np.testing.assert_allclose(position, [1.0, 2.0, 0.5], atol=1e-9)
+    np.testing.assert_allclose(np.abs(quaternion[0]), 1.0, atol=1e-9)
+    assert row["R"] < 1e-9
+
+
+def test_callback_exception_is_raised_after_the_query(kb):
+    with pytest.raises(CallbackError) as caught:
+        kb.ask("pose_fit([[0.0, 0.0, 0.0]], [[1.0, 0.0, 0.0]], P, R)")
+    assert caught.value.callback == "py_pose_fit"
+    assert "pose_fit(" in caught.value.goal
+    assert isinstance(caught.value.__cause__, ValueError)
+
+
+def test_callback_cannot_query_the_kb(kb):
+    def nested(out):
+        kb.ask("true")
+        out.unify(1)
+
+    kb.register("test_nested_query", 1, nested)
+    with pytest.raises(CallbackError) as caught:
+        kb.ask("kb_callbacks:test_nested_query(X)")
+    assert isinstance(caught.value.__cause__, KbError)
+    assert "cannot query the KB" in str(caught.value.__cause__)
+    assert kb.holds("true")  # the gateway is usable afterwards
+
+
+def test_queries_from_threads_are_serialised(kb):
+    failures = []
+
+    def worker(offset):
+        try:
+            for i in range(200):
+                row = kb.tell("X is %p + %p", offset, i)
+                if row["X"] != offset + i:
+                    failures.append((offset, i, row))
+        except Exception as error:  # noqa: BLE001 - collected for the assertion
+            failures.append(error)
+
+    threads = [threading.Thread(target=worker, args=(1000 * k,)) for k in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert failures == []
+
+
+def test_syntax_error_in_goal(kb):
+    with pytest.raises(KbError, match="syntax_error"):
+        kb.ask("foo(")

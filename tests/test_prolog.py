@@ -1,0 +1,34 @@
+"""The plunit suites beside each KB module, run in-process and under plain swipl."""
+
+import subprocess
+
+from kbsearch import resources
+
+
+def test_plunit_suites_pass_with_python_callbacks(kb):
+    kb.consult(resources.kb_dir() / "tests.pl")
+    assert kb.holds("kb_test_all")
+
+
+def test_plunit_suites_pass_under_plain_swipl():
+    done = subprocess.run(
+        ["swipl", "-g", "kb_test_all", "-t", "halt", str(resources.kb_dir() / "tests.pl")],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert "tests passed" in done.stderr
+
+
+def test_plain_swipl_loads_the_kb_for_browsing():
+    done = subprocess.run(
+        ["swipl", "-g", "aggregate_all(count, is_shape(_), N), write(N), nl", "-t", "halt",
+         str(resources.kb_entry())],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert done.returncode == 0, done.stderr
+    assert int(done.stdout.strip()) >= 8
+    assert done.stderr == ""
