@@ -20,7 +20,9 @@ def kb():
     base.reset()
 
 
-def run_cli(*args: str, stdin: str | None = None, timeout: float = 120) -> subprocess.CompletedProcess:
+def run_cli(
+    *args: str, stdin: str | None = None, timeout: float = 120
+) -> subprocess.CompletedProcess:
     """Run ``kbsearch`` in a fresh process, as a user would."""
     return subprocess.run(
         [sys.executable, "-m", "kbsearch", *args],

@@ -23,8 +23,14 @@ def test_plunit_suites_pass_under_plain_swipl():
 
 def test_plain_swipl_loads_the_kb_for_browsing():
     done = subprocess.run(
-        ["swipl", "-g", "aggregate_all(count, is_shape(_), N), write(N), nl", "-t", "halt",
-         str(resources.kb_entry())],
+        [
+            "swipl",
+            "-g",
+            "aggregate_all(count, is_shape(_), N), write(N), nl",
+            "-t",
+            "halt",
+            str(resources.kb_entry()),
+        ],
         capture_output=True,
         text=True,
         timeout=60,

@@ -12,11 +12,17 @@ arrives in Python as the text Prolog would print, not as a raw term.
 
 %!  gateway_call(:Goal, -Error) is nondet.
 %
-%   Call Goal. If it raises an exception, succeed once with Error bound to
-%   the message text; otherwise Error is `none` on each solution.
+%   Expand Goal as the toplevel would (so prefixed names such as
+%   kbs:'Scene' work), then call it. If it raises an exception, succeed
+%   once with Error bound to the message text; otherwise Error is `none`
+%   on each solution.
 
 gateway_call(Goal, Error) :-
-    catch(( call(Goal), Error = none ), Exception, true),
+    catch(( expand_goal(Goal, Expanded),
+            call(Expanded),
+            Error = none
+          ),
+          Exception, true),
     (   var(Exception)
     ->  true
     ;   message_text(Exception, Error)

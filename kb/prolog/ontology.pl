@@ -7,7 +7,8 @@
             kb_new_individual/2,        % +Class, -Individual
             kb_instance_of/2,           % ?Individual, ?Class
             kb_number/3,                % +Subject, +Property, -Number
-            kb_assert_number/3          % +Subject, +Property, +Number
+            kb_assert_number/3,         % +Subject, +Property, +Number
+            kb_file_error/3             % +File, +Error0, -Error
           ]).
 
 /** <module> The kbsearch ontology in the semweb store
@@ -136,3 +137,13 @@ kb_assert_number(Subject, Property0, Number) :-
     Double is float(Number),
     kb_abox_graph(Graph),
     rdf_assert(Subject, Property, Double^^xsd:double, Graph).
+
+%!  kb_file_error(+File, +Error0, -Error) is det.
+%
+%   Error is Error0 with a parser's stream context replaced by the file
+%   name, so that its message reads `File:Line:Column: Syntax error: ...`.
+
+kb_file_error(File, error(Formal, stream(_, Line, LinePos, CharNo)),
+              error(Formal, file(File, Line, LinePos, CharNo))) :-
+    !.
+kb_file_error(_, Error, Error).

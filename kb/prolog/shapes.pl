@@ -30,9 +30,9 @@ or face of non-positive size reaches the rest of the KB.
 */
 
 :- use_module(library(semweb/rdf11)).
-:- use_module(library(lists), [member/2]).
+:- use_module(library(lists), [member/2, last/2]).
 :- use_module(library(error), [must_be/2]).
-:- use_module(ontology, [kb_number/3, kb_add_base_graph/1]).
+:- use_module(ontology, [kb_number/3, kb_add_base_graph/1, kb_file_error/3]).
 :- use_module(poses, [rdf_pose/2, pose_apply/3]).
 
 :- multifile prolog:message//1.
@@ -74,8 +74,10 @@ shapes_load(File0) :-
     rdf_unload_graph(File),
     catch(rdf_load(File, [graph(File), format(turtle), silent(true),
                           on_error(error)]),
-          Error,
-          ( rdf_unload_graph(File), throw(Error) )),
+          Error0,
+          ( rdf_unload_graph(File),
+            kb_file_error(File, Error0, Error),
+            throw(Error) )),
     (   library_problem(File, Shape, Reason)
     ->  rdf_unload_graph(File),
         throw(error(kb_shape_error(File, Shape, Reason), _))
@@ -207,20 +209,30 @@ literal_atom(Literal, Atom) :-
     atom_string(Atom, Value).
 
 prolog:message(error(kb_shape_error(File, Shape, Reason), _)) -->
-    { (   rdf_global_id(_:Local, Shape)
-      ->  true
-      ;   Local = Shape
-      )
-    },
-    [ '~w: shape ~w: '-[File, Local] ],
+    { local_name(Shape, Name) },
+    [ '~w: shape ~w: '-[File, Name] ],
     shape_reason(Reason).
+
+%   The part of an IRI after its last # or /, for messages.
+local_name(IRI, Name) :-
+    atomic_list_concat(Hashes, '#', IRI),
+    last(Hashes, Tail),
+    atomic_list_concat(Slashes, '/', Tail),
+    last(Slashes, Local),
+    (   Local == ''
+    ->  Name = IRI
+    ;   Name = Local
+    ).
 
 shape_reason(no_faces) --> [ 'it has no faces' ].
 shape_reason(defined_twice(Other)) --> [ 'it is already defined in ~w'-[Other] ].
-shape_reason(no_colour(Face)) --> [ 'face ~w has no colour'-[Face] ].
+shape_reason(no_colour(Face)) --> { local_name(Face, F) }, [ 'face ~w has no colour'-[F] ].
 shape_reason(unknown_colour(Face, Colour)) -->
-    [ 'face ~w has unknown colour ~w'-[Face, Colour] ].
+    { local_name(Face, F), local_name(Colour, C) },
+    [ 'face ~w has unknown colour ~w'-[F, C] ].
 shape_reason(bad_size(Face, Property)) -->
-    [ 'face ~w has a missing, zero or negative ~w'-[Face, Property] ].
+    { local_name(Face, F) },
+    [ 'face ~w has a missing, zero or negative ~w'-[F, Property] ].
 shape_reason(bad_placement(Face)) -->
-    [ 'face ~w has no valid placement (seven numbers, non-zero quaternion)'-[Face] ].
+    { local_name(Face, F) },
+    [ 'face ~w has no valid placement (seven numbers, non-zero quaternion)'-[F] ].

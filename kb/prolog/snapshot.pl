@@ -16,7 +16,7 @@ file is run.
 :- use_module(library(semweb/rdf11)).
 :- use_module(library(semweb/turtle), [rdf_save_turtle/2, rdf_read_turtle/3]).
 :- use_module(library(error), [must_be/2]).
-:- use_module(ontology, [kb_base_graph/1, kb_abox_graph/1]).
+:- use_module(ontology, [kb_base_graph/1, kb_abox_graph/1, kb_file_error/3]).
 
 %!  snapshot_triple(?S, ?P, ?O) is nondet.
 %
@@ -58,7 +58,9 @@ store_save(File) :-
 
 snapshot_load(File) :-
     must_be(text, File),
-    rdf_read_turtle(File, Triples, [on_error(error)]),
+    catch(rdf_read_turtle(File, Triples, [on_error(error)]),
+          Error0,
+          ( kb_file_error(File, Error0, Error), throw(Error) )),
     kb_abox_graph(Graph),
     forall(member(rdf(S, P, O), Triples),
            rdf_db:rdf_assert(S, P, O, Graph)).

@@ -22,7 +22,7 @@ test(base_graphs_are_left_out, fail) :-
     rdf_global_id(kbs:'Shape', Shape),
     snapshot_triple(_, rdf:type, Shape).
 
-test(not_turtle, error(syntax_error(_), stream(_, Line, _, _))) :-
+test(not_turtle, error(syntax_error(_), file(File, Line, _, _))) :-
     write_temp_text('<a> <b> <c> .\n<a> <b> "unterminated .\n', File),
     Line = 3,
     snapshot_load(File).

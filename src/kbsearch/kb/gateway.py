@@ -72,7 +72,9 @@ class KnowledgeBase:
             KnowledgeBase._callback_errors = []
             try:
                 raw = list(
-                    Prolog.query(f"kb_gateway:gateway_call(user:({goal}), {_ERROR_VAR})", normalize=False)
+                    Prolog.query(
+                        f"kb_gateway:gateway_call(user:({goal}), {_ERROR_VAR})", normalize=False
+                    )
                 )
             except PrologError as error:
                 raise KbError(goal, _pyswip_message(error)) from None
@@ -174,6 +176,7 @@ class KnowledgeBase:
     @staticmethod
     def register(name: str, arity: int, function: Callable[..., bool]) -> None:
         """Register ``function`` as the foreign predicate ``kb_callbacks:name/arity``."""
+
         def guarded(*args):
             try:
                 return bool(function(*args))

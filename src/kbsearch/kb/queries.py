@@ -70,9 +70,7 @@ def create_object(kb: KnowledgeBase, shape: str, pose: Pose) -> str:
 def add_observed_face(kb: KnowledgeBase, face: ObservedFace) -> str:
     """Assert an ObservedFace; return its IRI."""
     options = [Compound("complete", (bool(face.complete),))]
-    return kb.tell(
-        "observed_face_create(%p, %p, %p, F)", face.colour, face.corners, options
-    )["F"]
+    return kb.tell("observed_face_create(%p, %p, %p, F)", face.colour, face.corners, options)["F"]
 
 
 def use_face(kb: KnowledgeBase, face: str, obj: str) -> None:

@@ -68,7 +68,9 @@ def fill(template: str, args: tuple) -> str:
     """Put each argument, written by :func:`to_prolog`, in place of one ``%p``."""
     parts = _PLACEHOLDER.split(template)
     if len(parts) != len(args) + 1:
-        raise ValueError(f"{template!r} has {len(parts) - 1} placeholders for {len(args)} arguments")
+        raise ValueError(
+            f"{template!r} has {len(parts) - 1} placeholders for {len(args)} arguments"
+        )
     out = [parts[0]]
     for arg, part in zip(args, parts[1:], strict=True):
         out += [to_prolog(arg), part]
