@@ -36,6 +36,26 @@ def cmd_export_owl(args: argparse.Namespace) -> int:
     return 0
 
 
+BENCHMARKS = ("kb",)
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    """Run component benchmarks and write each one's figures to a results file."""
+    import importlib
+
+    from kbsearch.experiment.results import write_results
+
+    names = BENCHMARKS if args.target == "all" else (args.target,)
+    for name in names:
+        module = importlib.import_module(f"kbsearch.experiment.bench_{name}")
+        figures = module.run()
+        path = write_results(args.out / f"bench-{name}.json", name, figures)
+        print(f"bench {name}: wrote {path}")
+        for key, value in figures.items():
+            print(f"  {key}: {value:.4g}" if isinstance(value, float) else f"  {key}: {value}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """Return the argument parser of every subcommand."""
     parser = argparse.ArgumentParser(prog="kbsearch", description=__doc__.splitlines()[0])
@@ -50,6 +70,11 @@ def build_parser() -> argparse.ArgumentParser:
     export.add_argument("--format", choices=["xml", "turtle"], default="xml")
     export.add_argument("--out", type=Path, metavar="FILE", help="default: standard output")
     export.set_defaults(run=cmd_export_owl)
+
+    bench = sub.add_parser("bench", help="measure the components; write results files")
+    bench.add_argument("target", choices=["all", *BENCHMARKS], nargs="?", default="all")
+    bench.add_argument("--out", type=Path, default=Path("results"), metavar="DIR")
+    bench.set_defaults(run=cmd_bench)
     return parser
 
 

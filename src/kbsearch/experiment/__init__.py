@@ -1,0 +1,1 @@
+"""Benchmarks and batch runs; each writes its figures to a results file."""
