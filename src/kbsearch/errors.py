@@ -40,3 +40,12 @@ class SnapshotError(KbsearchError):
 
 class ExportError(KbsearchError):
     """The ontology cannot be exported."""
+
+
+class PddlError(KbsearchError):
+    """A PDDL file does not parse: where, what was expected and what was found."""
+
+    def __init__(self, source: str, line: int, column: int, expected: str, found: str):
+        super().__init__(f"{source}:{line}:{column}: expected {expected}, found {found}")
+        self.source, self.line, self.column = source, line, column
+        self.expected, self.found = expected, found

@@ -1,0 +1,1 @@
+"""Contingent planning: reading contingent PDDL, compiling it to classical PDDL, planners."""

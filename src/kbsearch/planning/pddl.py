@@ -1,0 +1,129 @@
+"""The contingent PDDL language as data: formulas, actions, domains and problems.
+
+The dialect is that of the CLG and K-replanner benchmarks: classical PDDL
+with typing, constants, negative preconditions, ``when``, ``forall``,
+``exists`` and action costs, plus ``:observe`` in actions, ``oneof``, ``or``
+and ``unknown`` in ``:init``, and ``:hidden`` initial states.
+"""
+
+from dataclasses import dataclass, field
+from typing import Union
+
+
+@dataclass(frozen=True)
+class Atom:
+    """A predicate applied to names or ``?variables``; ``=`` is equality."""
+
+    predicate: str
+    args: tuple[str, ...] = ()
+
+    def __str__(self) -> str:
+        return f"({' '.join((self.predicate, *self.args))})"
+
+
+@dataclass(frozen=True)
+class Not:
+    arg: "Formula"
+
+
+@dataclass(frozen=True)
+class And:
+    args: tuple["Formula", ...]
+
+
+@dataclass(frozen=True)
+class Or:
+    args: tuple["Formula", ...]
+
+
+@dataclass(frozen=True)
+class Imply:
+    antecedent: "Formula"
+    consequent: "Formula"
+
+
+@dataclass(frozen=True)
+class Exists:
+    parameters: tuple[tuple[str, str], ...]  # (?variable, type)
+    body: "Formula"
+
+
+@dataclass(frozen=True)
+class Forall:
+    parameters: tuple[tuple[str, str], ...]
+    body: "Formula"
+
+
+@dataclass(frozen=True)
+class When:
+    """A conditional effect."""
+
+    condition: "Formula"
+    effect: "Formula"
+
+
+@dataclass(frozen=True)
+class Increase:
+    """``(increase (total-cost) amount)``: amount is a number or a function term."""
+
+    fluent: Atom
+    amount: Union[float, Atom]
+
+
+@dataclass(frozen=True)
+class OneOf:
+    """Exactly one of the formulas holds initially."""
+
+    args: tuple["Formula", ...]
+
+
+@dataclass(frozen=True)
+class Unknown:
+    """Nothing is known of the atom initially."""
+
+    atom: Atom
+
+
+@dataclass(frozen=True)
+class Assign:
+    """``(= (f args) value)`` in ``:init``: a numeric fluent's initial value."""
+
+    fluent: Atom
+    value: float
+
+
+Formula = Union[Atom, Not, And, Or, Imply, Exists, Forall, When, Increase, OneOf, Unknown, Assign]
+TRUE = And(())
+
+
+@dataclass(frozen=True)
+class Action:
+    """An action schema; a sensing action has ``observe`` and usually no effect."""
+
+    name: str
+    parameters: tuple[tuple[str, str], ...]
+    precondition: Formula = TRUE
+    effect: Formula = TRUE
+    observe: Atom | None = None
+
+
+@dataclass(frozen=True)
+class Domain:
+    name: str
+    requirements: frozenset[str]
+    types: dict[str, str]  # type -> parent type ("object" at the root)
+    constants: dict[str, str]  # name -> type
+    predicates: dict[str, tuple[tuple[str, str], ...]]  # name -> typed parameters
+    functions: dict[str, tuple[tuple[str, str], ...]]
+    actions: tuple[Action, ...]
+
+
+@dataclass(frozen=True)
+class Problem:
+    name: str
+    domain: str
+    objects: dict[str, str]
+    init: tuple[Formula, ...]  # atoms, Not, OneOf, Or, Unknown and Assign
+    goal: Formula
+    hidden: tuple[frozenset[Atom], ...] = field(default=())  # true atoms of each hidden state
+    metric: str | None = None  # "minimize (total-cost)" when given

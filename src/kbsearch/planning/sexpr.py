@@ -1,0 +1,92 @@
+"""S-expressions with source positions, the syntax under PDDL.
+
+A :class:`Symbol` is a ``str`` that remembers its line and column; a list is
+a :class:`SList`, a ``list`` that remembers where its parenthesis opened.
+Comments run from ``;`` to the end of the line. Symbols are lower-cased, as
+PDDL is case-insensitive.
+"""
+
+import re
+
+from kbsearch.errors import PddlError
+
+_TOKEN = re.compile(r"\s*(?:(;[^\n]*)|(\()|(\))|([^\s();]+))")
+
+
+class Symbol(str):
+    """A name, number or keyword, with where it stands in its file."""
+
+    line: int
+    column: int
+
+    def __new__(cls, text: str, line: int, column: int) -> "Symbol":
+        symbol = super().__new__(cls, text)
+        symbol.line, symbol.column = line, column
+        return symbol
+
+
+class SList(list):
+    """A parenthesised list, with the position of its opening parenthesis."""
+
+    def __init__(self, items=(), line: int = 0, column: int = 0):
+        super().__init__(items)
+        self.line, self.column = line, column
+
+
+def parse(text: str, source: str) -> SList:
+    """Parse one top-level s-expression.
+
+    Raises:
+        PddlError: unbalanced parentheses or text after the expression, with
+            the file, line and column.
+    """
+    line_starts = [0] + [m.end() for m in re.finditer("\n", text)]
+
+    def where(offset: int) -> tuple[int, int]:
+        lo, hi = 0, len(line_starts)
+        while hi - lo > 1:
+            mid = (lo + hi) // 2
+            lo, hi = (mid, hi) if line_starts[mid] <= offset else (lo, mid)
+        return lo + 1, offset - line_starts[lo] + 1
+
+    stack: list[SList] = []
+    top: SList | None = None
+    pos = 0
+    for match in _TOKEN.finditer(text):
+        if match.start() != pos:
+            break
+        pos = match.end()
+        comment, opening, closing, atom = match.groups()
+        if comment is not None:
+            continue
+        start = match.start(2) if opening else match.start(3) if closing else match.start(4)
+        line, column = where(start)
+        if top is not None and not stack:
+            raise PddlError(source, line, column, "end of file", text[start : start + 20])
+        if opening:
+            stack.append(SList(line=line, column=column))
+        elif closing:
+            if not stack:
+                raise PddlError(source, line, column, "an expression", "')'")
+            done = stack.pop()
+            if stack:
+                stack[-1].append(done)
+            else:
+                top = done
+        else:
+            if not stack:
+                raise PddlError(source, line, column, "'('", repr(atom))
+            stack[-1].append(Symbol(atom.lower(), line, column))
+    if stack:
+        line, column = where(len(text))
+        raise PddlError(
+            source,
+            line,
+            column,
+            f"')' to close the list opened at {stack[-1].line}:{stack[-1].column}",
+            "end of file",
+        )
+    if top is None:
+        line, column = where(len(text))
+        raise PddlError(source, line, column, "'('", "end of file")
+    return top

@@ -1,0 +1,140 @@
+"""The contingent PDDL reader, on every CLG benchmark file and on malformed files."""
+
+from pathlib import Path
+
+import pytest
+
+from conftest import ROOT
+from kbsearch.errors import PddlError
+from kbsearch.planning import pddl
+from kbsearch.planning.reader import read_domain, read_hidden, read_problem
+
+CLG = ROOT.parent / "shared" / "benchmarks" / "contingent" / "clg"
+INSTANCES = sorted(p.parent for p in CLG.glob("*/*/p.pddl"))
+
+DOMAIN = """(define (domain tiny)
+  (:requirements :strips :typing)
+  (:types pos)
+  (:predicates (at ?p - pos) (open ?p - pos) (adj ?a ?b - pos))
+  (:action move
+    :parameters (?a - pos ?b - pos)
+    :precondition (and (at ?a) (adj ?a ?b) (open ?b))
+    :effect (and (not (at ?a)) (at ?b)))
+  (:action look
+    :parameters (?p - pos)
+    :precondition (at ?p)
+    :observe (open ?p)))
+"""
+
+
+def write(tmp_path: Path, name: str, text: str) -> Path:
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def test_the_benchmarks_are_there():
+    assert len(INSTANCES) >= 50, f"expected the CLG benchmarks in {CLG}"
+
+
+@pytest.mark.parametrize("instance", INSTANCES, ids=lambda p: p.name)
+def test_every_benchmark_reads(instance):
+    domain = read_domain(instance / "d.pddl")
+    assert domain.actions
+    hidden = instance / "hidden.pddl"
+    problem = read_problem(instance / "p.pddl", domain, hidden if hidden.exists() else None)
+    texts = [
+        (instance / f).read_text() for f in ("p.pddl", "hidden.pddl") if (instance / f).exists()
+    ]
+    assert len(problem.hidden) == sum(t.lower().count("(:hidden") for t in texts)
+    assert problem.goal != pddl.TRUE
+    uncertain = [f for f in problem.init if isinstance(f, pddl.OneOf | pddl.Or | pddl.Unknown)]
+    assert uncertain, "a contingent problem has something unknown initially"
+
+
+def test_sensing_and_conditional_effects_are_read():
+    domain = read_domain(CLG / "colorballs" / "colorballs-02-2" / "d.pddl")
+    actions = {a.name: a for a in domain.actions}
+    assert actions["observe-color"].observe == pddl.Atom("color", ("?o", "?c"))
+    assert isinstance(actions["trash"].effect, pddl.When)
+    assert domain.types == {"pos": "object", "obj": "object", "col": "object", "gar": "object"}
+
+
+def test_oneof_and_hidden_states():
+    domain = read_domain(CLG / "doors" / "doors5" / "d.pddl")
+    problem = read_problem(
+        CLG / "doors" / "doors5" / "p.pddl", domain, CLG / "doors" / "doors5" / "hidden.pddl"
+    )
+    assert pddl.Atom("at", ("p1-3",)) in problem.init
+    assert problem.hidden[0] == {pddl.Atom("opened", ("p2-1",)), pddl.Atom("opened", ("p4-1",))}
+
+
+def test_costs_are_read(tmp_path):
+    d = write(
+        tmp_path,
+        "d.pddl",
+        DOMAIN.replace(
+            "(:action move",
+            "(:functions (total-cost) - number (dist ?a ?b - pos) - number)\n  (:action move",
+        ).replace("(at ?b)))", "(at ?b) (increase (total-cost) (dist ?a ?b))))"),
+    )
+    domain = read_domain(d)
+    move = next(a for a in domain.actions if a.name == "move")
+    assert (
+        pddl.Increase(pddl.Atom("total-cost"), pddl.Atom("dist", ("?a", "?b"))) in move.effect.args
+    )
+    assert set(domain.functions) == {"total-cost", "dist"}
+
+
+@pytest.mark.parametrize(
+    "text, line, column, expected",
+    [
+        (
+            DOMAIN.replace("(:types pos)", "(:types pos"),
+            13,
+            1,
+            "')' to close the list opened at 1:1",
+        ),
+        (DOMAIN.replace("(define (domain tiny)", "(define (problem tiny)"), 1, 9, "(domain NAME)"),
+        (DOMAIN.replace(":observe", ":observes"), 12, 5, "one of :parameters"),
+        (DOMAIN.replace("(:types pos)", "(:typez pos)"), 3, 4, "one of :requirements"),
+        (
+            DOMAIN.replace("(open ?b))\n", "(opne ?b))\n"),
+            1,
+            1,
+            "a declared predicate in action move",
+        ),
+        (DOMAIN.replace("(at ?p)\n", "(at ?p ?p)\n"), 1, 1, "1 arguments of at in action look"),
+        (DOMAIN + ")", 13, 1, "end of file"),
+        ("", 1, 1, "'('"),
+    ],
+)
+def test_malformed_domains(tmp_path, text, line, column, expected):
+    with pytest.raises(PddlError) as caught:
+        read_domain(write(tmp_path, "d.pddl", text))
+    error = caught.value
+    assert (error.line, error.column) == (line, column), str(error)
+    assert error.expected.startswith(expected), str(error)
+    assert str(error).startswith(f"{tmp_path / 'd.pddl'}:{line}:{column}: expected ")
+
+
+def test_problem_with_undeclared_object(tmp_path):
+    domain = read_domain(write(tmp_path, "d.pddl", DOMAIN))
+    p = write(
+        tmp_path,
+        "p.pddl",
+        "(define (problem p) (:domain tiny) (:objects a - pos)\n"
+        "(:init (at a) (unknown (open b))) (:goal (at a)))",
+    )
+    with pytest.raises(PddlError, match="expected a parameter, constant or object in :init"):
+        read_problem(p, domain)
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(PddlError, match="expected a readable file"):
+        read_domain(tmp_path / "nope.pddl")
+
+
+def test_hidden_file_alone():
+    states = read_hidden(CLG / "wumpus" / "wumpus05" / "hidden.pddl")
+    assert len(states) == 8 and all(isinstance(s, frozenset) for s in states)
