@@ -67,7 +67,7 @@ class Increase:
     """``(increase (total-cost) amount)``: amount is a number or a function term."""
 
     fluent: Atom
-    amount: Union[float, Atom]
+    amount: float | Atom
 
 
 @dataclass(frozen=True)
@@ -92,7 +92,7 @@ class Assign:
     value: float
 
 
-Formula = Union[Atom, Not, And, Or, Imply, Exists, Forall, When, Increase, OneOf, Unknown, Assign]
+Formula = Union[Atom, Not, And, Or, Imply, Exists, Forall, When, Increase, OneOf, Unknown, Assign]  # noqa: UP007
 TRUE = And(())
 
 
