@@ -49,3 +49,27 @@ class PddlError(KbsearchError):
         super().__init__(f"{source}:{line}:{column}: expected {expected}, found {found}")
         self.source, self.line, self.column = source, line, column
         self.expected, self.found = expected, found
+
+
+class PlannerError(KbsearchError):
+    """A classical planner could not give a plan."""
+
+
+class PlannerMissing(PlannerError):
+    """The planner's program is not installed."""
+
+
+class PlannerUnsolvable(PlannerError):
+    """The planner proved the task unsolvable."""
+
+
+class PlannerTimeout(PlannerError):
+    """The planner ran out of time."""
+
+
+class PlannerOutOfMemory(PlannerError):
+    """The planner ran out of memory."""
+
+
+class PlannerCrashed(PlannerError):
+    """The planner failed in some other way (its exit status and last output say how)."""

@@ -1,0 +1,112 @@
+"""Online contingent planning, as the K-replanner: plan under assumptions, act, observe, replan.
+
+The robot (here, a simulated hidden state) carries out the optimistic plan
+of the K(P) translation. When a sensing action's real outcome contradicts
+the plan's assumption, or a step is no longer applicable, it replans from
+what it now knows.
+"""
+
+import time
+from dataclasses import dataclass, field
+
+from kbsearch.errors import PlannerError
+from kbsearch.planning import execution
+from kbsearch.planning.translation import (
+    Knowledge,
+    Translation,
+    goal_known,
+    holds,
+    initial_knowledge,
+    progress,
+    propagate,
+    write_domain,
+    write_problem,
+)
+
+
+@dataclass
+class OnlineRun:
+    """What one online run did, on one hidden state."""
+
+    solved: bool
+    steps: int = 0  # actions carried out, sensing included
+    replans: int = 0
+    planner_calls: int = 0
+    planner_s: float = 0.0
+    time_s: float = 0.0
+    trace: list[str] = field(default_factory=list)
+    reason: str = ""  # why it stopped, when it did not reach the goal
+
+
+class Replanner:
+    """Plans from a knowledge state, reusing the compiled domain text."""
+
+    def __init__(self, translation: Translation, planner):
+        self.translation, self.planner = translation, planner
+        self.domain = write_domain(translation)
+        self.actions = translation.by_name()
+        self.calls, self.seconds = 0, 0.0
+
+    def plan(self, knowledge: Knowledge):
+        self.calls += 1
+        result = self.planner.solve(self.domain, write_problem(self.translation, knowledge))
+        self.seconds += result.seconds
+        return [self.actions[name] for name in result.actions]
+
+
+def run_online(
+    translation: Translation,
+    hidden,
+    planner,
+    max_planner_calls: int = 200,
+    time_limit: float = 600.0,
+) -> OnlineRun:
+    """Run the K-replanner on one hidden state until the goal is known to hold."""
+    start = time.perf_counter()
+    replanner = Replanner(translation, planner)
+    problem = translation.problem
+    state = execution.initial_state(problem, hidden)
+    knowledge = initial_knowledge(translation)
+    run = OnlineRun(solved=False)
+
+    def finish(solved: bool, reason: str = "") -> OnlineRun:
+        run.solved, run.reason = solved, reason
+        run.planner_calls, run.planner_s = replanner.calls, replanner.seconds
+        run.time_s = time.perf_counter() - start
+        return run
+
+    while not goal_known(translation, knowledge):
+        if replanner.calls >= max_planner_calls or time.perf_counter() - start > time_limit:
+            return finish(False, "planner call or time budget spent")
+        if replanner.calls:
+            run.replans += 1
+        try:
+            plan = replanner.plan(knowledge)
+        except PlannerError as error:
+            return finish(False, str(error))
+        for step in plan:
+            if not holds(knowledge, step.precondition):
+                break  # the plan no longer fits what is known: replan
+            if step.kind == "infer":
+                knowledge = progress(knowledge, step)
+                continue
+            action = step.source
+            if step.kind == "act":
+                if not execution.applicable(state, action):
+                    return finish(False, f"unsound: {action.name} is not applicable")
+                state = execution.apply(state, action)
+                knowledge = propagate(translation, progress(knowledge, step))
+                run.trace.append(action.name)
+            else:
+                atom = action.observe
+                seen = (atom, atom in state)
+                knowledge = propagate(translation, knowledge | {seen})
+                run.trace.append(f"{action.name} -> {'yes' if seen[1] else 'no'}")
+            run.steps += 1
+            if step.kind == "assume" and seen != step.assumed:
+                break
+            if goal_known(translation, knowledge):
+                break
+    if not execution.goal_holds(problem, state):
+        return finish(False, "unsound: the goal was believed but does not hold")
+    return finish(True)

@@ -1,0 +1,190 @@
+"""Classical planners behind one interface, each run in its own folder with limits.
+
+- :class:`FastDownward` (from the up-fast-downward package) set up as FF:
+  enforced hill-climbing with h_FF and helpful actions, then greedy
+  best-first search with h_FF if EHC fails.
+- :class:`FF`, when an ``ff`` binary is on the PATH.
+
+A planner that is missing, crashes, times out, runs out of memory or proves
+the task unsolvable raises a distinct :class:`kbsearch.errors.PlannerError`.
+"""
+
+import importlib.util
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from kbsearch.errors import (
+    PlannerCrashed,
+    PlannerMissing,
+    PlannerOutOfMemory,
+    PlannerTimeout,
+    PlannerUnsolvable,
+)
+
+#: FF's search in Fast Downward: EHC with helpful actions, then GBFS, both on h_FF.
+#: Fast Downward 26 has no continue_on_fail: iterated() always goes on to the
+#: next phase when one fails, and continue_on_solve=false stops at the first plan.
+FF_SEARCH = (
+    "iterated([ehc(hff, preferred=[hff]), lazy_greedy([hff], preferred=[hff])],"
+    " continue_on_solve=false)"
+)
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    actions: tuple[str, ...]  # action names, lower case, as in the compiled domain
+    seconds: float  # wall time of the planner process, start-up included
+
+
+class FastDownward:
+    """Fast Downward, set up as FF."""
+
+    name = "fd"
+
+    def __init__(self, time_limit: float = 60.0, memory_limit_mb: int = 4096):
+        self.time_limit, self.memory_limit_mb = time_limit, memory_limit_mb
+
+    @staticmethod
+    def driver() -> Path:
+        """Return the path of fast-downward.py from the up-fast-downward package."""
+        spec = importlib.util.find_spec("up_fast_downward")
+        if spec is None or not spec.submodule_search_locations:
+            raise PlannerMissing("Fast Downward is not installed: pip install up-fast-downward")
+        driver = Path(next(iter(spec.submodule_search_locations))) / "downward" / "fast-downward.py"
+        if not driver.is_file():
+            raise PlannerMissing(f"Fast Downward's driver is missing: {driver}")
+        return driver
+
+    def solve(self, domain: str, problem: str) -> PlanResult:
+        """Plan for PDDL texts; return the plan's action names."""
+        driver = self.driver()
+        with tempfile.TemporaryDirectory(prefix="kbsearch-fd-") as tmp:
+            work = Path(tmp)
+            (work / "domain.pddl").write_text(domain)
+            (work / "problem.pddl").write_text(problem)
+            command = [
+                sys.executable,
+                str(driver),
+                "--overall-time-limit",
+                f"{max(1, int(self.time_limit))}s",
+                "--overall-memory-limit",
+                f"{self.memory_limit_mb}M",
+                "domain.pddl",
+                "problem.pddl",
+                # Mutex synthesis took 0.9 of 1.0 s per call on doors5 and
+                # h_FF does not use mutexes: the compiled tasks are ground.
+                "--translate-options",
+                "--invariant-generation-max-candidates",
+                "0",
+                "--search-options",
+                "--evaluator",
+                "hff=ff()",
+                "--search",
+                FF_SEARCH,
+            ]
+            start = time.perf_counter()
+            try:
+                done = subprocess.run(
+                    command, cwd=work, capture_output=True, text=True, timeout=self.time_limit + 30
+                )
+            except subprocess.TimeoutExpired:
+                raise PlannerTimeout(f"Fast Downward took over {self.time_limit:g} s") from None
+            seconds = time.perf_counter() - start
+            code = done.returncode
+            if code in (10, 11):
+                raise PlannerUnsolvable("Fast Downward proved the task unsolvable")
+            if code == 12:
+                raise PlannerUnsolvable("Fast Downward's search ended without a plan")
+            if code in (22, 24):
+                raise PlannerOutOfMemory(
+                    f"Fast Downward ran out of memory ({self.memory_limit_mb} MB)"
+                )
+            if code == 23:
+                raise PlannerTimeout(f"Fast Downward took over {self.time_limit:g} s")
+            plans = sorted(work.glob("sas_plan*"))
+            if code != 0 or not plans:
+                tail = (done.stderr or done.stdout).strip().splitlines()[-1:] or ["no output"]
+                raise PlannerCrashed(f"Fast Downward failed with status {code}: {tail[0]}")
+            return PlanResult(parse_plan(plans[-1].read_text()), seconds)
+
+
+class FF:
+    """The FF planner, when an ``ff`` binary is on the PATH."""
+
+    name = "ff"
+
+    def __init__(self, time_limit: float = 60.0, memory_limit_mb: int = 4096):
+        self.time_limit, self.memory_limit_mb = time_limit, memory_limit_mb
+
+    def solve(self, domain: str, problem: str) -> PlanResult:
+        binary = shutil.which("ff")
+        if binary is None:
+            raise PlannerMissing(
+                "no ff binary on the PATH (Debian and PyPI ship none); use --planner fd"
+            )
+        with tempfile.TemporaryDirectory(prefix="kbsearch-ff-") as tmp:
+            work = Path(tmp)
+            (work / "domain.pddl").write_text(domain)
+            (work / "problem.pddl").write_text(problem)
+            start = time.perf_counter()
+            try:
+                done = subprocess.run(
+                    [binary, "-o", "domain.pddl", "-f", "problem.pddl"],
+                    cwd=work,
+                    capture_output=True,
+                    text=True,
+                    timeout=self.time_limit,
+                )
+            except subprocess.TimeoutExpired:
+                raise PlannerTimeout(f"FF took over {self.time_limit:g} s") from None
+            return PlanResult(
+                parse_ff_output(done.stdout, done.returncode), time.perf_counter() - start
+            )
+
+
+def parse_plan(text: str) -> tuple[str, ...]:
+    """Read a Fast Downward plan file: one ``(action)`` per line, ``;`` comments."""
+    return tuple(
+        line.strip()[1:-1].strip().lower()
+        for line in text.splitlines()
+        if line.strip().startswith("(")
+    )
+
+
+_FF_STEP = re.compile(r"^\s*(?:step)?\s*\d+:\s*(.+?)\s*$", re.IGNORECASE)
+
+
+def parse_ff_output(stdout: str, returncode: int) -> tuple[str, ...]:
+    """Read FF's printed plan (``step 0: A``, then ``1: B`` ...)."""
+    lower = stdout.lower()
+    if "goal can be simplified to true" in lower:
+        return ()
+    if "problem proven unsolvable" in lower or "goal can be simplified to false" in lower:
+        raise PlannerUnsolvable("FF proved the task unsolvable")
+    if "found legal plan" not in lower:
+        raise PlannerCrashed(f"FF found no plan (status {returncode})")
+    body = lower.split("found legal plan", 1)[1]
+    steps = []
+    for line in body.splitlines():
+        match = _FF_STEP.match(line)
+        if match:
+            steps.append(match.group(1).lower())
+        elif steps and line.strip() == "":
+            break
+    return tuple(steps)
+
+
+PLANNERS = {"fd": FastDownward, "ff": FF}
+
+
+def make_planner(name: str, time_limit: float = 60.0, memory_limit_mb: int = 4096):
+    """Return a planner by name (``fd`` or ``ff``)."""
+    if name not in PLANNERS:
+        raise PlannerMissing(f"unknown planner {name!r}; use one of {', '.join(PLANNERS)}")
+    return PLANNERS[name](time_limit, memory_limit_mb)
