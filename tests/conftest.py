@@ -21,7 +21,7 @@ def kb():
 
 
 def run_cli(
-    *args: str, stdin: str | None = None, timeout: float = 120
+    *args: str, stdin: str | None = None, timeout: float = 120, env: dict | None = None
 ) -> subprocess.CompletedProcess:
     """Run ``kbsearch`` in a fresh process, as a user would."""
     return subprocess.run(
@@ -30,4 +30,5 @@ def run_cli(
         capture_output=True,
         text=True,
         timeout=timeout,
+        env=env,
     )

@@ -36,6 +36,34 @@ def cmd_export_owl(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_plan(args: argparse.Namespace) -> int:
+    """Solve a contingent PDDL problem online or offline; exit 0 solved, 1 not."""
+    import json
+
+    from kbsearch.planning.contingent import solve_files
+    from kbsearch.planning.planners import make_planner
+
+    summary = solve_files(
+        args.domain,
+        args.problem,
+        args.hidden,
+        mode=args.mode,
+        planner=make_planner(args.planner, args.time_limit),
+        max_hidden=args.max_hidden,
+        out=args.out,
+    )
+    if args.json:
+        print(json.dumps(summary.as_dict()))
+    else:
+        verdict = "solved" if summary.solved else "NOT solved"
+        print(
+            f"{args.problem}: {verdict} ({summary.mode}): {summary.hidden_states} hidden states, "
+            f"{summary.steps} steps, {summary.replans} replans, {summary.planner_calls} planner "
+            f"calls, {summary.time_s:.2f} s ({summary.planner_s:.2f} s planning)"
+        )
+    return 0 if summary.solved else 1
+
+
 BENCHMARKS = ("kb",)
 
 
@@ -70,6 +98,20 @@ def build_parser() -> argparse.ArgumentParser:
     export.add_argument("--format", choices=["xml", "turtle"], default="xml")
     export.add_argument("--out", type=Path, metavar="FILE", help="default: standard output")
     export.set_defaults(run=cmd_export_owl)
+
+    plan = sub.add_parser("plan", help="solve a contingent PDDL problem")
+    plan.add_argument("domain", type=Path)
+    plan.add_argument("problem", type=Path)
+    plan.add_argument("--hidden", type=Path, metavar="FILE", help="hidden initial states")
+    plan.add_argument("--max-hidden", type=int, default=20, metavar="N")
+    plan.add_argument("--mode", choices=["online", "offline"], default="online")
+    plan.add_argument("--planner", choices=["fd", "ff"], default="fd")
+    plan.add_argument(
+        "--time-limit", type=float, default=60.0, metavar="S", help="per planner call"
+    )
+    plan.add_argument("--out", type=Path, metavar="DIR")
+    plan.add_argument("--json", action="store_true", help="print one JSON object")
+    plan.set_defaults(run=cmd_plan)
 
     bench = sub.add_parser("bench", help="measure the components; write results files")
     bench.add_argument("target", choices=["all", *BENCHMARKS], nargs="?", default="all")

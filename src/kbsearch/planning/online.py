@@ -9,7 +9,7 @@ what it now knows.
 import time
 from dataclasses import dataclass, field
 
-from kbsearch.errors import PlannerError
+from kbsearch.errors import PlannerError, PlannerMissing
 from kbsearch.planning import execution
 from kbsearch.planning.translation import (
     Knowledge,
@@ -82,6 +82,8 @@ def run_online(
             run.replans += 1
         try:
             plan = replanner.plan(knowledge)
+        except PlannerMissing:
+            raise
         except PlannerError as error:
             return finish(False, str(error))
         for step in plan:

@@ -1,0 +1,156 @@
+"""Solve a contingent problem from its files: what ``kbsearch plan`` and the benchmark run.
+
+Online mode runs the K-replanner on each hidden state tried; offline mode
+builds the whole branching plan and validates it. Both write the compiled
+PDDL, the plans and a log to the output folder when one is given.
+"""
+
+import json
+import logging
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from kbsearch.errors import PddlError
+from kbsearch.files import write_text_atomically
+from kbsearch.planning import execution
+from kbsearch.planning.grounding import ground
+from kbsearch.planning.online import run_online
+from kbsearch.planning.plantree import build_plan_tree, validate
+from kbsearch.planning.reader import read_domain, read_problem
+from kbsearch.planning.translation import initial_knowledge, translate, write_domain, write_problem
+
+_log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class Summary:
+    """The figures of one ``kbsearch plan`` run; the keys of its ``--json`` output."""
+
+    solved: bool  # goal reached on every hidden state tried, or the offline plan validated
+    mode: str
+    hidden_states: int
+    steps: int  # online: actions carried out in all runs; offline: act and observe nodes
+    replans: int
+    planner_calls: int
+    plan_nodes: int
+    time_s: float
+    planner_s: float
+
+    def as_dict(self) -> dict:
+        return dict(self.__dict__)
+
+
+def hidden_states(problem, limit: int, rng: np.random.Generator):
+    """The first ``limit`` listed hidden states, or states drawn from the belief if none is listed."""
+    listed = list(problem.hidden[:limit])
+    if listed:
+        return listed
+    return [s - problem.known for s in execution.sample_initial_states(problem, rng, limit)]
+
+
+def solve_files(
+    domain_file: Path,
+    problem_file: Path,
+    hidden_file: Path | None = None,
+    *,
+    mode: str = "online",
+    planner=None,
+    max_hidden: int = 20,
+    out: Path | None = None,
+    rng: np.random.Generator | None = None,
+    validation_samples: int = 200,
+) -> Summary:
+    """Read, compile and solve a contingent problem.
+
+    Args:
+        planner: a back end from :mod:`kbsearch.planning.planners`.
+        rng: draws hidden states when none are listed, and validation samples.
+    """
+    if mode not in ("online", "offline"):
+        raise PddlError(str(problem_file), 0, 0, "mode online or offline", mode)
+    rng = rng if rng is not None else np.random.default_rng(0)
+    start = time.perf_counter()
+    domain = read_domain(domain_file)
+    ground_problem = ground(domain, read_problem(problem_file, domain, hidden_file))
+    translation = translate(ground_problem)
+    states = hidden_states(ground_problem, max_hidden, rng)
+    log = [
+        f"{len(ground_problem.actions)} ground actions, {len(translation.actions)} compiled "
+        f"actions, {len(translation.fluents)} knowledge fluents, {len(states)} hidden states"
+    ]
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        write_text_atomically(out / "compiled-domain.pddl", write_domain(translation))
+        write_text_atomically(
+            out / "compiled-problem.pddl",
+            write_problem(translation, initial_knowledge(translation)),
+        )
+    if mode == "online":
+        runs = [run_online(translation, hidden, planner) for hidden in states]
+        for number, run in enumerate(runs):
+            log.append(
+                f"hidden state {number}: {'solved' if run.solved else 'failed'} in "
+                f"{run.steps} steps, {run.replans} replans {run.reason}".rstrip()
+            )
+        if out is not None:
+            write_text_atomically(
+                out / "runs.json",
+                json.dumps(
+                    [
+                        {
+                            "solved": r.solved,
+                            "steps": r.steps,
+                            "replans": r.replans,
+                            "planner_calls": r.planner_calls,
+                            "reason": r.reason,
+                            "trace": r.trace,
+                        }
+                        for r in runs
+                    ],
+                    indent=1,
+                ),
+            )
+        summary = Summary(
+            bool(runs) and all(r.solved for r in runs),
+            mode,
+            len(runs),
+            sum(r.steps for r in runs),
+            sum(r.replans for r in runs),
+            sum(r.planner_calls for r in runs),
+            0,
+            time.perf_counter() - start,
+            sum(r.planner_s for r in runs),
+        )
+    else:
+        tree = build_plan_tree(translation, planner)
+        full = [execution.initial_state(ground_problem, h) for h in ground_problem.hidden]
+        full += execution.sample_initial_states(ground_problem, rng, validation_samples)
+        result = validate(tree, translation, full)
+        log.append(
+            f"plan: {len(tree.nodes)} nodes, {tree.count('observe')} observations, "
+            f"{tree.count('replan')} replan leaves; validated on {result.states} states, "
+            f"{len(result.failures)} failures"
+        )
+        log += result.failures[:20]
+        if out is not None:
+            write_text_atomically(out / "plan.json", tree.to_json())
+            write_text_atomically(out / "plan.dot", tree.to_dot())
+        summary = Summary(
+            result.valid and result.states > 0,
+            mode,
+            result.states,
+            tree.count("act") + tree.count("observe"),
+            0,
+            tree.planner_calls,
+            len(tree.nodes),
+            time.perf_counter() - start,
+            tree.planner_s,
+        )
+    if out is not None:
+        write_text_atomically(out / "log.txt", "\n".join(log) + "\n")
+    for line in log:
+        _log.info(line)
+    return summary

@@ -1,0 +1,201 @@
+"""Offline contingent plans: the whole branching plan, validated, as JSON and Graphviz DOT.
+
+The plan is a graph of nodes. An ``act`` node does one action and goes on;
+an ``observe`` node senses an atom and branches on the outcome; a ``goal``
+leaf is reached when the goal is known to hold; a ``replan`` leaf marks a
+branch that could not be solved (or a budget that ran out), where an
+executive must plan again. Each branch is solved from its own knowledge
+state, and branches that reach the same knowledge share one sub-plan.
+"""
+
+import json
+from dataclasses import asdict, dataclass, field
+
+from kbsearch.errors import PlannerError, PlannerMissing
+from kbsearch.planning import execution
+from kbsearch.planning.online import Replanner
+from kbsearch.planning.translation import (
+    Knowledge,
+    Translation,
+    goal_known,
+    holds,
+    initial_knowledge,
+    progress,
+    propagate,
+)
+
+
+@dataclass
+class PlanNode:
+    id: int
+    kind: str  # "act", "observe", "goal" or "replan"
+    action: str = ""  # the ground action ("move p1-1 p2-1"), for act and observe
+    atom: str = ""  # the sensed atom, for observe
+    next: int | None = None  # act: the node that follows
+    if_true: int | None = None  # observe: the branch when the atom holds
+    if_false: int | None = None
+    reason: str = ""  # replan: why
+
+
+@dataclass
+class PlanTree:
+    root: int
+    nodes: dict[int, PlanNode] = field(default_factory=dict)
+    planner_calls: int = 0
+    planner_s: float = 0.0
+
+    def count(self, kind: str) -> int:
+        return sum(1 for n in self.nodes.values() if n.kind == kind)
+
+    def to_json(self) -> str:
+        return json.dumps(
+            {
+                "root": self.root,
+                "planner_calls": self.planner_calls,
+                "nodes": [asdict(n) for n in self.nodes.values()],
+            },
+            indent=1,
+        )
+
+    def to_dot(self) -> str:
+        lines = ["digraph plan {", "  node [fontname=Helvetica, fontsize=10];"]
+        shapes = {"act": "box", "observe": "diamond", "goal": "doublecircle", "replan": "octagon"}
+        for n in self.nodes.values():
+            label = {
+                "act": n.action,
+                "observe": f"{n.action}\\n{n.atom}?",
+                "goal": "goal",
+                "replan": f"replan\\n{n.reason[:40]}",
+            }[n.kind].replace('"', "'")
+            lines.append(f'  n{n.id} [shape={shapes[n.kind]}, label="{label}"];')
+            if n.next is not None:
+                lines.append(f"  n{n.id} -> n{n.next};")
+            if n.if_true is not None:
+                lines.append(f'  n{n.id} -> n{n.if_true} [label="yes"];')
+            if n.if_false is not None:
+                lines.append(f'  n{n.id} -> n{n.if_false} [label="no"];')
+        lines.append("}")
+        return "\n".join(lines) + "\n"
+
+
+class _Builder:
+    def __init__(self, translation: Translation, planner, max_calls: int, max_nodes: int):
+        self.t = translation
+        self.replanner = Replanner(translation, planner)
+        self.max_calls, self.max_nodes = max_calls, max_nodes
+        self.nodes: dict[int, PlanNode] = {}
+        self.solved: dict[Knowledge, int] = {}
+        self.open: set[Knowledge] = set()
+        self.goal = self.new("goal").id
+
+    def new(self, kind: str, **fields) -> PlanNode:
+        node = PlanNode(len(self.nodes), kind, **fields)
+        self.nodes[node.id] = node
+        return node
+
+    def solve(self, knowledge: Knowledge) -> int:
+        if goal_known(self.t, knowledge):
+            return self.goal
+        if knowledge in self.solved:
+            return self.solved[knowledge]
+        if knowledge in self.open:
+            return self.new("replan", reason="the plan returns to a state it started from").id
+        if self.replanner.calls >= self.max_calls or len(self.nodes) >= self.max_nodes:
+            return self.new("replan", reason="planner call or node budget spent").id
+        try:
+            plan = self.replanner.plan(knowledge)
+        except PlannerMissing:
+            raise
+        except PlannerError as error:
+            return self.new("replan", reason=str(error)).id
+        self.open.add(knowledge)
+        root = self.follow(knowledge, plan)
+        self.open.discard(knowledge)
+        self.solved[knowledge] = root
+        return root
+
+    def follow(self, knowledge: Knowledge, plan) -> int:
+        """Turn the rest of a plan into nodes; return the first one."""
+        first, last = None, None
+
+        def link(node_id: int) -> int:
+            nonlocal first
+            if last is None:
+                first = node_id
+            else:
+                self.nodes[last].next = node_id
+            return first
+
+        for i, step in enumerate(plan):
+            if not holds(knowledge, step.precondition):
+                return link(self.solve(knowledge))
+            if step.kind == "infer":
+                knowledge = progress(knowledge, step)
+            elif step.kind == "act":
+                node = self.new("act", action=step.source.name)
+                link(node.id)
+                last = node.id
+                knowledge = propagate(self.t, progress(knowledge, step))
+            else:
+                atom = step.source.observe
+                node = self.new("observe", action=step.source.name, atom=str(atom))
+                link(node.id)
+                assumed = propagate(self.t, knowledge | {step.assumed})
+                other = propagate(self.t, knowledge | {(atom, not step.assumed[1])})
+                rest = self.follow(assumed, plan[i + 1 :])
+                alternative = self.solve(other)
+                node.if_true, node.if_false = (
+                    (rest, alternative) if step.assumed[1] else (alternative, rest)
+                )
+                return first
+            if goal_known(self.t, knowledge):
+                break
+        return link(self.solve(knowledge))
+
+
+def build_plan_tree(
+    translation: Translation, planner, max_calls: int = 500, max_nodes: int = 20000
+) -> PlanTree:
+    """Build the branching plan from the initial belief."""
+    builder = _Builder(translation, planner, max_calls, max_nodes)
+    root = builder.solve(initial_knowledge(translation))
+    return PlanTree(root, builder.nodes, builder.replanner.calls, builder.replanner.seconds)
+
+
+@dataclass(frozen=True)
+class Validation:
+    states: int
+    failures: tuple[str, ...]  # one line per initial state where the plan fails
+
+    @property
+    def valid(self) -> bool:
+        return not self.failures
+
+
+def validate(tree: PlanTree, translation: Translation, states) -> Validation:
+    """Run the plan in each full initial state; report where it fails."""
+    problem = translation.problem
+    index = {a.name: a for a in problem.actions}
+    failures = []
+    for number, state in enumerate(states):
+        node = tree.nodes[tree.root]
+        for _ in range(100000):
+            if node.kind == "goal":
+                if not execution.goal_holds(problem, state):
+                    failures.append(f"state {number}: goal leaf reached, goal does not hold")
+                break
+            if node.kind == "replan":
+                failures.append(f"state {number}: reached a replan leaf ({node.reason})")
+                break
+            action = index[node.action]
+            if node.kind == "act":
+                if not execution.applicable(state, action):
+                    failures.append(f"state {number}: {action.name} is not applicable")
+                    break
+                state = execution.apply(state, action)
+                node = tree.nodes[node.next]
+            else:
+                node = tree.nodes[node.if_true if action.observe in state else node.if_false]
+        else:
+            failures.append(f"state {number}: the plan does not end")
+    return Validation(len(states), tuple(failures))

@@ -1,0 +1,230 @@
+"""The contingent planner: translation, back ends, online and offline plans."""
+
+import json
+import os
+
+import pytest
+
+from conftest import run_cli
+from kbsearch.errors import PlannerMissing, PlannerUnsolvable
+from kbsearch.planning import execution, pddl
+from kbsearch.planning.grounding import ground
+from kbsearch.planning.online import run_online
+from kbsearch.planning.planners import FF, FastDownward, parse_ff_output
+from kbsearch.planning.plantree import build_plan_tree, validate
+from kbsearch.planning.reader import read_domain, read_problem
+from kbsearch.planning.translation import (
+    initial_knowledge,
+    translate,
+    write_domain,
+    write_problem,
+)
+from test_pddl_reader import CLG
+
+# Two rooms joined by a door that may be shut; the robot can look at the door.
+TINY_DOMAIN = """(define (domain tiny)
+  (:requirements :strips :typing)
+  (:types room)
+  (:predicates (at ?r - room) (open) (adj ?a ?b - room))
+  (:action look :parameters (?r - room) :precondition (at ?r) :observe (open))
+  (:action go :parameters (?a ?b - room)
+    :precondition (and (at ?a) (adj ?a ?b) (open))
+    :effect (and (not (at ?a)) (at ?b)))
+  (:action crawl :parameters (?a ?b - room)
+    :precondition (and (at ?a) (adj ?a ?b))
+    :effect (and (not (at ?a)) (at ?b) (increase (total-cost) 10))))
+"""
+TINY_PROBLEM = """(define (problem tiny-1) (:domain tiny)
+  (:objects a b - room)
+  (:init (at a) (adj a b) (unknown (open)))
+  (:goal (at b)))
+"""
+
+
+def tiny(tmp_path, domain=TINY_DOMAIN, problem=TINY_PROBLEM):
+    (tmp_path / "d.pddl").write_text(domain)
+    (tmp_path / "p.pddl").write_text(problem)
+    d = read_domain(tmp_path / "d.pddl")
+    return ground(d, read_problem(tmp_path / "p.pddl", d))
+
+
+def load(instance: str):
+    folder = CLG / instance
+    domain = read_domain(folder / "d.pddl")
+    hidden = folder / "hidden.pddl"
+    problem = read_problem(folder / "p.pddl", domain, hidden if hidden.exists() else None)
+    return ground(domain, problem)
+
+
+def test_translation_of_the_tiny_problem(tmp_path):
+    g = tiny(tmp_path)
+    t = translate(g)
+    by_kind = {}
+    for a in t.actions:
+        by_kind.setdefault(a.kind, []).append(a)
+    # go a->b and crawl a->b survive grounding (adj is rigid); look a and look b sense.
+    assert sorted(a.name for a in by_kind["act"]) == ["act_crawl_a_b", "act_go_a_b"]
+    open_ = pddl.Atom("open")
+    yes = next(a for a in by_kind["assume"] if a.name == "assume_look_a_yes")
+    assert ((open_, True), False) in yes.precondition  # not yet known open
+    assert ((open_, False), False) in yes.precondition  # nor known shut
+    assert yes.effects == (((), (open_, True), True),)
+    go = next(a for a in by_kind["act"] if a.name == "act_go_a_b")
+    assert ((open_, True), True) in go.precondition
+    at_b = pddl.Atom("at", ("b",))
+    assert ((), (at_b, True), True) in go.effects and ((), (at_b, False), False) in go.effects
+    assert {a.cost for a in by_kind["act"]} == {1, 10}
+    knowledge = initial_knowledge(t)
+    assert (pddl.Atom("at", ("a",)), True) in knowledge
+    assert (at_b, False) in knowledge  # closed world
+    assert (open_, True) not in knowledge and (open_, False) not in knowledge
+
+
+def test_compiled_domain_has_no_quantifiers_or_axioms(tmp_path):
+    text = write_domain(translate(load("wumpus/wumpus05")))
+    assert "forall" not in text and "exists" not in text and ":derived" not in text
+
+
+def test_online_branches_on_the_door(tmp_path):
+    t = translate(tiny(tmp_path))
+    open_run = run_online(t, frozenset({pddl.Atom("open")}), FastDownward())
+    shut_run = run_online(t, frozenset(), FastDownward())
+    assert open_run.solved and shut_run.solved
+    assert open_run.trace[-1] == "go a b"
+    assert shut_run.trace[-1] == "crawl a b" and shut_run.replans == 1
+
+
+@pytest.mark.parametrize(
+    "instance", ["doors/doors5", "colorballs/colorballs-02-2", "wumpus/wumpus05", "clog/clog5"]
+)
+def test_online_reaches_the_goal(instance):
+    g = load(instance)
+    t = translate(g)
+    for hidden in g.hidden[:2]:
+        run = run_online(t, hidden, FastDownward())
+        assert run.solved, run.reason
+        state = execution.initial_state(g, hidden)
+        for step in run.trace:  # replay the trace: every action applicable, goal at the end
+            name = step.split(" -> ")[0]
+            action = next(a for a in g.actions if a.name == name)
+            assert execution.applicable(state, action)
+            if action.observe is None:
+                state = execution.apply(state, action)
+        assert execution.goal_holds(g, state)
+
+
+@pytest.mark.parametrize("instance", ["doors/doors5", "clog/clog5"])
+def test_offline_plan_validates(instance):
+    import numpy as np
+
+    g = load(instance)
+    t = translate(g)
+    tree = build_plan_tree(t, FastDownward())
+    states = [execution.initial_state(g, h) for h in g.hidden]
+    states += execution.sample_initial_states(g, np.random.default_rng(1), 50)
+    result = validate(tree, t, states)
+    assert result.states >= 50 and result.valid, result.failures[:3]
+    assert tree.count("observe") > 0
+
+
+def test_offline_tree_of_the_tiny_problem(tmp_path):
+    t = translate(tiny(tmp_path))
+    tree = build_plan_tree(t, FastDownward())
+    root = tree.nodes[tree.root]
+    assert root.kind == "observe" and root.atom == "(open)"
+    assert tree.nodes[root.if_true].action == "go a b"
+    assert tree.nodes[root.if_false].action == "crawl a b"
+    assert "digraph" in tree.to_dot() and json.loads(tree.to_json())["root"] == tree.root
+
+
+def test_unsolvable_problem(tmp_path):
+    t = translate(tiny(tmp_path, TINY_DOMAIN, TINY_PROBLEM.replace("(adj a b)", "(adj b a)")))
+    with pytest.raises(PlannerUnsolvable):
+        FastDownward().solve(write_domain(t), write_problem(t, initial_knowledge(t)))
+
+
+def test_forall_precondition_is_grounded_away_within_a_small_memory_limit(tmp_path):
+    # Fast Downward turns forall preconditions into derived predicates and can
+    # blow up in memory on them; grounding must expand them first.
+    objects = " ".join(f"c{i}" for i in range(60))
+    domain = (
+        TINY_DOMAIN.replace("(adj ?a ?b - room))", "(adj ?a ?b - room) (clean ?c - cell))")
+        .replace("(:types room)", "(:types room cell)")
+        .replace(
+            "(and (at ?a) (adj ?a ?b) (open))",
+            "(and (at ?a) (adj ?a ?b) (open) (forall (?c - cell) (clean ?c)))",
+        )
+    )
+    domain = domain.replace(
+        "(:action crawl",
+        "(:action wipe :parameters (?c - cell) :effect (clean ?c))\n  (:action crawl",
+    )
+    problem = TINY_PROBLEM.replace(
+        "(:objects a b - room)", f"(:objects a b - room {objects} - cell)"
+    )
+    t = translate(tiny(tmp_path, domain, problem))
+    run = run_online(t, frozenset({pddl.Atom("open")}), FastDownward(memory_limit_mb=512))
+    assert run.solved, run.reason
+    assert "forall" not in write_domain(t)
+
+
+def test_missing_ff_is_a_clear_error(tmp_path, monkeypatch):
+    monkeypatch.setenv("PATH", str(tmp_path))
+    with pytest.raises(PlannerMissing, match="no ff binary"):
+        FF().solve("(define (domain d))", "(define (problem p))")
+
+
+def test_cli_missing_planner_exits_2(tmp_path):
+    folder = CLG / "doors" / "doors5"
+    done = run_cli(
+        "plan",
+        str(folder / "d.pddl"),
+        str(folder / "p.pddl"),
+        "--planner",
+        "ff",
+        env={**os.environ, "PATH": str(tmp_path)},
+    )
+    assert done.returncode == 2
+    assert done.stderr.count("\n") == 1 and "no ff binary" in done.stderr
+
+
+def test_ff_output_is_read():
+    stdout = """ff: parsing domain file
+ff: found legal plan as follows
+
+step    0: ASSUME_LOOK_A_YES
+        1: ACT_GO_A_B
+
+time spent:    0.00 seconds instantiating 4 easy, 0 hard action templates
+"""
+    assert parse_ff_output(stdout, 0) == ("assume_look_a_yes", "act_go_a_b")
+    with pytest.raises(PlannerUnsolvable):
+        parse_ff_output("ff: goal can be simplified to FALSE. No plan will solve it", 0)
+
+
+def test_cli_json_summary():
+    folder = CLG / "colorballs" / "colorballs-02-2"
+    done = run_cli(
+        "plan",
+        str(folder / "d.pddl"),
+        str(folder / "p.pddl"),
+        "--hidden",
+        str(folder / "hidden.pddl"),
+        "--max-hidden",
+        "2",
+        "--json",
+    )
+    assert done.returncode == 0, done.stderr
+    summary = json.loads(done.stdout)
+    assert summary["solved"] is True and summary["hidden_states"] == 2
+    assert set(summary) == {
+        "solved",
+        "mode",
+        "hidden_states",
+        "steps",
+        "replans",
+        "planner_calls",
+        "plan_nodes",
+        "time_s",
+        "planner_s",
+    }
