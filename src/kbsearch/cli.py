@@ -64,7 +64,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
     return 0 if summary.solved else 1
 
 
-BENCHMARKS = ("kb",)
+BENCHMARKS = ("kb", "planner")
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
@@ -76,10 +76,13 @@ def cmd_bench(args: argparse.Namespace) -> int:
     names = BENCHMARKS if args.target == "all" else (args.target,)
     for name in names:
         module = importlib.import_module(f"kbsearch.experiment.bench_{name}")
-        figures = module.run()
-        path = write_results(args.out / f"bench-{name}.json", name, figures)
+        path = args.out / f"bench-{name}.json"
+        figures = module.run(out=path)
+        write_results(path, name, figures)
         print(f"bench {name}: wrote {path}")
         for key, value in figures.items():
+            if key == "rows":
+                continue
             print(f"  {key}: {value:.4g}" if isinstance(value, float) else f"  {key}: {value}")
     return 0
 

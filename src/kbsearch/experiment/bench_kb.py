@@ -42,7 +42,7 @@ def _populate(kb: KnowledgeBase, count: int) -> tuple[list[str], list[str]]:
     return targets, distractors
 
 
-def run(repeats: int = 5) -> dict:
+def run(out=None, repeats: int = 5) -> dict:
     """Measure the KB and return its figures."""
     kb = KnowledgeBase()
     kb.reset()

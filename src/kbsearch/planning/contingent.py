@@ -44,7 +44,7 @@ class Summary:
 
 
 def hidden_states(problem, limit: int, rng: np.random.Generator):
-    """The first ``limit`` listed hidden states, or states drawn from the belief if none is listed."""
+    """Return the first ``limit`` listed hidden states, or draw them from the belief."""
     listed = list(problem.hidden[:limit])
     if listed:
         return listed

@@ -1,0 +1,136 @@
+"""Benchmark of the contingent planner on the CLG benchmarks (``kbsearch bench planner``).
+
+Online mode on every instance, for the first 20 hidden states (drawn from
+the belief, seeded, where an instance lists none); offline mode on the
+small instances the planner issue names. Instances run in parallel
+processes; the results file is rewritten after each one, so an
+interrupted run keeps what it finished.
+"""
+
+import os
+import statistics
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+import numpy as np
+
+from kbsearch.experiment.results import write_results
+from kbsearch.planning.contingent import solve_files
+from kbsearch.planning.planners import FastDownward
+
+OFFLINE = (
+    "doors5",
+    "doors7",
+    "localize3",
+    "localize5",
+    "localize7",
+    "colorballs-02-2",
+    "colorballs-02-3",
+    "colorballs-02-4",
+    "wumpus05",
+    "clog5",
+)
+
+
+def clg_root() -> Path:
+    """Return the shared CLG benchmark folder, beside the repository."""
+    here = Path(__file__).resolve()
+    for parent in here.parents:
+        candidate = parent.parent / "shared" / "benchmarks" / "contingent" / "clg"
+        if candidate.is_dir():
+            return candidate
+    return Path(os.environ.get("KBSEARCH_CLG", "../shared/benchmarks/contingent/clg"))
+
+
+def instances(root: Path) -> list[Path]:
+    return sorted(p.parent for p in root.glob("*/*/p.pddl"))
+
+
+def run_instance(folder: Path, mode: str, hidden_states: int, time_limit: float) -> dict:
+    """Solve one instance in one mode; return its row."""
+    hidden = folder / "hidden.pddl"
+    start = time.perf_counter()
+    try:
+        summary = solve_files(
+            folder / "d.pddl",
+            folder / "p.pddl",
+            hidden if hidden.exists() else None,
+            mode=mode,
+            planner=FastDownward(time_limit=time_limit),
+            max_hidden=hidden_states,
+            rng=np.random.default_rng(0),
+        )
+        row = summary.as_dict()
+    except Exception as error:  # noqa: BLE001 - a failed instance is a result, not a crash
+        row = {
+            "solved": False,
+            "mode": mode,
+            "error": f"{type(error).__name__}: {error}",
+            "time_s": time.perf_counter() - start,
+        }
+    row["instance"] = folder.name
+    row["domain"] = folder.parent.name
+    if mode == "online" and row.get("hidden_states"):
+        row["time_per_state_s"] = row["time_s"] / row["hidden_states"]
+    return row
+
+
+def planner_start_up_s(repeats: int = 5) -> float:
+    """Return the median wall time of Fast Downward on a trivial task: its fixed cost."""
+    domain = (
+        "(define (domain d) (:predicates (p)) "
+        "(:action a :parameters () :precondition (and) :effect (p)))"
+    )
+    problem = "(define (problem q) (:domain d) (:init) (:goal (p)))"
+    planner = FastDownward()
+    return statistics.median(planner.solve(domain, problem).seconds for _ in range(repeats))
+
+
+def run(
+    out: Path | None = None,
+    jobs: int = 2,
+    hidden_states: int = 20,
+    time_limit: float = 60.0,
+    names: list[str] | None = None,
+) -> dict:
+    """Run the benchmark; return its figures (and keep them in ``out`` as it goes)."""
+    folders = [f for f in instances(clg_root()) if names is None or f.name in names]
+    tasks = [(f, "online") for f in folders] + [
+        (f, "offline") for f in folders if f.name in OFFLINE
+    ]
+    rows: list[dict] = []
+    start_up = planner_start_up_s()
+
+    def figures() -> dict:
+        online = [r for r in rows if r["mode"] == "online"]
+        offline = [r for r in rows if r["mode"] == "offline"]
+        per_state = [r["time_per_state_s"] for r in online if "time_per_state_s" in r]
+        calls = sum(r.get("planner_calls", 0) for r in rows)
+        total = sum(r.get("time_s", 0.0) for r in rows)
+        return {
+            "online_instances": len(online),
+            "online_solved": sum(r["solved"] for r in online),
+            "online_unsolved": sorted(r["instance"] for r in online if not r["solved"]),
+            "online_time_per_state_median_s": statistics.median(per_state) if per_state else None,
+            "online_time_per_state_max_s": max(per_state) if per_state else None,
+            "offline_instances": len(offline),
+            "offline_validated": sum(r["solved"] for r in offline),
+            "offline_unvalidated": sorted(r["instance"] for r in offline if not r["solved"]),
+            "planner_calls": calls,
+            "planner_start_up_s": start_up,
+            "start_up_share_of_time": calls * start_up / total if total else None,
+            "wall_s": time.perf_counter() - began,
+            "rows": sorted(rows, key=lambda r: (r["mode"], r["domain"], r["instance"])),
+        }
+
+    began = time.perf_counter()
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        futures = [
+            pool.submit(run_instance, f, mode, hidden_states, time_limit) for f, mode in tasks
+        ]
+        for future in as_completed(futures):
+            rows.append(future.result())
+            if out is not None:
+                write_results(out, "planner", figures())
+    return figures()
