@@ -64,7 +64,70 @@ def cmd_plan(args: argparse.Namespace) -> int:
     return 0 if summary.solved else 1
 
 
-BENCHMARKS = ("kb", "planner")
+def _pose(text: str):
+    from kbsearch.geometry import Pose2D
+
+    try:
+        x, y, yaw = (float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"expected X,Y,YAW (metres, radians), found {text!r}"
+        ) from None
+    return Pose2D(x, y, yaw)
+
+
+def cmd_render(args: argparse.Namespace) -> int:
+    """Draw a scenario from above, or render the robot's camera at a pose."""
+    import numpy as np
+
+    from kbsearch import viz
+    from kbsearch.loading import open_scenario
+
+    loaded = open_scenario(args.scenario)
+    if args.top:
+        viz.save_scenario_map(args.out, loaded.scenario, loaded.library, loaded.palette)
+    else:
+        from kbsearch.world.sim import SimulatedWorld
+
+        with SimulatedWorld(
+            loaded.scenario, loaded.library, loaded.palette, np.random.default_rng(args.seed)
+        ) as world:
+            world.teleport(args.pose)
+            p = args.pose
+            viz.save_rgbd(
+                args.out,
+                world.capture(),
+                f"{loaded.scenario.name} from ({p.x:g}, {p.y:g}, yaw {p.yaw:g})",
+            )
+    print(f"wrote {args.out}")
+    return 0
+
+
+def cmd_scenario_generate(args: argparse.Namespace) -> int:
+    """Write a random valid scenario as YAML."""
+    import numpy as np
+    import yaml
+
+    from kbsearch.files import write_text_atomically
+    from kbsearch.kb import KnowledgeBase, queries
+    from kbsearch.world.generate import generate_scenario
+
+    library = queries.shape_library(KnowledgeBase())
+    name = args.name or f"generated-{args.objects}-{args.seed}"
+    raw = generate_scenario(args.objects, np.random.default_rng(args.seed), library, name)
+    text = (
+        f"# kbsearch scenario generate --objects {args.objects} --seed {args.seed}\n"
+        + yaml.safe_dump(raw, sort_keys=False, default_flow_style=None)
+    )
+    if args.out is None:
+        sys.stdout.write(text)
+    else:
+        write_text_atomically(args.out, text)
+        print(f"wrote {args.out}")
+    return 0
+
+
+BENCHMARKS = ("kb", "world", "planner")
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
@@ -101,6 +164,24 @@ def build_parser() -> argparse.ArgumentParser:
     export.add_argument("--format", choices=["xml", "turtle"], default="xml")
     export.add_argument("--out", type=Path, metavar="FILE", help="default: standard output")
     export.set_defaults(run=cmd_export_owl)
+
+    render = sub.add_parser("render", help="draw a scenario, or render the camera at a pose")
+    render.add_argument("scenario", type=Path)
+    view = render.add_mutually_exclusive_group(required=True)
+    view.add_argument("--pose", type=_pose, metavar="X,Y,YAW")
+    view.add_argument("--top", action="store_true", help="a top-down overview")
+    render.add_argument("--out", type=Path, required=True, metavar="FILE.png")
+    render.add_argument("--seed", type=int, default=0, help="depth noise")
+    render.set_defaults(run=cmd_render)
+
+    scenario = sub.add_parser("scenario", help="make scenarios")
+    scenario_sub = scenario.add_subparsers(dest="action", required=True, metavar="ACTION")
+    generate = scenario_sub.add_parser("generate", help="write a random valid scenario")
+    generate.add_argument("--objects", type=int, required=True, metavar="N")
+    generate.add_argument("--seed", type=int, required=True, metavar="S")
+    generate.add_argument("--name")
+    generate.add_argument("--out", type=Path, metavar="FILE")
+    generate.set_defaults(run=cmd_scenario_generate)
 
     plan = sub.add_parser("plan", help="solve a contingent PDDL problem")
     plan.add_argument("domain", type=Path)

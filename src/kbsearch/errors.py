@@ -73,3 +73,7 @@ class PlannerOutOfMemory(PlannerError):
 
 class PlannerCrashed(PlannerError):
     """The planner failed in some other way (its exit status and last output say how)."""
+
+
+class ScenarioError(KbsearchError):
+    """A scenario file is malformed or describes an impossible world."""

@@ -12,16 +12,7 @@ from kbsearch.geometry import Pose
 from kbsearch.kb.gateway import KnowledgeBase
 from kbsearch.kb.terms import Compound
 from kbsearch.observations import ObservedFace
-
-
-class ShapeFace(NamedTuple):
-    """One face of a shape, in the shape's object frame."""
-
-    iri: str
-    colour: str
-    width: float
-    height: float
-    placement: Pose  # face frame: x along the width, y along the height, z outward
+from kbsearch.shapes import Shape, ShapeFace, ShapeLibrary
 
 
 class Disambiguation(NamedTuple):
@@ -60,6 +51,20 @@ def shape_faces(kb: KnowledgeBase, shape: str) -> list[ShapeFace]:
         "shape_face(%p, F), face_colour(F, C), face_size(F, W, H), face_placement(F, P)", shape
     )
     return [ShapeFace(r["F"], r["C"], r["W"], r["H"], term_pose(r["P"])) for r in rows]
+
+
+def shape_library(kb: KnowledgeBase) -> ShapeLibrary:
+    """Return every shape of the library, by name, as plain values."""
+    rows = kb.ask("shape_name(S, N)")
+    return {
+        r["N"]: Shape(r["N"], r["S"], tuple(sorted(shape_faces(kb, r["S"]), key=lambda f: f.iri)))
+        for r in rows
+    }
+
+
+def palette(kb: KnowledgeBase) -> dict[str, str]:
+    """Return the palette: colour name -> '#rrggbb'."""
+    return {r["C"]: r["H"] for r in kb.ask("colour_rgb(C, H)")}
 
 
 def create_object(kb: KnowledgeBase, shape: str, pose: Pose) -> str:

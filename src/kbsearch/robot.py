@@ -1,0 +1,66 @@
+"""What the executive needs of a robot: its pose, moving along a path, a camera and a clock.
+
+The MuJoCo robot (kbsearch.world) is one implementation; a real robot or a
+ROS bridge can be another. Nothing here imports mujoco.
+"""
+
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from kbsearch.geometry import Pose, Pose2D
+
+
+@dataclass(frozen=True)
+class Intrinsics:
+    """Pinhole intrinsics in pixels (OpenCV convention: x right, y down, z forward)."""
+
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+    width: int
+    height: int
+
+    def matrix(self) -> np.ndarray:
+        return np.array([[self.fx, 0, self.cx], [0, self.fy, self.cy], [0, 0, 1.0]])
+
+
+@dataclass(frozen=True)
+class RGBDFrame:
+    """One capture.
+
+    Attributes:
+        rgb: (H, W, 3) uint8.
+        depth: (H, W) float32 metres along the camera's z axis; NaN where invalid.
+        intrinsics: the camera's pinhole model.
+        camera: the camera frame (OpenCV axes) in the world.
+        time: mission time (s) of the capture.
+    """
+
+    rgb: np.ndarray
+    depth: np.ndarray
+    intrinsics: Intrinsics
+    camera: Pose
+    time: float
+
+
+@dataclass(frozen=True)
+class FollowResult:
+    """How a move went: ``completed``, or blocked at ``failed_step`` of the path."""
+
+    completed: bool
+    pose: Pose2D  # where the robot stands now
+    failed_step: int | None = None  # index into the path of the pose it could not reach
+    distance: float = 0.0  # metres driven
+
+
+class Robot(Protocol):
+    def pose(self) -> Pose2D: ...
+
+    def follow(self, path: list[Pose2D]) -> FollowResult: ...
+
+    def capture(self) -> RGBDFrame: ...
+
+    def clock(self) -> float: ...

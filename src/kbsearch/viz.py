@@ -1,0 +1,144 @@
+"""Pictures for people: top-down maps of a scenario and side-by-side RGB-D frames.
+
+Drawn with matplotlib (Agg, no display). Map coordinates are world metres.
+"""
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.patches import Circle, Polygon  # noqa: E402
+
+from kbsearch.geometry import Pose2D, pose_from_2d  # noqa: E402
+from kbsearch.robot import RGBDFrame  # noqa: E402
+from kbsearch.shapes import ShapeLibrary  # noqa: E402
+from kbsearch.world.scenario import Scenario, obstacle_footprint  # noqa: E402
+
+
+def draw_scenario(
+    ax, scenario: Scenario, library: ShapeLibrary, palette: dict[str, str], labels: bool = True
+) -> None:
+    """Draw walls, containers, objects (each face in its colour) and the robot's start."""
+    w, h = scenario.aoi
+    ax.add_patch(
+        Polygon(
+            [[0, 0], [w, 0], [w, h], [0, h]], closed=True, fill=False, edgecolor="#555", linewidth=4
+        )
+    )
+    for ob in scenario.obstacles:
+        ax.add_patch(
+            Polygon(
+                obstacle_footprint(ob.size, ob.pose),
+                closed=True,
+                facecolor="#8c8e92",
+                edgecolor="#555",
+            )
+        )
+    for index, obj in enumerate(scenario.objects):
+        shape = library[obj.shape]
+        pose = pose_from_2d(obj.pose)
+        for face in sorted(shape.faces, key=lambda f: f.corners()[:, 2].max()):
+            corners = pose.apply(face.corners())
+            normal = pose.apply(face.normal()[None])[0] - pose.position
+            colour = palette[face.colour]
+            if abs(normal[2]) > 0.5:  # a top face: fill it
+                ax.add_patch(
+                    Polygon(
+                        corners[:, :2],
+                        closed=True,
+                        facecolor=colour,
+                        edgecolor="#333",
+                        linewidth=0.6,
+                        alpha=0.9,
+                    )
+                )
+            else:  # a side face: a thick line along its foot, just outside
+                foot = corners[corners[:, 2].argsort()[:2], :2] + normal[:2] * 0.03
+                ax.plot(foot[:, 0], foot[:, 1], color=colour, linewidth=3.5, solid_capstyle="butt")
+        if labels:
+            is_target = obj.shape == scenario.target
+            ax.annotate(
+                f"{index}: {obj.shape}" + (" (target)" if is_target else ""),
+                (obj.pose.x, obj.pose.y),
+                xytext=(0, 14),
+                textcoords="offset points",
+                ha="center",
+                fontsize=7,
+                weight="bold" if is_target else "normal",
+                bbox={"boxstyle": "round,pad=0.2", "fc": "white", "alpha": 0.8},
+            )
+        if obj.shape == scenario.target:
+            ax.add_patch(
+                Circle(
+                    (obj.pose.x, obj.pose.y),
+                    0.45,
+                    fill=False,
+                    edgecolor="red",
+                    linewidth=2,
+                    linestyle="--",
+                )
+            )
+    draw_robot(ax, scenario.robot_start, label="start" if labels else None)
+    ax.set_xlim(-0.3, w + 0.3)
+    ax.set_ylim(-0.3, h + 0.3)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+
+
+def draw_robot(
+    ax, pose: Pose2D, radius: float = 0.18, label: str | None = None, colour: str = "#222"
+) -> None:
+    ax.add_patch(Circle((pose.x, pose.y), radius, facecolor=colour, alpha=0.8))
+    ax.arrow(
+        pose.x,
+        pose.y,
+        0.4 * np.cos(pose.yaw),
+        0.4 * np.sin(pose.yaw),
+        width=0.03,
+        color=colour,
+        length_includes_head=True,
+    )
+    if label:
+        ax.annotate(
+            label,
+            (pose.x, pose.y),
+            xytext=(0, -16),
+            textcoords="offset points",
+            ha="center",
+            fontsize=7,
+        )
+
+
+def save_scenario_map(
+    path, scenario: Scenario, library: ShapeLibrary, palette: dict[str, str]
+) -> None:
+    """Write a top-down overview of a scenario to a PNG."""
+    fig, ax = plt.subplots(figsize=(9, 7.4), dpi=110)
+    draw_scenario(ax, scenario, library, palette)
+    ax.set_title(f"{scenario.name}: {len(scenario.objects)} objects, target {scenario.target}")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def save_rgbd(path, frame: RGBDFrame, title: str = "") -> None:
+    """Write a frame's RGB and depth side by side to a PNG (invalid depth in grey)."""
+    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 3.9), dpi=110)
+    left.imshow(frame.rgb)
+    left.set_title("RGB")
+    cmap = plt.get_cmap("viridis").copy()
+    cmap.set_bad("#999")
+    shown = right.imshow(np.ma.masked_invalid(frame.depth), cmap=cmap)
+    right.set_title("depth (m), grey = invalid")
+    fig.colorbar(shown, ax=right, fraction=0.046)
+    for ax in (left, right):
+        ax.set_xticks([])
+        ax.set_yticks([])
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)

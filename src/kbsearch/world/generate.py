@@ -1,0 +1,176 @@
+"""Generate scenarios with the paper's character: a 9 x 7 m AoI, corridors of grey
+containers that hide objects and block some routes, one target among distractors
+that share faces with it.
+
+Every scenario is checked by the loader, and every object must be reachable:
+some free floor within viewing distance of it connects to the robot's start.
+"""
+
+import numpy as np
+
+from kbsearch.errors import ScenarioError
+from kbsearch.geometry import Pose2D
+from kbsearch.shapes import ShapeLibrary
+from kbsearch.world.scenario import (
+    check_scenario,
+    object_footprint,
+    obstacle_footprint,
+    point_rectangle_distance,
+    rectangles_overlap,
+)
+from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
+
+CONTAINER_DEPTH, CONTAINER_HEIGHT = 0.6, 1.0
+CLEARANCE = 0.25  # m kept free around every object, so the robot can pass between two
+CELL = 0.1  # m, grid for the reachability check
+VIEW_DISTANCE = 2.0  # m, an object counts as reachable if free floor this close is
+
+
+def _corridors(rng: np.random.Generator, aoi) -> list[dict]:
+    """Two or three rows of containers along x, each row with one or two gaps."""
+    w, h = aoi
+    rows = int(rng.integers(2, 4))
+    obstacles = []
+    for r in range(rows):
+        y = h * (r + 1) / (rows + 1) + rng.uniform(-0.3, 0.3)
+        x = rng.uniform(1.4, 2.2)
+        while x < w - 1.2:
+            length = round(min(float(rng.uniform(1.2, 2.4)), w - 0.8 - x), 2)
+            if length < 0.8:
+                break
+            obstacles.append(
+                {
+                    "size": [length, CONTAINER_DEPTH, CONTAINER_HEIGHT],
+                    "pose": [round(x + length / 2, 3), round(y, 3), 0.0],
+                }
+            )
+            x = round(x + length + (rng.uniform(0.9, 1.5) if rng.random() < 0.6 else 0.01), 3)
+    return obstacles
+
+
+def _reachable(raw: dict, library: ShapeLibrary, robot: RobotSpec) -> bool:
+    w, h = raw["aoi"]
+    nx, ny = int(np.ceil(w / CELL)), int(np.ceil(h / CELL))
+    xs, ys = (np.arange(nx) + 0.5) * CELL, (np.arange(ny) + 0.5) * CELL
+    grid = np.stack(np.meshgrid(xs, ys, indexing="ij"), axis=-1).reshape(-1, 2)
+    blocked = (
+        (grid[:, 0] < robot.radius)
+        | (grid[:, 0] > w - robot.radius)
+        | (grid[:, 1] < robot.radius)
+        | (grid[:, 1] > h - robot.radius)
+    )
+    rects = [obstacle_footprint(o["size"], Pose2D(*o["pose"])) for o in raw["obstacles"]]
+    rects += [object_footprint(library, o["shape"], Pose2D(*o["pose"])) for o in raw["objects"]]
+    for rect in rects:
+        lo, hi = rect.min(axis=0) - robot.radius, rect.max(axis=0) + robot.radius
+        near = np.flatnonzero(((grid >= lo) & (grid <= hi)).all(axis=1))
+        for i in near:
+            if not blocked[i] and point_rectangle_distance(grid[i], rect) < robot.radius + 0.02:
+                blocked[i] = True
+    free = ~blocked.reshape(nx, ny)
+    start = (int(raw["robot"][0] / CELL), int(raw["robot"][1] / CELL))
+    if not free[start]:
+        return False
+    seen = np.zeros_like(free)
+    seen[start] = True
+    frontier = [start]
+    while frontier:
+        nxt = []
+        for i, j in frontier:
+            for a, b in ((i + 1, j), (i - 1, j), (i, j + 1), (i, j - 1)):
+                if 0 <= a < nx and 0 <= b < ny and free[a, b] and not seen[a, b]:
+                    seen[a, b] = True
+                    nxt.append((a, b))
+        frontier = nxt
+    cells = grid.reshape(nx, ny, 2)[seen]
+    return all(
+        np.min(np.linalg.norm(cells - o["pose"][:2], axis=1)) <= VIEW_DISTANCE
+        for o in raw["objects"]
+    )
+
+
+def generate_scenario(
+    objects: int,
+    rng: np.random.Generator,
+    library: ShapeLibrary,
+    name: str,
+    target: str = "TargetBox",
+    aoi=(9.0, 7.0),
+    robot: RobotSpec = DEFAULT_ROBOT,
+    attempts: int = 500,
+) -> dict:
+    """Return a valid scenario, as the dict its YAML holds.
+
+    Distractors are drawn from the other shapes, those sharing faces with
+    the target twice as often.
+
+    Raises:
+        ScenarioError: no valid layout was found in ``attempts`` tries.
+    """
+    if objects < 1:
+        raise ScenarioError("a scenario needs at least one object, the target")
+    if target not in library:
+        raise ScenarioError(f"unknown target shape {target!r}")
+    target_faces = {
+        (f.colour, round(f.width, 3), round(f.height, 3)) for f in library[target].faces
+    }
+    others = sorted(n for n in library if n != target)
+    weights = np.array(
+        [
+            2.0
+            if target_faces
+            & {(f.colour, round(f.width, 3), round(f.height, 3)) for f in library[n].faces}
+            else 1.0
+            for n in others
+        ]
+    )
+    for _ in range(attempts):
+        raw = {
+            "name": name,
+            "seed": int(rng.integers(2**31)),
+            "aoi": list(aoi),
+            "robot": [
+                round(float(rng.uniform(0.5, 1.0)), 3),
+                round(float(rng.uniform(0.5, aoi[1] - 0.5)), 3),
+                0.0,
+            ],
+            "target": target,
+            "objects": [],
+            "obstacles": _corridors(rng, aoi),
+        }
+        shapes = [target] + [
+            others[i] for i in rng.choice(len(others), size=objects - 1, p=weights / weights.sum())
+        ]
+        placed = True
+        taken = [
+            obstacle_footprint(o["size"], Pose2D(*o["pose"]), CLEARANCE) for o in raw["obstacles"]
+        ]
+        start = np.array(raw["robot"][:2])
+        for shape in shapes:
+            for _ in range(200):
+                pose = Pose2D(
+                    round(float(rng.uniform(0.4, aoi[0] - 0.4)), 3),
+                    round(float(rng.uniform(0.4, aoi[1] - 0.4)), 3),
+                    round(
+                        float(rng.choice([0.0, 0.5, 1.0, 1.5]) * np.pi + rng.uniform(-0.3, 0.3)), 3
+                    ),
+                )
+                rect = object_footprint(library, shape, pose)
+                if (
+                    rect.min() < 0.1
+                    or (rect[:, 0] > aoi[0] - 0.1).any()
+                    or (rect[:, 1] > aoi[1] - 0.1).any()
+                    or point_rectangle_distance(start, rect) < 1.2
+                    or any(rectangles_overlap(rect, other) for other in taken)
+                ):
+                    continue
+                raw["objects"].append({"shape": shape, "pose": list(pose)})
+                taken.append(object_footprint(library, shape, pose, CLEARANCE))
+                break
+            else:
+                placed = False
+                break
+        if placed and _reachable(raw, library, robot):
+            check_scenario(raw, library, robot)
+            return raw
+    raise ScenarioError(f"no valid layout with {objects} objects in {attempts} attempts")

@@ -1,0 +1,233 @@
+"""The MuJoCo robot: RGB-D capture, motion with contact checks, a clock, and ground truth.
+
+Frames: the world is right-handed, z up; the camera frame reported in an
+RGBDFrame follows OpenCV (x right, y down, z forward), converted here from
+MuJoCo's camera axes (x right, y up, looking along -z).
+"""
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from kbsearch.geometry import Pose, Pose2D, matrix_to_quaternion
+from kbsearch.robot import FollowResult, Intrinsics, RGBDFrame
+from kbsearch.shapes import ShapeLibrary
+from kbsearch.world.mjcf import build_mjcf
+from kbsearch.world.scenario import Scenario
+from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
+
+_MJ_TO_CV = np.diag([1.0, -1.0, -1.0])
+
+
+def depth_sigma(z: np.ndarray) -> np.ndarray:
+    """Kinect-like depth noise (m) at depth z (m), after Nguyen et al. 2012."""
+    return 0.0012 + 0.0019 * (z - 0.4) ** 2
+
+
+@dataclass(frozen=True)
+class FaceSighting:
+    """Ground truth: how much of one face the camera sees."""
+
+    object_index: int
+    face_index: int  # into the shape's faces
+    pixels: int  # pixels of the face in the segmentation render
+    expected_pixels: float  # its projected area, were nothing in front of it
+    complete: bool  # all of it in the image, in range, facing the camera and unoccluded
+
+
+def _wrap(angle: float) -> float:
+    return float((angle + np.pi) % (2 * np.pi) - np.pi)
+
+
+class SimulatedWorld:
+    """A scenario in MuJoCo, with the robot in it. Implements kbsearch.robot.Robot."""
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        library: ShapeLibrary,
+        palette: dict[str, str],
+        rng: np.random.Generator,
+        spec: RobotSpec = DEFAULT_ROBOT,
+    ):
+        self.scenario, self.library, self.spec, self.rng = scenario, library, spec, rng
+        self.mjcf = build_mjcf(scenario, library, palette, spec)
+        self.model = mujoco.MjModel.from_xml_string(self.mjcf)
+        self.data = mujoco.MjData(self.model)
+        self._qpos = [self.model.joint(n).qposadr[0] for n in ("robot_x", "robot_y", "robot_yaw")]
+        self._robot_geom = self.model.geom("robot_base").id
+        self._camera = self.model.camera("rgbd").id
+        self._renderer = mujoco.Renderer(self.model, spec.height_px, spec.width)
+        self._renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
+        self._time = 0.0
+        self._set_pose(scenario.robot_start)
+
+    # ---- the Robot protocol ----------------------------------------------------
+
+    def pose(self) -> Pose2D:
+        q = self.data.qpos
+        return Pose2D(
+            float(q[self._qpos[0]]), float(q[self._qpos[1]]), _wrap(float(q[self._qpos[2]]))
+        )
+
+    def clock(self) -> float:
+        return self._time
+
+    def capture(self) -> RGBDFrame:
+        """Render RGB and metric depth (noisy by default) from the robot's camera."""
+        rgb, depth = self.render_rgbd()
+        invalid = (depth < self.spec.min_range) | (depth > self.spec.max_range)
+        if self.spec.depth_noise:
+            depth = depth + self.rng.normal(size=depth.shape).astype(np.float32) * depth_sigma(
+                depth
+            ).astype(np.float32)
+        depth[invalid] = np.nan  # judged on the true depth: noise does not bring the sky in
+        self._time += self.spec.dwell
+        return RGBDFrame(
+            rgb, depth.astype(np.float32), self.intrinsics(), self.camera_pose(), self._time
+        )
+
+    def follow(self, path: list[Pose2D]) -> FollowResult:
+        """Drive along ``path``: turn towards each pose, drive straight, then turn to its yaw.
+
+        Contacts are checked at steps of at most ``spec.collision_step``; a
+        blocked move stops at the last free pose.
+        """
+        driven = 0.0
+        for index, goal in enumerate(path):
+            here = self.pose()
+            delta = np.array([goal.x - here.x, goal.y - here.y])
+            distance = float(np.linalg.norm(delta))
+            if distance > 1e-6:
+                heading = float(np.arctan2(delta[1], delta[0]))
+                self._turn_to(heading)
+                steps = max(1, int(np.ceil(distance / self.spec.collision_step)))
+                for k in range(1, steps + 1):
+                    t = k / steps
+                    pose = Pose2D(here.x + t * delta[0], here.y + t * delta[1], heading)
+                    previous = self.pose()
+                    self._set_pose(pose)
+                    if self.in_contact():
+                        self._set_pose(previous)
+                        step = float(np.hypot(previous.x - here.x, previous.y - here.y))
+                        self._time += step / self.spec.speed
+                        return FollowResult(False, previous, index, driven + step)
+                driven += distance
+                self._time += distance / self.spec.speed
+            self._turn_to(goal.yaw)
+        return FollowResult(True, self.pose(), None, driven)
+
+    # ---- rendering and geometry -----------------------------------------------
+
+    def intrinsics(self) -> Intrinsics:
+        h, w = self.spec.height_px, self.spec.width
+        f = (h / 2) / np.tan(np.radians(self.spec.fov_vertical_deg) / 2)
+        return Intrinsics(f, f, w / 2, h / 2, w, h)
+
+    def camera_pose(self) -> Pose:
+        """The camera frame (OpenCV axes) in the world."""
+        rotation = self.data.cam_xmat[self._camera].reshape(3, 3) @ _MJ_TO_CV
+        return Pose(self.data.cam_xpos[self._camera].copy(), matrix_to_quaternion(rotation))
+
+    def render_rgbd(self) -> tuple[np.ndarray, np.ndarray]:
+        """Render noise-free RGB (uint8) and depth (float32 m) from the robot's camera."""
+        r = self._renderer
+        r.update_scene(self.data, camera=self._camera)
+        rgb = r.render().copy()
+        r.enable_depth_rendering()
+        r.update_scene(self.data, camera=self._camera)
+        depth = r.render().astype(np.float32)
+        r.disable_depth_rendering()
+        return rgb, depth
+
+    def render_segmentation(self) -> np.ndarray:
+        """(H, W) geom ids seen by the camera, -1 for none. For tests and scoring only."""
+        r = self._renderer
+        r.enable_segmentation_rendering()
+        r.update_scene(self.data, camera=self._camera)
+        seg = r.render()
+        r.disable_segmentation_rendering()
+        ids = seg[..., 0].copy()
+        ids[seg[..., 1] != int(mujoco.mjtObj.mjOBJ_GEOM)] = -1
+        return ids
+
+    def in_contact(self) -> bool:
+        """Whether the robot's base touches anything."""
+        mujoco.mj_forward(self.model, self.data)
+        for i in range(self.data.ncon):
+            c = self.data.contact[i]
+            if self._robot_geom in (c.geom1, c.geom2) and c.dist < 0:
+                return True
+        return False
+
+    def teleport(self, pose: Pose2D) -> None:
+        """Put the robot at ``pose`` without moving through the world or using time."""
+        self._set_pose(pose)
+
+    # ---- ground truth -------------------------------------------------------------
+
+    def face_geom(self, object_index: int, face_index: int) -> int:
+        return self.model.geom(f"obj{object_index}_face{face_index}").id
+
+    def visible_faces(self, min_fraction: float = 0.92) -> list[FaceSighting]:
+        """Ground truth: every face the camera sees, and whether it sees all of it."""
+        seg = self.render_segmentation()
+        counts = np.bincount(seg[seg >= 0].ravel(), minlength=self.model.ngeom)
+        camera = self.camera_pose()
+        k = self.intrinsics()
+        world_to_cam = np.linalg.inv(camera.matrix())
+        out = []
+        for i, obj in enumerate(self.scenario.objects):
+            shape = self.library[obj.shape]
+            body = self.data.body(f"obj{i}")
+            pose = Pose(body.xpos.copy(), body.xquat.copy())
+            for j, face in enumerate(shape.faces):
+                pixels = int(counts[self.face_geom(i, j)])
+                if pixels == 0:
+                    continue
+                corners = pose.apply(face.corners())
+                cam = corners @ world_to_cam[:3, :3].T + world_to_cam[:3, 3]
+                normal = pose.apply(face.normal()[None])[0] - pose.position
+                facing = float(np.dot(normal, camera.position - corners.mean(axis=0))) > 0
+                in_range = (cam[:, 2] >= self.spec.min_range).all() and (
+                    np.linalg.norm(cam, axis=1) <= self.spec.max_range
+                ).all()
+                if (cam[:, 2] > 1e-6).all():
+                    uv = cam[:, :2] / cam[:, 2:] * [k.fx, k.fy] + [k.cx, k.cy]
+                    inside = (
+                        (uv >= 1).all()
+                        and (uv[:, 0] <= k.width - 1).all()
+                        and (uv[:, 1] <= k.height - 1).all()
+                    )
+                    area = 0.5 * abs(
+                        np.dot(uv[:, 0], np.roll(uv[:, 1], 1))
+                        - np.dot(uv[:, 1], np.roll(uv[:, 0], 1))
+                    )
+                else:
+                    inside, area = False, float("inf")
+                complete = bool(facing and in_range and inside and pixels >= min_fraction * area)
+                out.append(FaceSighting(i, j, pixels, float(area), complete))
+        return out
+
+    def close(self) -> None:
+        self._renderer.close()
+
+    def __enter__(self) -> "SimulatedWorld":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # ---- internals -------------------------------------------------------------------
+
+    def _set_pose(self, pose: Pose2D) -> None:
+        q = self.data.qpos
+        q[self._qpos[0]], q[self._qpos[1]], q[self._qpos[2]] = pose.x, pose.y, pose.yaw
+        mujoco.mj_forward(self.model, self.data)
+
+    def _turn_to(self, yaw: float) -> None:
+        here = self.pose()
+        turn = abs(_wrap(yaw - here.yaw))
+        self._time += turn / self.spec.turn_rate
+        self._set_pose(Pose2D(here.x, here.y, yaw))

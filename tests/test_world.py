@@ -1,0 +1,236 @@
+"""The simulated world: scenario checks, rendering, depth, motion, the clock, ground truth."""
+
+import copy
+
+import numpy as np
+import pytest
+import yaml
+
+from conftest import ROOT, run_cli
+from kbsearch.errors import ScenarioError
+from kbsearch.geometry import Pose2D
+from kbsearch.kb import KnowledgeBase, queries
+from kbsearch.loading import open_scenario
+from kbsearch.world.generate import generate_scenario
+from kbsearch.world.scenario import check_scenario
+from kbsearch.world.sim import SimulatedWorld, depth_sigma
+
+BASE = {
+    "name": "test",
+    "aoi": [9.0, 7.0],
+    "robot": [1.0, 1.0, 0.0],
+    "target": "TargetBox",
+    "objects": [{"shape": "TargetBox", "pose": [4.0, 1.0, 0.0]}],
+    "obstacles": [{"size": [1.0, 0.6, 1.0], "pose": [6.0, 1.0, 0.0]}],
+}
+
+
+@pytest.fixture(scope="module")
+def library():
+    return queries.shape_library(KnowledgeBase())
+
+
+@pytest.fixture(scope="module")
+def palette():
+    return queries.palette(KnowledgeBase())
+
+
+def scenario(library, **changes):
+    raw = copy.deepcopy(BASE)
+    raw.update(changes)
+    return check_scenario(raw, library)
+
+
+def world(library, palette, seed=0, **changes):
+    return SimulatedWorld(
+        scenario(library, **changes), library, palette, np.random.default_rng(seed)
+    )
+
+
+@pytest.mark.parametrize(
+    "changes, reason",
+    [
+        ({"colour": "red"}, "colour: unknown key"),
+        (
+            {
+                "objects": [
+                    {"shape": "TargetBox", "pose": [4, 1, 0]},
+                    {"shape": "Teapot", "pose": [5, 5, 0]},
+                ]
+            },
+            "unknown shape 'Teapot'",
+        ),
+        ({"objects": [{"shape": "TargetBox", "pose": [8.9, 1, 0]}]}, "outside the AoI"),
+        ({"obstacles": [{"size": [1, 1, 1], "pose": [4.2, 1.0, 0]}]}, "overlaps"),
+        ({"objects": [{"shape": "RedPost", "pose": [4, 1, 0]}]}, "exactly one TargetBox"),
+        (
+            {
+                "objects": [
+                    {"shape": "TargetBox", "pose": [4, 1, 0]},
+                    {"shape": "TargetBox", "pose": [4, 4, 0]},
+                ]
+            },
+            "found 2",
+        ),
+        ({"robot": [4.0, 1.1, 0.0]}, r"the start is inside objects\[0\]"),
+        ({"robot": [0.1, 1.0, 0.0]}, "against its wall"),
+        ({"objects": [{"shape": "TargetBox", "pose": [4, 1]}]}, "expected a list of 3 numbers"),
+        (
+            {"objects": [{"shape": "TargetBox", "pose": [4, 1, 0], "scale": 2}]},
+            "unknown key 'scale'",
+        ),
+    ],
+)
+def test_scenario_refusals(library, changes, reason):
+    with pytest.raises(ScenarioError, match=reason):
+        scenario(library, **changes)
+
+
+def test_bad_scenario_is_one_line_and_status_2(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump({**BASE, "target": "Teapot"}))
+    done = run_cli("render", str(bad), "--top", "--out", str(tmp_path / "x.png"))
+    assert done.returncode == 2
+    assert done.stderr.count("\n") == 1 and "target: unknown shape 'Teapot'" in done.stderr
+    bad.write_text("aoi: [9, 7\nrobot: x\n")
+    done = run_cli("render", str(bad), "--top", "--out", str(tmp_path / "x.png"))
+    assert done.returncode == 2 and "not valid YAML" in done.stderr
+
+
+def test_every_face_renders_in_its_own_colour(library, palette):
+    names = sorted(palette)
+    rgb = np.array([[int(palette[n][i : i + 2], 16) for i in (1, 3, 5)] for n in names], float)
+    checked = 0
+    for shape_name, shape in library.items():
+        objects = [{"shape": shape_name, "pose": [4.5, 3.5, 0.0]}]
+        if shape_name != "TargetBox":
+            objects.append({"shape": "TargetBox", "pose": [8.0, 6.5, 0.0]})
+        w = world(library, palette, objects=objects, obstacles=[], robot=[1.0, 1.0, 0.0])
+        for j, face in enumerate(shape.faces):
+            normal = face.normal()
+            centre = face.placement.position + np.array([4.5, 3.5, 0.0])
+            if normal[2] > 0.5:
+                if centre[2] > 0.45:
+                    continue  # a top above the camera cannot be seen from the floor
+                horizontal, distance = np.array([1.0, 0.3]), 0.9
+            else:
+                horizontal, distance = normal[:2], 1.4
+            horizontal = horizontal / np.linalg.norm(horizontal)
+            x, y = centre[:2] + horizontal * distance
+            w.teleport(Pose2D(x, y, float(np.arctan2(-horizontal[1], -horizontal[0]))))
+            seg = w.render_segmentation()
+            mask = seg == w.face_geom(0, j)
+            assert mask.sum() > 30, (shape_name, face.iri)
+            image, _ = w.render_rgbd()
+            mean = image[mask].astype(float).mean(axis=0)
+            seen = names[
+                int(
+                    np.argmin(
+                        np.linalg.norm(
+                            rgb / rgb.max(axis=1, keepdims=True) - mean / mean.max(), axis=1
+                        )
+                    )
+                )
+            ]
+            assert seen == face.colour, (shape_name, face.iri, mean)
+            checked += 1
+        w.close()
+    assert checked >= 40
+
+
+def test_depth_matches_the_distance_to_a_wall(library, palette):
+    w = world(library, palette, robot=[6.0, 5.0, 0.0], obstacles=[])
+    frame = w.capture()
+    distance = 9.0 - frame.camera.position[0]
+    centre = frame.depth[100:140, 140:180]
+    assert np.isfinite(centre).all()
+    assert abs(float(np.median(centre)) - distance) < 0.01
+    assert 0.6 < float(np.std(centre)) / depth_sigma(distance) < 1.5
+    far = world(library, palette, robot=[1.0, 5.0, 0.0], obstacles=[]).capture()
+    assert np.isnan(far.depth[120, 160])  # the wall at 8 m is out of range
+    assert np.isnan(far.depth[5, 160])  # and so is the sky
+
+
+def test_intrinsics_project_the_camera_axis_to_the_centre(library, palette):
+    k = world(library, palette).intrinsics()
+    assert (k.cx, k.cy) == (160, 120)
+    assert np.isclose(2 * np.degrees(np.arctan(120 / k.fy)), 43.0)
+
+
+def test_a_move_into_a_container_stops_in_front_of_it(library, palette):
+    w = world(
+        library,
+        palette,
+        robot=[5.0, 3.0, 0.0],
+        objects=[{"shape": "TargetBox", "pose": [2.0, 6.0, 0.0]}],
+        obstacles=[{"size": [1.0, 2.0, 1.0], "pose": [7.0, 3.0, 0.0]}],
+    )
+    result = w.follow([Pose2D(6.0, 3.0, 0.0), Pose2D(8.0, 3.0, 0.0)])
+    assert not result.completed and result.failed_step == 1
+    # The container's face is at x = 6.5; the base has a radius of 0.18 m.
+    assert 6.5 - 0.18 - 0.05 <= result.pose.x <= 6.5 - 0.18
+    assert w.pose() == result.pose
+
+
+def test_the_clock_adds_motion_turns_and_dwell(library, palette):
+    w = world(
+        library,
+        palette,
+        robot=[1.0, 3.0, 0.0],
+        obstacles=[],
+        objects=[{"shape": "TargetBox", "pose": [6.0, 6.0, 0.0]}],
+    )
+    result = w.follow([Pose2D(4.0, 3.0, 0.0), Pose2D(4.0, 4.5, np.pi)])
+    assert result.completed
+    turns = np.pi / 2 + np.pi / 2  # to face +y, then to face -x
+    assert np.isclose(w.clock(), 4.5 / 0.3 + turns / 0.8)
+    w.capture()
+    w.capture()
+    assert np.isclose(w.clock(), 4.5 / 0.3 + turns / 0.8 + 2.0)
+
+
+def test_ground_truth_tells_complete_from_occluded_faces(library, palette):
+    # The post stands between the camera and part of the target's back face.
+    w = world(
+        library,
+        palette,
+        robot=[1.2, 3.0, 0.0],
+        obstacles=[],
+        objects=[
+            {"shape": "TargetBox", "pose": [4.0, 3.0, 0.0]},
+            {"shape": "RedPost", "pose": [3.2, 3.1, 0.0]},
+        ],
+    )
+    sightings = {(s.object_index, s.face_index): s for s in w.visible_faces()}
+    front = next(j for j, f in enumerate(library["TargetBox"].faces) if f.iri.endswith("_back"))
+    assert sightings[(0, front)].pixels > 0 and not sightings[(0, front)].complete
+    post = next(j for j, f in enumerate(library["RedPost"].faces) if f.iri.endswith("_back"))
+    assert sightings[(1, post)].complete
+
+
+@pytest.mark.parametrize("number", range(1, 9))
+def test_paper_scenarios_load_and_render(number):
+    loaded = open_scenario(ROOT / "sim" / "scenarios" / "paper" / f"s{number}.yaml")
+    assert len(loaded.scenario.objects) == [2, 3, 4, 4, 5, 6, 7, 8][number - 1]
+    assert len(loaded.scenario.obstacles) >= 4
+    with SimulatedWorld(
+        loaded.scenario, loaded.library, loaded.palette, np.random.default_rng(0)
+    ) as w:
+        frame = w.capture()
+        assert frame.rgb.std() > 10 and np.isfinite(frame.depth).mean() > 0.2
+
+
+@pytest.mark.parametrize("objects", [12, 16, 24])
+def test_generated_scenarios_are_valid(library, objects):
+    raw = generate_scenario(objects, np.random.default_rng(objects), library, "g")
+    s = check_scenario(raw, library)
+    assert len(s.objects) == objects and sum(o.shape == "TargetBox" for o in s.objects) == 1
+
+
+def test_render_commands_write_pictures(tmp_path):
+    s4 = ROOT / "sim" / "scenarios" / "paper" / "s4.yaml"
+    for view in (["--top"], ["--pose", "1.2,2.7,0.0"]):
+        out = tmp_path / f"{view[0][2:]}.png"
+        done = run_cli("render", str(s4), *view, "--out", str(out))
+        assert done.returncode == 0, done.stderr
+        assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
