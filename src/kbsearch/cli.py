@@ -127,7 +127,7 @@ def cmd_scenario_generate(args: argparse.Namespace) -> int:
     return 0
 
 
-BENCHMARKS = ("kb", "world", "planner")
+BENCHMARKS = ("kb", "world", "perception", "planner")
 
 
 def cmd_bench(args: argparse.Namespace) -> int:

@@ -142,3 +142,54 @@ def save_rgbd(path, frame: RGBDFrame, title: str = "") -> None:
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
+
+
+def draw_voxel_map(
+    ax, voxels, track=(), views=(), fov_deg: float = 57.0, view_range: float = 4.5
+) -> None:
+    """Draw the 2D map (occupied dark, seen free light, unknown grey), the track and views."""
+    from kbsearch.mapping import FREE, OCCUPIED
+
+    states = voxels.states()
+    layer = states[:, :, 1:5]
+    image = np.full(layer.shape[:2], 0.72)
+    image[(layer == FREE).any(axis=2)] = 0.97
+    image[(layer == OCCUPIED).any(axis=2)] = 0.15
+    extent = [0, voxels.shape[0] * voxels.resolution, 0, voxels.shape[1] * voxels.resolution]
+    ax.imshow(
+        image.T, origin="lower", extent=extent, cmap="gray", vmin=0, vmax=1, interpolation="nearest"
+    )
+    if len(track):
+        xy = np.array([[p.x, p.y] for p in track])
+        ax.plot(xy[:, 0], xy[:, 1], color="#1f77b4", linewidth=1.5)
+    half = np.radians(fov_deg) / 2
+    for p in views:
+        wedge = [[p.x, p.y]] + [
+            [p.x + view_range * np.cos(p.yaw + a), p.y + view_range * np.sin(p.yaw + a)]
+            for a in np.linspace(-half, half, 8)
+        ]
+        ax.add_patch(
+            Polygon(
+                wedge,
+                closed=True,
+                facecolor="#ffbf00",
+                alpha=0.12,
+                edgecolor="#d4a000",
+                linewidth=0.5,
+            )
+        )
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+
+
+def save_voxel_map(path, voxels, track=(), views=(), title: str = "") -> None:
+    """Write the voxel map with the robot's track and its views to a PNG."""
+    fig, ax = plt.subplots(figsize=(9, 7.4), dpi=110)
+    draw_voxel_map(ax, voxels, track, views)
+    if track:
+        draw_robot(ax, track[-1])
+    ax.set_title(title or "voxel map: dark occupied, light free, grey unknown")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)

@@ -14,7 +14,7 @@ from kbsearch.shapes import ShapeLibrary
 from kbsearch.world.scenario import Scenario
 from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
 
-SLAB = 0.01  # m, thickness of a face slab
+SLAB = 0.002  # m, thickness of a face slab: thin enough that its edge is sub-pixel
 WALL_HEIGHT, WALL_THICKNESS = 1.0, 0.1
 CONTAINER_RGBA = "0.55 0.56 0.58 1"
 WALL_RGBA = "0.42 0.42 0.45 1"

@@ -1,0 +1,154 @@
+"""A voxel map of what the camera has seen: unknown, free or occupied.
+
+The grid covers the AoI from the floor to 2 m, 0.1 m voxels by default.
+Each frame is integrated by casting rays from the camera (vectorised, no
+Python loop over pixels): voxels along a ray up to its end are free, the
+voxel at its end is occupied, and nothing beyond the camera's range is
+touched. A ray with no depth is taken as free to the range limit. A voxel
+is occupied once hit more often than a third of the times a ray has passed
+through it.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from kbsearch.robot import RGBDFrame
+
+UNKNOWN, FREE, OCCUPIED = 0, 1, 2
+
+
+@dataclass(frozen=True)
+class MapCounts:
+    unknown: int
+    free: int
+    occupied: int
+
+
+class VoxelMap:
+    """Occupancy over a box of the world: x in [0, width], y in [0, depth], z in [0, top]."""
+
+    def __init__(
+        self,
+        aoi: tuple[float, float],
+        resolution: float = 0.1,
+        top: float = 2.0,
+        pixel_step: int = 4,
+        max_range: float = 4.5,
+    ):
+        self.resolution, self.top = resolution, top
+        self.shape = (
+            int(np.ceil(aoi[0] / resolution)),
+            int(np.ceil(aoi[1] / resolution)),
+            int(np.ceil(top / resolution)),
+        )
+        self.hits = np.zeros(self.shape, np.uint16)
+        self.passes = np.zeros(self.shape, np.uint16)
+        self.pixel_step, self.max_range = pixel_step, max_range
+
+    # ---- integration -----------------------------------------------------------------
+
+    def integrate(self, frame: RGBDFrame) -> None:
+        """Cast the frame's rays (every ``pixel_step``-th pixel) into the map."""
+        k, step = frame.intrinsics, self.pixel_step
+        vs, us = np.mgrid[step // 2 : k.height : step, step // 2 : k.width : step]
+        z = frame.depth[vs, us].astype(np.float64)
+        hit = np.isfinite(z) & (z > 0)
+        rays = np.stack(
+            [(us + 0.5 - k.cx) / k.fx, (vs + 0.5 - k.cy) / k.fy, np.ones(us.shape)], axis=-1
+        ).reshape(-1, 3)
+        hit, z = hit.ravel(), z.ravel()
+        length = np.where(hit, z, self.max_range / np.linalg.norm(rays, axis=1))
+        rotation = frame.camera.matrix()[:3, :3]
+        origin = frame.camera.position
+        directions = rays @ rotation.T  # world direction per unit of camera z
+        ends = origin + directions * length[:, None]
+        # Free space: samples every 0.75 voxel from the camera to a voxel before the end.
+        travel = length * np.linalg.norm(directions, axis=1)
+        n = int(np.ceil(travel.max() / (0.75 * self.resolution))) if len(travel) else 0
+        if n:
+            t = ((np.arange(n) + 0.5) / n).astype(np.float32)
+            samples = (
+                origin.astype(np.float32)
+                + (directions * length[:, None]).astype(np.float32)[:, None, :] * t[None, :, None]
+            )
+            before = (travel[:, None] * t[None, :]) < (travel[:, None] - self.resolution)
+            self._add(self.passes, samples[before])
+        self._add(self.hits, ends[hit])
+
+    def _add(self, counts: np.ndarray, points: np.ndarray) -> None:
+        """Count each voxel that ``points`` fall in once (one count per voxel per frame)."""
+        index = (points * (1.0 / self.resolution)).astype(np.int32)
+        inside = ((points >= 0) & (index < np.array(self.shape, np.int32))).all(axis=1)
+        index = index[inside]
+        nx, ny, nz = self.shape
+        flat = (index[:, 0] * ny + index[:, 1]) * nz + index[:, 2]
+        touched = np.zeros(counts.size, bool)
+        touched[flat] = True
+        view = counts.reshape(-1)
+        view[touched] = np.minimum(
+            view[touched].astype(np.uint32) + 1, np.iinfo(np.uint16).max
+        ).astype(np.uint16)
+
+    # ---- reading the map -------------------------------------------------------------
+
+    def states(self) -> np.ndarray:
+        """(nx, ny, nz) of UNKNOWN, FREE and OCCUPIED."""
+        state = np.full(self.shape, UNKNOWN, np.uint8)
+        state[self.passes > 0] = FREE
+        state[(self.hits > 0) & (3 * self.hits >= self.passes)] = OCCUPIED
+        return state
+
+    def counts(self) -> MapCounts:
+        s = self.states()
+        return MapCounts(
+            int((s == UNKNOWN).sum()), int((s == FREE).sum()), int((s == OCCUPIED).sum())
+        )
+
+    def voxel_centres(self, mask: np.ndarray) -> np.ndarray:
+        """World centres (N, 3) of the voxels where ``mask`` is true."""
+        return (np.argwhere(mask) + 0.5) * self.resolution
+
+    def state_at(self, points: np.ndarray) -> np.ndarray:
+        """The state of the voxel of each (N, 3) point; UNKNOWN outside the map."""
+        index = np.floor(np.asarray(points) / self.resolution).astype(np.int64)
+        inside = ((index >= 0) & (index < self.shape)).all(axis=1)
+        out = np.full(len(index), UNKNOWN, np.uint8)
+        out[inside] = self.states()[tuple(index[inside].T)]
+        return out
+
+    def navigation_grid(
+        self, robot_radius: float = 0.18, robot_height: float = 0.45, floor: float = 0.05
+    ) -> np.ndarray:
+        """(nx, ny) bool: True where the robot's centre may go.
+
+        A column is blocked when a voxel between ``floor`` and ``robot_height``
+        is occupied; blocked cells grow by the robot's radius. Unknown floor
+        counts as passable (the planner is optimistic; moves are checked).
+        """
+        lo = max(1, int(np.ceil(floor / self.resolution)))  # the floor itself lands in layer 0
+        hi = int(np.ceil(robot_height / self.resolution))
+        blocked = (self.states()[:, :, lo:hi] == OCCUPIED).any(axis=2)
+        return ~dilate(blocked, robot_radius / self.resolution)
+
+    def known_floor(self) -> np.ndarray:
+        """(nx, ny) bool: columns whose lowest voxel layer above the floor has been seen."""
+        return self.passes[:, :, 1] > 0
+
+
+def dilate(mask: np.ndarray, radius_cells: float) -> np.ndarray:
+    """Grow a 2D mask by a disc of ``radius_cells``."""
+    r = int(np.ceil(radius_cells))
+    out = mask.copy()
+    for dx in range(-r, r + 1):
+        for dy in range(-r, r + 1):
+            if dx * dx + dy * dy > radius_cells * radius_cells + 1e-9 or (dx == 0 and dy == 0):
+                continue
+            shifted = np.zeros_like(mask)
+            xs = slice(max(dx, 0), mask.shape[0] + min(dx, 0))
+            xd = slice(max(-dx, 0), mask.shape[0] + min(-dx, 0))
+            ys = slice(max(dy, 0), mask.shape[1] + min(dy, 0))
+            yd = slice(max(-dy, 0), mask.shape[1] + min(-dy, 0))
+            shifted[xs, ys] = mask[xd, yd]
+            out |= shifted
+    return out

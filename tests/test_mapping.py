@@ -1,0 +1,60 @@
+"""The voxel map: free space up to a wall, unknown behind it, and the navigation grid."""
+
+import numpy as np
+import pytest
+
+from kbsearch.geometry import Pose2D
+from kbsearch.kb import KnowledgeBase, queries
+from kbsearch.mapping import FREE, OCCUPIED, UNKNOWN, VoxelMap
+from kbsearch.world.scenario import check_scenario
+from kbsearch.world.sim import SimulatedWorld
+
+
+@pytest.fixture(scope="module")
+def world():
+    kb = KnowledgeBase()
+    library, palette = queries.shape_library(kb), queries.palette(kb)
+    raw = {
+        "aoi": [9.0, 7.0],
+        "robot": [1.0, 3.5, 0.0],
+        "target": "TargetBox",
+        "objects": [{"shape": "TargetBox", "pose": [8.0, 6.5, 0.0]}],
+        "obstacles": [{"size": [0.6, 3.0, 1.0], "pose": [4.0, 3.5, 0.0]}],
+    }
+    with SimulatedWorld(
+        check_scenario(raw, library), library, palette, np.random.default_rng(0)
+    ) as w:
+        yield w
+
+
+def test_free_up_to_the_container_and_unknown_behind_it(world):
+    voxels = VoxelMap(world.scenario.aoi)
+    voxels.integrate(world.capture())
+    row = voxels.state_at(np.array([[x, 3.5, 0.55] for x in np.arange(1.3, 6.0, 0.1)]))
+    xs = np.arange(1.3, 6.0, 0.1)
+    assert (row[xs < 3.55] == FREE).all()
+    assert OCCUPIED in row[(xs > 3.6) & (xs < 3.85)]
+    assert (row[xs > 4.4] == UNKNOWN).all()
+    counts = voxels.counts()
+    assert counts.free > 1000 and counts.occupied > 50
+
+
+def test_the_navigation_grid_blocks_the_container_and_its_margin(world):
+    voxels = VoxelMap(world.scenario.aoi)
+    voxels.integrate(world.capture())
+    grid = voxels.navigation_grid(robot_radius=0.18)
+    cell = lambda x, y: grid[int(x / 0.1), int(y / 0.1)]  # noqa: E731
+    assert not cell(3.75, 3.5)  # the container's face
+    assert not cell(3.6, 3.5)  # within the robot's radius of it
+    assert cell(2.5, 3.5)  # free floor
+    assert cell(4.5, 3.5)  # unseen: passable, the planner is optimistic
+
+
+def test_integration_is_idempotent_per_voxel_and_frame(world):
+    voxels = VoxelMap(world.scenario.aoi)
+    frame = world.capture()
+    voxels.integrate(frame)
+    once = voxels.states().copy()
+    voxels.integrate(frame)
+    np.testing.assert_array_equal(voxels.states(), once)
+    world.teleport(Pose2D(1.0, 3.5, 0.0))
