@@ -17,6 +17,8 @@
 :- use_module(kbsearch(prolog/objects)).
 :- use_module(kbsearch(prolog/observations)).
 :- use_module(kbsearch(prolog/disambiguation)).
+:- use_module(kbsearch(prolog/matching)).
+:- use_module(kbsearch(prolog/scenes)).
 :- use_module(kbsearch(prolog/callbacks)).
 :- use_module(kbsearch(prolog/snapshot)).
 :- use_module(kbsearch(prolog/gateway)).

@@ -85,7 +85,7 @@ face_score(Shape, Targets, Distractors, Face, Lacking, Area) :-
     kb_shapes:shape_face(Shape, Face),
     face_size(Face, W, H),
     Area is W*H,
-    include([T]>>( \+ face_observed_on(T, Face) ), Targets, Unobserved),
+    include(unobserved(Face), Targets, Unobserved),
     Unobserved \== [],
     aggregate_all(count,
                   ( member(T, Unobserved),
@@ -93,6 +93,9 @@ face_score(Shape, Targets, Distractors, Face, Lacking, Area) :-
                     object_lacks_face(D, T, Face)
                   ),
                   Lacking).
+
+unobserved(Face, Object) :-
+    \+ face_observed_on(Object, Face).
 
 %!  face_observed_on(+Object, ?Face) is nondet.
 %

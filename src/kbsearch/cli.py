@@ -127,7 +127,7 @@ def cmd_scenario_generate(args: argparse.Namespace) -> int:
     return 0
 
 
-BENCHMARKS = ("kb", "world", "perception", "planner")
+BENCHMARKS = ("kb", "world", "perception", "belief", "planner")
 
 
 def cmd_bench(args: argparse.Namespace) -> int:

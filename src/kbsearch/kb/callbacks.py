@@ -1,14 +1,49 @@
 """The numerics Prolog calls: registered as foreign predicates in ``kb_callbacks``.
 
-Each function here takes pyswip terms and unifies its output arguments; it
-never queries Prolog. The gateway wraps each one so that an exception is
-recorded and raised in Python after the query instead of being swallowed.
-The Prolog wrappers with their documentation are in kb/prolog/callbacks.pl.
+Each callback takes pyswip terms and unifies its output arguments; it never
+queries Prolog. The gateway wraps each one so that an exception is recorded
+and raised in Python after the query instead of being swallowed. The Prolog
+wrappers with their documentation are in kb/prolog/callbacks.pl.
+
+The geometry callbacks read a :class:`GeometryContext`: the shape library,
+its FCL solids, the voxel map and the camera model of the mission.
 """
 
-import numpy as np
+from dataclasses import dataclass, field
 
-from kbsearch.geometry import rigid_fit
+import numpy as np
+from pyswip.easy import Atom
+
+from kbsearch.collision import ShapeCollider, shape_columns
+from kbsearch.geometry import Pose, rigid_fit
+from kbsearch.mapping import FREE, OCCUPIED
+from kbsearch.robot import Intrinsics
+from kbsearch.shapes import Shape
+from kbsearch.visibility import in_view_cone, predicted_faces
+
+
+@dataclass
+class GeometryContext:
+    """What the geometry callbacks need; one per process, like Prolog itself."""
+
+    shapes: dict[str, Shape] = field(default_factory=dict)  # by IRI
+    collider: ShapeCollider | None = None
+    voxels: object | None = None  # a kbsearch.mapping.VoxelMap, or None before any map
+    intrinsics: Intrinsics = field(
+        default_factory=lambda: Intrinsics(290.0, 290.0, 160.0, 120.0, 320, 240)
+    )
+
+    def use_library(self, library: dict[str, Shape]) -> None:
+        self.shapes = {shape.iri: shape for shape in library.values()}
+        self.collider = ShapeCollider({shape.iri: shape for shape in library.values()})
+
+
+def _text(term) -> str:
+    return term.value if isinstance(term, Atom) else str(term)
+
+
+def _pose(position, quaternion) -> Pose:
+    return Pose(np.asarray(position, dtype=float), np.asarray(quaternion, dtype=float))
 
 
 def py_pose_fit(model, observed, pose_out, residual_out) -> bool:
@@ -19,7 +54,72 @@ def py_pose_fit(model, observed, pose_out, residual_out) -> bool:
     return True
 
 
-#: name -> (function, arity), as registered in module kb_callbacks.
-CALLBACKS = {
-    "py_pose_fit": (py_pose_fit, 4),
-}
+def make_callbacks(context: GeometryContext) -> dict:
+    """Return name -> (function, arity) of every callback, bound to ``context``."""
+
+    def py_collide(shape_a, position_a, quaternion_a, shape_b, position_b, quaternion_b):
+        """Succeed when the two posed shapes overlap (FCL)."""
+        return context.collider.collide(
+            _text(shape_a),
+            _pose(position_a, quaternion_a),
+            _text(shape_b),
+            _pose(position_b, quaternion_b),
+        )
+
+    def py_disc_collides(shape, position, quaternion, x, y, radius):
+        """Succeed when a robot disc of ``radius`` at (x, y) overlaps the posed shape."""
+        return context.collider.disc_collides(
+            _text(shape), _pose(position, quaternion), np.array([float(x), float(y)]), float(radius)
+        )
+
+    def py_free_overlap(shape, position, quaternion, fraction_out):
+        """Unify the share of the shape's volume that the map has seen to be free."""
+        voxels = context.voxels
+        if voxels is None:
+            fraction_out.unify(0.0)
+            return True
+        pose = _pose(position, quaternion)
+        grid = (np.arange(4) + 0.5) / 4
+        points = []
+        for centre, half in shape_columns(context.shapes[_text(shape)]):
+            offsets = np.stack(np.meshgrid(grid, grid, grid), axis=-1).reshape(-1, 3) * 2 - 1
+            points.append(centre + offsets * half * 0.8)
+
+        states = voxels.state_at(pose.apply(np.vstack(points)))
+        fraction_out.unify(float(np.mean(states == FREE)))
+        return True
+
+    def py_visible_faces(position, quaternion, objects, faces_out):
+        """Unify [[Object, Face], ...]: the faces the camera at the pose must see whole."""
+        camera = _pose(position, quaternion)
+        posed, names = [], []
+        for obj, shape, obj_position, obj_quaternion in objects:
+            s = context.shapes[_text(shape)]
+            posed.append((s, _pose(obj_position, obj_quaternion)))
+            names.append((_text(obj), s))
+        occluders = None
+        if context.voxels is not None:
+            occluders = context.voxels.voxel_centres(context.voxels.states() == OCCUPIED)
+        seen = predicted_faces(camera, context.intrinsics, posed, occluders)
+        faces_out.unify([[Atom(names[i][0]), Atom(names[i][1].faces[j].iri)] for i, j in seen])
+        return True
+
+    def py_in_view(position, quaternion, objects, out):
+        """Unify the list of those objects that may be in the camera's view."""
+        camera = _pose(position, quaternion)
+        inside = []
+        for obj, shape, obj_position, obj_quaternion in objects:
+            s = context.shapes[_text(shape)]
+            if in_view_cone(camera, context.intrinsics, s, _pose(obj_position, obj_quaternion)):
+                inside.append(Atom(_text(obj)))
+        out.unify(inside)
+        return True
+
+    return {
+        "py_in_view": (py_in_view, 4),
+        "py_pose_fit": (py_pose_fit, 4),
+        "py_collide": (py_collide, 6),
+        "py_disc_collides": (py_disc_collides, 6),
+        "py_free_overlap": (py_free_overlap, 4),
+        "py_visible_faces": (py_visible_faces, 4),
+    }

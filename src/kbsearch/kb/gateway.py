@@ -42,12 +42,14 @@ class KnowledgeBase:
     _lock = threading.Lock()
     _querying_thread: int | None = None
     _callback_errors: list[tuple[str, BaseException]] = []
+    #: what the geometry callbacks read: the shapes, their solids, the map, the camera
+    geometry = callbacks.GeometryContext()
 
     def __init__(self) -> None:
         with KnowledgeBase._lock:
             if not KnowledgeBase._loaded:
                 _consult(resources.kb_entry())
-                for name, (function, arity) in callbacks.CALLBACKS.items():
+                for name, (function, arity) in callbacks.make_callbacks(self.geometry).items():
                     self.register(name, arity, function)
                 KnowledgeBase._loaded = True
 

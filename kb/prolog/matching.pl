@@ -1,0 +1,144 @@
+:- module(kb_matching,
+          [ face_candidate/2,           % +ObservedFace, -Candidate
+            same_pose/2,                % +PoseA, +PoseB
+            belief_configure/1,         % +Options
+            belief_option/1             % ?Option
+          ]).
+
+/** <module> Matching observed faces to shape faces
+
+A complete ObservedFace matches a ShapeFace of the same colour and size.
+Each match gives one candidate pose per corner correspondence that keeps
+the visible side outward: two for a rectangle, four for a square. The pose
+comes from the rigid fit of the face's corners (SVD, a Python callback); a
+candidate is kept when the fit is tight, the object stands upright on the
+floor, it lies inside the AoI and it does not fill space the map has seen
+to be free.
+
+Candidates are terms candidate(Shape, Face, Pose, Residual), with Pose the
+object frame in the world, snapped to the floor (yaw only).
+*/
+
+:- use_module(library(semweb/rdf11)).
+:- use_module(library(error), [must_be/2]).
+:- use_module(library(lists), [member/2, nth0/3]).
+:- use_module(library(option), [option/2]).
+:- use_module(shapes, [shape_face/2, face_colour/2, face_size/3, face_corners/2]).
+:- use_module(poses, [pose_rotate/3, pose2d_pose/2, pose_apply/3]).
+:- use_module(observations, [observed_face_complete/1, observed_face_colour/2,
+                             observed_face_size/3, observed_face_corners/2]).
+:- use_module(callbacks, [pose_fit/4, free_space_overlap/3]).
+
+:- dynamic option_value/2.
+
+%   Defaults; belief_configure/1 changes them.
+default(size_tolerance, 0.05).          % m, observed against shape face sides
+default(residual_tolerance, 0.04).      % m, RMS of the corner fit
+default(upright_tolerance, 0.2).        % rad, tilt of the fitted object
+default(floor_tolerance, 0.08).         % m, height of the fitted object frame
+default(free_space_limit, 0.25).        % share of a candidate the map saw free
+default(same_position, 0.12).           % m, two poses are the same pose
+default(same_yaw, 0.26).                % rad (15 degrees)
+default(aoi, [9.0, 7.0]).               % m
+default(aoi_margin, 0.1).               % m
+default(max_scenes, 500).
+
+%!  belief_configure(+Options) is det.
+%
+%   Set options of the belief: aoi([W,H]), max_scenes(N), and the
+%   tolerances named in default/2 (size_tolerance(M), ...).
+
+belief_configure(Options) :-
+    must_be(list, Options),
+    forall(member(Option, Options),
+           ( Option =.. [Name, Value],
+             (   default(Name, _)
+             ->  retractall(option_value(Name, _)),
+                 assertz(option_value(Name, Value))
+             ;   throw(error(domain_error(belief_option, Option), belief_configure/1))
+             ) )).
+
+%!  belief_option(?Option) is nondet.
+%
+%   Option is Name(Value), as configured or by default.
+
+belief_option(Option) :-
+    default(Name, Default),
+    (   option_value(Name, Value)
+    ->  true
+    ;   Value = Default
+    ),
+    Option =.. [Name, Value].
+
+option_(Name, Value) :-
+    Option =.. [Name, Value],
+    belief_option(Option).
+
+%!  face_candidate(+ObservedFace, -Candidate) is nondet.
+%
+%   Candidate is a pose of a shape that explains the complete observed face.
+
+face_candidate(Observed, candidate(Shape, Face, Pose, Residual)) :-
+    observed_face_complete(Observed),
+    observed_face_colour(Observed, Colour),
+    observed_face_size(Observed, W, H),
+    observed_face_corners(Observed, Seen),
+    shape_face(Shape, Face),
+    face_colour(Face, Colour),
+    face_size(Face, FW, FH),
+    correspondence(W, H, FW, FH, Shift),
+    face_corners(Face, Model),
+    shift(Model, Shift, Shifted),
+    pose_fit(Shifted, Seen, Fitted, Residual),
+    option_(residual_tolerance, MaxResidual),
+    Residual =< MaxResidual,
+    on_floor(Fitted, Pose),
+    inside_aoi(Shape, Pose),
+    free_space_overlap(Shape, Pose, Free),
+    option_(free_space_limit, MaxFree),
+    Free =< MaxFree.
+
+%   Seen corner I goes with model corner (I + Shift) mod 4: shifts 0 and 2
+%   keep width to width, 1 and 3 turn the face a quarter; a square allows all.
+correspondence(W, H, FW, FH, Shift) :-
+    option_(size_tolerance, Tol),
+    (   abs(W-FW) =< Tol, abs(H-FH) =< Tol,
+        member(Shift, [0, 2])
+    ;   abs(W-FH) =< Tol, abs(H-FW) =< Tol,
+        member(Shift, [1, 3])
+    ).
+
+shift(List, Shift, Shifted) :-
+    findall(X, ( between(0, 3, I), J is (I + Shift) mod 4, nth0(J, List, X) ), Shifted).
+
+on_floor(Fitted, Pose) :-
+    pose_rotate(Fitted, [0.0, 0.0, 1.0], [_, _, Up]),
+    option_(upright_tolerance, Tilt),
+    Up >= cos(Tilt),
+    Fitted = pose([X, Y, Z], _),
+    option_(floor_tolerance, FloorTol),
+    abs(Z) =< FloorTol,
+    pose_rotate(Fitted, [1.0, 0.0, 0.0], [AX, AY, _]),
+    Yaw is atan2(AY, AX),
+    pose2d_pose(pose2d(X, Y, Yaw), Pose).
+
+inside_aoi(Shape, Pose) :-
+    option_(aoi, [W, H]),
+    option_(aoi_margin, M),
+    forall(( shape_face(Shape, Face), face_corners(Face, Corners), member(C, Corners) ),
+           ( pose_apply(Pose, C, [X, Y, _]),
+             X >= -M, X =< W + M, Y >= -M, Y =< H + M )).
+
+%!  same_pose(+PoseA, +PoseB) is semidet.
+%
+%   The two floor poses are within the configured position and yaw
+%   tolerances.
+
+same_pose(pose([XA, YA, _], [WA, _, _, ZA]), pose([XB, YB, _], [WB, _, _, ZB])) :-
+    option_(same_position, D),
+    option_(same_yaw, A),
+    (XA-XB)**2 + (YA-YB)**2 =< D*D,
+    YawA is 2*atan2(ZA, WA),
+    YawB is 2*atan2(ZB, WB),
+    Diff is abs(atan2(sin(YawA-YawB), cos(YawA-YawB))),
+    Diff =< A.

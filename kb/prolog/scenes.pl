@@ -1,0 +1,311 @@
+:- module(kb_scenes,
+          [ is_scene/1,                 % ?Scene
+            scene_object/2,             % ?Scene, ?Object
+            scene_objects/2,            % +Scene, -Objects
+            scene_count/1,              % -Count
+            scene_update/2,             % +ObservedFace, -Outcome
+            scene_prune_view/3,         % +CameraPose, +ObservedFaces, -Pruned
+            belief_exact/0,
+            belief_reset/0,
+            unexplained_face/1,         % ?ObservedFace
+            target_location/2,          % +TargetShape, -Pose
+            scene_point_free/3,         % +Scene, +Point, +Radius
+            uncertain_object/1          % ?Object
+          ]).
+
+/** <module> Candidate scenes: the belief state (Algorithm 1 of the paper)
+
+A Scene is one world consistent with every observation so far: a set of
+ObjectInScene individuals, which scenes share. Each complete observed face
+updates the scenes: every existing scene is combined with every candidate
+for the face; a candidate that collides with nothing in the scene extends
+it, one that coincides with an object of the same shape at about the same
+pose merges with it (the face is then used by that object), and any other
+collision drops the pair. When no scene survives, the old scenes are kept
+and the face is recorded as unexplained: the belief is never emptied.
+
+After each view, a scene is deleted when it predicts that the camera must
+have seen a face completely (a z-buffer, in Python) and no face of that
+colour was observed there. The number of scenes is capped; past the cap
+the scenes with the most objects (the least economical explanations) are
+dropped and the belief is marked as no longer exact.
+*/
+
+:- use_module(library(semweb/rdf11)).
+:- use_module(library(error), [must_be/2]).
+:- use_module(library(lists), [member/2, subtract/3, sum_list/2, max_member/2]).
+:- use_module(library(pairs), [group_pairs_by_key/2]).
+:- use_module(library(ordsets), [ord_intersection/3]).
+:- use_module(library(apply), [maplist/2, maplist/3, include/3, exclude/3, partition/4]).
+:- use_module(library(aggregate), [aggregate_all/3]).
+:- use_module(ontology, [kb_new_individual/2, kb_abox_graph/1]).
+:- use_module(poses, [point_distance/3]).
+:- use_module(shapes, [face_colour/2]).
+:- use_module(objects, [object_create/3, object_shape/2, object_pose/2,
+                        object_face_centre/4]).
+:- use_module(observations, [observed_face_use/2, observed_face_colour/2,
+                             observed_face_centre/3, observed_face_complete/1]).
+:- use_module(matching, [face_candidate/2, same_pose/2, belief_option/1]).
+:- use_module(callbacks, [shapes_collide/4, disc_collides/4, objects_in_view/3,
+                          predicted_visible_faces/3]).
+
+:- dynamic collision_memo/3.            % ObjectA, ObjectB, collide | apart | same
+:- dynamic inexact/0.
+:- dynamic unexplained/1.
+
+:- rdf_meta
+    scene_object(r, r).
+
+%!  is_scene(?Scene) is nondet.
+
+is_scene(Scene) :-
+    rdf(Scene, rdf:type, kbs:'Scene').
+
+%!  scene_object(?Scene, ?Object) is nondet.
+
+scene_object(Scene, Object) :-
+    rdf(Scene, kbs:containsObject, Object).
+
+%!  scene_objects(+Scene, -Objects) is det.
+%
+%   Objects is the sorted list of the objects in Scene.
+
+scene_objects(Scene, Objects) :-
+    findall(O, scene_object(Scene, O), Objects0),
+    sort(Objects0, Objects).
+
+%!  scene_count(-Count) is det.
+
+scene_count(Count) :-
+    aggregate_all(count, is_scene(_), Count).
+
+%!  belief_exact is semidet.
+%
+%   No scene has been dropped by the cap.
+
+belief_exact :-
+    \+ inexact.
+
+%!  unexplained_face(?ObservedFace) is nondet.
+%
+%   A complete observed face that no scene could take in.
+
+unexplained_face(Face) :-
+    unexplained(Face).
+
+%!  belief_reset is det.
+%
+%   Forget the memo of collisions and the belief's flags (the scenes
+%   themselves go with the ABox).
+
+belief_reset :-
+    retractall(collision_memo(_, _, _)),
+    retractall(inexact),
+    retractall(unexplained(_)).
+
+%!  scene_update(+ObservedFace, -Outcome) is det.
+%
+%   Update the scenes with one observed face. Outcome is updated(Count),
+%   unexplained (no scene could take the face in, or no shape matches
+%   it), or ignored(incomplete).
+
+scene_update(Face, Outcome) :-
+    must_be(atom, Face),
+    (   \+ observed_face_complete(Face)
+    ->  Outcome = ignored(incomplete)
+    ;   findall(C, face_candidate(Face, C), Candidates0),
+        sort(Candidates0, Candidates),
+        (   Candidates == []
+        ->  assertz(unexplained(Face)),
+            Outcome = unexplained
+        ;   update(Face, Candidates, Outcome)
+        )
+    ).
+
+update(Face, Candidates, Outcome) :-
+    maplist(candidate_object, Candidates, New),
+    findall(S-Os, ( is_scene(S), scene_objects(S, Os) ), Existing),
+    (   Existing == []
+    ->  findall([O]-[O], member(O, New), Results)
+    ;   findall(Result,
+                ( member(_-Objects, Existing),
+                  member(O, New),
+                  combine(Objects, O, Result)
+                ),
+                Results)
+    ),
+    (   Results == []
+    ->  assertz(unexplained(Face)),
+        forget_unused(New),
+        Outcome = unexplained
+    ;   forall(member(_-Users, Results), forall(member(U, Users), observed_face_use(Face, U))),
+        pairs_keys_sorted(Results, Scenes),
+        forall(member(S-_, Existing), scene_delete(S)),
+        maplist(scene_assert, Scenes),
+        cap,
+        forget_unused(New),
+        scene_count(N),
+        Outcome = updated(N)
+    ).
+
+candidate_object(candidate(Shape, _, Pose, _), Object) :-
+    object_create(Shape, Pose, Object).
+
+%   combine(+SceneObjects, +Candidate, -NewObjects-Users)
+combine(Objects, Candidate, Result) :-
+    partition(apart_from(Candidate), Objects, _, Touching),
+    (   Touching == []
+    ->  sort([Candidate|Objects], NewObjects),
+        Result = NewObjects-[Candidate]
+    ;   Touching = [Same],
+        relation(Same, Candidate, same)
+    ->  Result = Objects-[Same]
+    ;   fail
+    ).
+
+apart_from(Candidate, Object) :-
+    relation(Object, Candidate, apart).
+
+%   relation(+Existing, +Candidate, ?Relation): apart, same or collide, memoised.
+relation(A, B, Relation) :-
+    (   collision_memo(A, B, R0)
+    ->  true
+    ;   object_shape(A, SA), object_pose(A, PA),
+        object_shape(B, SB), object_pose(B, PB),
+        (   SA == SB, same_pose(PA, PB)
+        ->  R0 = same
+        ;   shapes_collide(SA, PA, SB, PB)
+        ->  R0 = collide
+        ;   R0 = apart
+        ),
+        assertz(collision_memo(A, B, R0))
+    ),
+    Relation = R0.
+
+pairs_keys_sorted(Results, Scenes) :-
+    findall(Os, member(Os-_, Results), Scenes0),
+    sort(Scenes0, Scenes).
+
+scene_assert(Objects) :-
+    kb_abox_graph(G),
+    kb_new_individual(kbs:'Scene', S),
+    forall(member(O, Objects), rdf_assert(S, kbs:containsObject, O, G)).
+
+scene_delete(Scene) :-
+    rdf_retractall(Scene, _, _).
+
+%   Remove candidate objects that no scene took in.
+forget_unused(Objects) :-
+    forall(( member(O, Objects), \+ scene_object(_, O) ),
+           object_forget(O)).
+
+object_forget(Object) :-
+    (   rdf(Object, kbs:hasPose, Pose)
+    ->  rdf_retractall(Pose, _, _)
+    ;   true
+    ),
+    rdf_retractall(Object, _, _),
+    rdf_retractall(_, kbs:usedBy, Object),
+    retractall(collision_memo(Object, _, _)),
+    retractall(collision_memo(_, Object, _)).
+
+%   Past max_scenes, keep the scenes with the fewest objects.
+cap :-
+    belief_option(max_scenes(Max)),
+    scene_count(N),
+    (   N =< Max
+    ->  true
+    ;   findall(K-S, ( is_scene(S), aggregate_all(count, scene_object(S, _), K) ), Pairs),
+        msort(Pairs, Sorted),
+        length(Keep, Max),
+        append(Keep, Drop, Sorted),
+        forall(member(_-S, Drop), scene_delete(S)),
+        ( inexact -> true ; assertz(inexact) )
+    ).
+
+%!  scene_prune_view(+CameraPose, +ObservedFaces, -Pruned) is det.
+%
+%   Delete each scene that predicts a face the camera at CameraPose must
+%   have seen completely, where none of ObservedFaces (those of this view,
+%   complete or not) of that colour was seen. Pruned is how many went.
+%   If every scene would go, none is deleted.
+
+scene_prune_view(Camera, Observed, Pruned) :-
+    must_be(list, Observed),
+    findall(o(O, Shape, Pose),
+            ( setof(O1, S1^scene_object(S1, O1), All), member(O, All),
+              object_shape(O, Shape), object_pose(O, Pose) ),
+            Objects),
+    objects_in_view(Camera, Objects, InView0),
+    sort(InView0, InView),
+    %   Scenes that agree on the objects in view predict the same faces.
+    findall(Key-S, ( is_scene(S), scene_objects(S, Os), ord_intersection(Os, InView, Key) ),
+            Keyed),
+    keysort(Keyed, Sorted),
+    group_pairs_by_key(Sorted, Groups),
+    findall(S, ( member(Key-Members, Groups),
+                 Key \== [],
+                 group_contradicted(Camera, Key, Objects, Observed),
+                 member(S, Members) ),
+            Doomed),
+    length(Keyed, N),
+    length(Doomed, Pruned0),
+    (   Pruned0 < N
+    ->  maplist(scene_delete, Doomed),
+        Pruned = Pruned0
+    ;   Pruned = 0
+    ).
+
+group_contradicted(Camera, Key, Objects, Observed) :-
+    findall(o(O, Shape, Pose), ( member(O, Key), memberchk(o(O, Shape, Pose), Objects) ), Posed),
+    predicted_visible_faces(Camera, Posed, Predicted),
+    member([O, F], Predicted),
+    \+ face_seen(O, F, Observed),
+    !.
+
+face_seen(Object, Face, Observed) :-
+    object_face_centre(Object, Face, Centre, _),
+    face_colour(Face, Colour),
+    member(Seen, Observed),
+    observed_face_colour(Seen, Colour),
+    observed_face_centre(Seen, SeenCentre, _),
+    point_distance(Centre, SeenCentre, D),
+    D =< 0.25,
+    !.
+
+%!  target_location(+TargetShape, -Pose) is semidet.
+%
+%   Every scene holds an object of TargetShape at about Pose: the target
+%   is located.
+
+target_location(Shape, Pose) :-
+    is_scene(First),
+    !,
+    scene_object(First, O),
+    object_shape(O, Shape),
+    object_pose(O, Pose),
+    forall(is_scene(S),
+           ( scene_object(S, Other), object_shape(Other, Shape),
+             object_pose(Other, P), same_pose(P, Pose) )),
+    !.
+
+%!  scene_point_free(+Scene, +Point, +Radius) is semidet.
+%
+%   A robot footprint of Radius at Point = [X,Y] overlaps no object of Scene.
+
+scene_point_free(Scene, Point, Radius) :-
+    \+ ( scene_object(Scene, O), object_shape(O, Shape), object_pose(O, Pose),
+         disc_collides(Shape, Pose, Point, Radius) ).
+
+%!  uncertain_object(?Object) is nondet.
+%
+%   Object is in some scenes but not all: seeing its faces, or not, tells
+%   scenes apart.
+
+uncertain_object(Object) :-
+    scene_count(N),
+    N > 1,
+    setof(O, S^scene_object(S, O), Objects),
+    member(Object, Objects),
+    aggregate_all(count, scene_object(_, Object), K),
+    K < N.

@@ -1,0 +1,156 @@
+"""The belief state, asked of the KB: candidate scenes, updated view by view.
+
+Python never keeps a copy of the scenes; every answer here is a query.
+Faces with non-finite corners or an unknown colour are ignored and logged.
+"""
+
+import logging
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from kbsearch.errors import KbError
+from kbsearch.geometry import Pose, Pose2D
+from kbsearch.kb import Compound, KnowledgeBase, queries
+from kbsearch.observations import ObservedFace
+from kbsearch.robot import Intrinsics
+from kbsearch.shapes import ShapeLibrary
+
+_log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class ViewUpdate:
+    """What one view did to the belief."""
+
+    faces: int  # observed faces asserted
+    ignored: int  # faces refused (non-finite corners, unknown colour)
+    unexplained: int  # complete faces no scene could take in
+    pruned: int  # scenes deleted by visibility
+    scenes: int  # scenes after the view
+    seconds: float  # wall time of the update, callbacks included
+
+
+def _yaw(pose: Pose) -> float:
+    w, _, _, z = pose.quaternion
+    return float(2 * np.arctan2(z, w))
+
+
+class Belief:
+    """The candidate scenes of one mission."""
+
+    def __init__(
+        self,
+        kb: KnowledgeBase,
+        library: ShapeLibrary,
+        target: str,
+        aoi: tuple[float, float],
+        max_scenes: int = 500,
+        voxels=None,
+        intrinsics: Intrinsics | None = None,
+    ):
+        self.kb, self.library, self.target = kb, library, target
+        self.target_iri = library[target].iri
+        kb.geometry.use_library(library)
+        kb.geometry.voxels = voxels
+        if intrinsics is not None:
+            kb.geometry.intrinsics = intrinsics
+        kb.tell("belief_reset")
+        kb.tell(
+            "belief_configure(%p)",
+            [
+                Compound("aoi", ([float(aoi[0]), float(aoi[1])],)),
+                Compound("max_scenes", (int(max_scenes),)),
+            ],
+        )
+        self.names = {shape.iri: name for name, shape in library.items()}
+
+    def add_view(self, faces: list[ObservedFace], camera: Pose) -> ViewUpdate:
+        """Add the faces seen in one view, update the scenes, and prune by visibility."""
+        start = time.perf_counter()
+        asserted, ignored, unexplained = [], 0, 0
+        for face in faces:
+            if not np.isfinite(face.corners).all():
+                _log.warning("ignored a %s face with non-finite corners", face.colour)
+                ignored += 1
+                continue
+            try:
+                iri = queries.add_observed_face(self.kb, face)
+            except KbError as error:
+                _log.warning("ignored a face: %s", error.prolog_message)
+                ignored += 1
+                continue
+            asserted.append(iri)
+            if face.complete:
+                outcome = self.kb.tell("scene_update(%p, R)", iri)["R"]
+                unexplained += outcome == "unexplained"
+        pruned = (
+            self.kb.tell("scene_prune_view(%p, %p, N)", queries.pose_term(camera), asserted)["N"]
+            if asserted or self.scene_count()
+            else 0
+        )
+        return ViewUpdate(
+            len(asserted),
+            ignored,
+            unexplained,
+            pruned,
+            self.scene_count(),
+            time.perf_counter() - start,
+        )
+
+    # ---- questions ------------------------------------------------------------------
+
+    def scene_count(self) -> int:
+        return self.kb.tell("scene_count(N)")["N"]
+
+    def scenes(self) -> list[list[tuple[str, Pose2D]]]:
+        """Every scene, as its objects' (shape name, floor pose)."""
+        rows = self.kb.ask(
+            "is_scene(S), scene_object(S, O), object_shape(O, Sh), object_pose(O, P)"
+        )
+        by_scene: dict[str, list] = {}
+        for r in rows:
+            pose = queries.term_pose(r["P"])
+            by_scene.setdefault(r["S"], []).append(
+                (
+                    self.names[r["Sh"]],
+                    Pose2D(float(pose.position[0]), float(pose.position[1]), _yaw(pose)),
+                )
+            )
+        return [sorted(v) for _, v in sorted(by_scene.items())]
+
+    def exact(self) -> bool:
+        """Whether no scene was dropped by the cap."""
+        return self.kb.holds("belief_exact")
+
+    def unexplained_faces(self) -> int:
+        return len(self.kb.ask("unexplained_face(F)"))
+
+    def target_location(self) -> Pose2D | None:
+        """Where the target is, when every scene agrees; else None."""
+        row = self.kb.ask_one("target_location(%p, P)", self.target_iri)
+        if row is None:
+            return None
+        pose = queries.term_pose(row["P"])
+        return Pose2D(float(pose.position[0]), float(pose.position[1]), _yaw(pose))
+
+    def disambiguation(self) -> queries.Disambiguation | None:
+        """The best face to look at next, over the target candidates in all scenes."""
+        targets = sorted(
+            {
+                r["O"]
+                for r in self.kb.ask("scene_object(_, O), object_shape(O, %p)", self.target_iri)
+            }
+        )
+        if not targets:
+            return None
+        distractors = sorted(
+            {
+                r["O"]
+                for r in self.kb.ask(
+                    "scene_object(_, O), object_shape(O, S), S \\== %p", self.target_iri
+                )
+            }
+        )
+        return queries.disambiguating_face(self.kb, targets, distractors)

@@ -1,0 +1,120 @@
+"""Which faces of a hypothesised scene the camera must see completely: a z-buffer.
+
+Faces are rasterised by dense point sampling into a low-resolution depth
+buffer (a quarter of the camera's resolution by default), together with
+the occupied voxels of the map as occluders. A face is *predicted* when all
+of it lies well inside the image and the range, it faces the camera within
+60 degrees, it is large enough to be detected (40 pixels across at full
+resolution), and at most 3 % of its samples are hidden.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from kbsearch.geometry import Pose
+from kbsearch.robot import Intrinsics
+from kbsearch.shapes import Shape
+
+
+@dataclass(frozen=True)
+class VisibilitySettings:
+    scale: int = 4  # the z-buffer has 1/scale of the camera's pixels per side
+    samples: int = 14  # per face side
+    margin_px: float = 8.0  # full-resolution pixels kept clear of the image border
+    min_across_px: float = 40.0
+    max_angle_deg: float = 60.0
+    depth_tolerance: float = 0.04  # m
+    max_hidden: float = 0.03
+    min_range: float = 0.5
+    max_range: float = 4.3  # a little short of the camera's 4.5 m
+
+
+def _project(points: np.ndarray, world_to_cam: np.ndarray, k: Intrinsics):
+    cam = points @ world_to_cam[:3, :3].T + world_to_cam[:3, 3]
+    z = cam[:, 2]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        uv = cam[:, :2] / z[:, None] * [k.fx, k.fy] + [k.cx, k.cy]
+    return uv, z
+
+
+def predicted_faces(
+    camera: Pose,
+    intrinsics: Intrinsics,
+    objects: list[tuple[Shape, Pose]],
+    occluders: np.ndarray | None = None,
+    settings: VisibilitySettings = VisibilitySettings(),
+) -> list[tuple[int, int]]:
+    """Return (object index, face index) of every face the camera must see completely."""
+    s, k = settings, intrinsics
+    world_to_cam = np.linalg.inv(camera.matrix())
+    w, h = k.width // s.scale, k.height // s.scale
+    zbuffer = np.full((h, w), np.inf)
+    grid = (np.arange(s.samples) + 0.5) / s.samples
+    uu, vv = np.meshgrid(grid, grid)
+    sampled = []
+    for i, (shape, pose) in enumerate(objects):
+        for j, face in enumerate(shape.faces):
+            c = pose.apply(face.corners())
+            points = c[0] + np.outer(uu.ravel(), c[1] - c[0]) + np.outer(vv.ravel(), c[3] - c[0])
+            uv, z = _project(points, world_to_cam, k)
+            sampled.append((i, j, c, uv, z))
+            _splat(zbuffer, uv / s.scale, z)
+    if occluders is not None and len(occluders):
+        uv, z = _project(occluders, world_to_cam, k)
+        _splat(zbuffer, uv / s.scale, z)
+    out = []
+    cos_limit = np.cos(np.radians(s.max_angle_deg))
+    for i, j, corners, uv, z in sampled:
+        cuv, cz = _project(corners, world_to_cam, k)
+        if (cz < s.min_range).any() or (
+            np.linalg.norm(corners - camera.position, axis=1) > s.max_range
+        ).any():
+            continue
+        if (
+            (cuv < s.margin_px).any()
+            or (cuv[:, 0] > k.width - s.margin_px).any()
+            or (cuv[:, 1] > k.height - s.margin_px).any()
+        ):
+            continue
+        normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])
+        normal /= np.linalg.norm(normal)
+        view = camera.position - corners.mean(axis=0)
+        if np.dot(normal, view) < cos_limit * np.linalg.norm(view):
+            continue
+        across = min(np.linalg.norm(cuv[1] - cuv[0]), np.linalg.norm(cuv[3] - cuv[0]))
+        if across < s.min_across_px:
+            continue
+        px = np.clip((uv / s.scale).astype(int), [0, 0], [w - 1, h - 1])
+        hidden = z > zbuffer[px[:, 1], px[:, 0]] + s.depth_tolerance
+        if hidden.mean() <= s.max_hidden:
+            out.append((i, j))
+    return out
+
+
+def in_view_cone(
+    camera: Pose, intrinsics: Intrinsics, shape: Shape, pose: Pose, max_range: float = 4.5
+) -> bool:
+    """Whether any part of a posed shape may be in the camera's view (a bounding-sphere test)."""
+    lo, hi = shape.bounds()
+    centre = pose.apply(((lo + hi) / 2)[None])[0]
+    radius = float(np.linalg.norm(hi - lo) / 2)
+    world_to_cam = np.linalg.inv(camera.matrix())
+    x, y, z = world_to_cam[:3, :3] @ centre + world_to_cam[:3, 3]
+    if z < -radius or np.linalg.norm([x, y, z]) > max_range + radius:
+        return False
+    k = intrinsics
+    half_w = np.arctan2(k.width / 2, k.fx)
+    half_h = np.arctan2(k.height / 2, k.fy)
+    slack_w = np.arcsin(min(1.0, radius / max(np.hypot(x, z), 1e-6)))
+    slack_h = np.arcsin(min(1.0, radius / max(np.hypot(y, z), 1e-6)))
+    return abs(np.arctan2(x, z)) <= half_w + slack_w and abs(np.arctan2(y, z)) <= half_h + slack_h
+
+
+def _splat(zbuffer: np.ndarray, uv: np.ndarray, z: np.ndarray) -> None:
+    h, w = zbuffer.shape
+    ok = (z > 0.05) & np.isfinite(uv).all(axis=1)
+    px = uv[ok].astype(int)
+    inside = (px[:, 0] >= 0) & (px[:, 0] < w) & (px[:, 1] >= 0) & (px[:, 1] < h)
+    px, depth = px[inside], z[ok][inside]
+    np.minimum.at(zbuffer, (px[:, 1], px[:, 0]), depth)

@@ -1,0 +1,194 @@
+"""The belief state: scene generation (Algorithm 1), merging, pruning, the cap, bad input."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from kbsearch.belief import Belief
+from kbsearch.errors import CallbackError
+from kbsearch.geometry import Pose, Pose2D, matrix_to_quaternion, pose_from_2d
+from kbsearch.kb import KnowledgeBase, queries
+from kbsearch.observations import ObservedFace
+
+
+@pytest.fixture
+def library(kb):
+    return queries.shape_library(kb)
+
+
+@pytest.fixture
+def belief(kb, library):
+    return Belief(kb, library, "TargetBox", (9.0, 7.0))
+
+
+def seen(library, shape, pose, side, rng=None, noise=0.0):
+    """An observed face made from the truth: the world corners of one face, plus noise."""
+    face = next(f for f in library[shape].faces if f.iri.endswith("_" + side))
+    corners = pose_from_2d(pose).apply(face.corners())
+    if rng is not None:
+        corners = corners + rng.normal(scale=noise, size=corners.shape)
+    return ObservedFace.from_corners(face.colour, corners)
+
+
+def camera_looking_at(point, from_xy):
+    """A camera pose (OpenCV axes) at 0.55 m, at from_xy, looking at point."""
+    eye = np.array([*from_xy, 0.55])
+    forward = np.array(point) - eye
+    forward[2] = 0
+    forward /= np.linalg.norm(forward)
+    right = np.cross(forward, [0, 0, 1])
+    down = np.cross(forward, right)
+    return Pose(eye, matrix_to_quaternion(np.column_stack([right, down, forward])))
+
+
+def scene_shapes(belief):
+    return sorted(tuple(sorted(name for name, _ in scene)) for scene in belief.scenes())
+
+
+def test_a_shared_face_gives_a_scene_per_shape_and_the_telling_face_leaves_one(belief, library):
+    pose = Pose2D(4.0, 3.0, 0.3)
+    belief.add_view(
+        [seen(library, "TargetBox", pose, "left")], camera_looking_at([4, 3, 0.2], [3.5, 5.0])
+    )
+    assert scene_shapes(belief) == [("TargetBox",), ("TwinBlueFront",), ("TwinOrange",)]
+    belief.add_view(
+        [seen(library, "TargetBox", pose, "front")], camera_looking_at([4, 3, 0.2], [6.0, 3.5])
+    )
+    assert scene_shapes(belief) == [("TargetBox",), ("TwinOrange",)]
+    belief.add_view(
+        [seen(library, "TargetBox", pose, "right")], camera_looking_at([4, 3, 0.2], [4.5, 1.0])
+    )
+    assert scene_shapes(belief) == [("TargetBox",)]
+    located = belief.target_location()
+    assert located is not None and np.hypot(located.x - 4.0, located.y - 3.0) < 0.02
+
+
+def test_the_same_face_twice_merges_and_does_not_double(belief, library):
+    pose = Pose2D(4.0, 3.0, 0.0)
+    rng = np.random.default_rng(0)
+    for _ in range(3):
+        belief.add_view(
+            [seen(library, "GreenCube", pose, "front", rng, 0.005)],
+            camera_looking_at([4, 3, 0.2], [6.0, 3.0]),
+        )
+    # Upright, a green 0.4 m square is the cube's front or its back, or the crate's front:
+    # three scenes, after the first view and after the third.
+    assert belief.scene_count() == len(belief.scenes()) == 3
+    assert belief.unexplained_faces() == 0
+
+
+def test_an_unknown_colour_and_nan_corners_are_ignored(belief, library):
+    good = seen(library, "TargetBox", Pose2D(4.0, 3.0, 0.0), "left")
+    nan = ObservedFace.from_corners("red", np.full((4, 3), np.nan))
+    odd = ObservedFace.from_corners("chartreuse", good.corners)
+    update = belief.add_view([nan, odd, good], camera_looking_at([4, 3, 0.2], [4.0, 5.0]))
+    assert update.ignored == 2 and update.faces == 1 and belief.scene_count() == 3
+
+
+def test_a_face_no_scene_survives_keeps_the_belief(belief, library):
+    belief.add_view(
+        [seen(library, "TargetBox", Pose2D(4.0, 3.0, 0.0), "left")],
+        camera_looking_at([4, 3, 0.2], [4.0, 5.0]),
+    )
+    before = scene_shapes(belief)
+    # A red face cutting right through the box: every candidate collides.
+    inside = ObservedFace.from_corners(
+        "red", [[4.0, 2.85, 0.0], [4.0, 3.15, 0.0], [4.0, 3.15, 0.4], [4.0, 2.85, 0.4]]
+    )
+    update = belief.add_view([inside], camera_looking_at([4, 3, 0.2], [5.5, 3.0]))
+    assert update.unexplained == 1 and scene_shapes(belief) == before
+    assert belief.unexplained_faces() == 1
+
+
+def test_visibility_prunes_a_scene_whose_face_was_not_seen(belief, library):
+    pose = Pose2D(4.0, 3.0, 0.0)
+    belief.add_view(
+        [seen(library, "TargetBox", pose, "left")], camera_looking_at([4, 3, 0.2], [4.0, 5.0])
+    )
+    # From +x every candidate's front (red or blue) should be seen whole; the red is seen.
+    belief.add_view(
+        [seen(library, "TargetBox", pose, "front")], camera_looking_at([4.25, 3, 0.2], [6.3, 3.0])
+    )
+    assert "TwinBlueFront" not in {n for s in belief.scenes() for n, _ in s}
+    # A view of nothing where the box must show its back: every scene would go, so none does.
+    before = belief.scene_count()
+    update = belief.add_view([], camera_looking_at([3.75, 3, 0.2], [1.8, 3.0]))
+    assert update.pruned == 0 and belief.scene_count() == before
+
+
+def test_the_cap_drops_scenes_and_says_so(kb, library):
+    belief = Belief(kb, library, "TargetBox", (9.0, 7.0), max_scenes=5)
+    for k in range(3):
+        belief.add_view(
+            [seen(library, "TargetBox", Pose2D(2.0 + 2.0 * k, 3.0, 0.0), "left")],
+            camera_looking_at([2.0 + 2.0 * k, 3, 0.2], [2.0 + 2.0 * k, 5.0]),
+        )
+    assert belief.scene_count() == 5 and not belief.exact()
+
+
+def test_a_callback_exception_names_the_callback(kb, library, belief):
+    kb.geometry.collider = None  # break the collision callback on purpose
+    belief.add_view(
+        [seen(library, "TargetBox", Pose2D(4.0, 3.0, 0.0), "left")],
+        camera_looking_at([4, 3, 0.2], [4.0, 5.0]),
+    )
+    with pytest.raises(CallbackError) as caught:
+        belief.add_view(
+            [seen(library, "TargetBox", Pose2D(6.0, 3.0, 0.0), "left")],
+            camera_looking_at([6, 3, 0.2], [6.0, 5.0]),
+        )
+    assert caught.value.callback == "py_collide"
+
+
+@settings(max_examples=12, deadline=None)
+@given(st.integers(0, 10_000))
+def test_the_true_world_survives_noisy_observations_and_no_scene_collides(seed):
+    # hypothesis runs many examples per test: rebuild the belief for each one.
+    kb = KnowledgeBase()
+    library = queries.shape_library(kb)
+    kb.reset()
+    belief = Belief(kb, library, "TargetBox", (9.0, 7.0))
+    rng = np.random.default_rng(seed)
+    names = ["TargetBox", "TwinOrange", "RedPost", "GreenCube", "StepL"]
+    world = [
+        (
+            names[i],
+            Pose2D(1.5 + 2.0 * i, float(rng.uniform(1.5, 5.5)), float(rng.uniform(-np.pi, np.pi))),
+        )
+        for i in range(4)
+    ]
+    for _ in range(8):
+        shape, pose = world[int(rng.integers(len(world)))]
+        face = library[shape].faces[int(rng.integers(len(library[shape].faces)))]
+        corners = pose_from_2d(pose).apply(face.corners())
+        noisy = corners + rng.normal(scale=0.006, size=corners.shape)
+        outward = face.normal()[:2] if abs(face.normal()[2]) < 0.5 else np.array([1.0, 0.0])
+        eye = corners.mean(axis=0)[:2] + 2.0 * (
+            outward
+            @ np.array(
+                [[np.cos(pose.yaw), np.sin(pose.yaw)], [-np.sin(pose.yaw), np.cos(pose.yaw)]]
+            )
+        )
+        belief.add_view(
+            [ObservedFace.from_corners(face.colour, noisy)],
+            camera_looking_at(corners.mean(axis=0), eye),
+        )
+    collider = kb.geometry.collider
+    truth_kept = False
+    for scene in belief.scenes():
+        posed = [(library[n].iri, pose_from_2d(p)) for n, p in scene]
+        for i in range(len(posed)):
+            for j in range(i + 1, len(posed)):
+                assert not collider.collide(*posed[i], *posed[j])
+        truth_kept |= all(
+            any(n == s and np.hypot(p.x - q.x, p.y - q.y) < 0.1 for n, p in scene)
+            for s, q in world
+            if any(n == s for n, _ in scene)
+        )
+    assert truth_kept or not belief.exact()
+    rows = kb.ask(
+        "observed_face_complete(F), \\+ unexplained_face(F), "
+        "is_scene(S), \\+ (scene_object(S, O), face_used_by(F, O))"
+    )
+    assert rows == []  # every scene explains every complete face it took in
