@@ -87,8 +87,10 @@ def test_compiled_domain_has_no_quantifiers_or_axioms(tmp_path):
 
 def test_online_branches_on_the_door(tmp_path):
     t = translate(tiny(tmp_path))
-    open_run = run_online(t, frozenset({pddl.Atom("open")}), FastDownward())
-    shut_run = run_online(t, frozenset(), FastDownward())
+    open_run = run_online(
+        t, execution.HiddenState(t.problem, frozenset({pddl.Atom("open")})), FastDownward()
+    )
+    shut_run = run_online(t, execution.HiddenState(t.problem, frozenset()), FastDownward())
     assert open_run.solved and shut_run.solved
     assert open_run.trace[-1] == "go a b"
     assert shut_run.trace[-1] == "crawl a b" and shut_run.replans == 1
@@ -101,7 +103,7 @@ def test_online_reaches_the_goal(instance):
     g = load(instance)
     t = translate(g)
     for hidden in g.hidden[:2]:
-        run = run_online(t, hidden, FastDownward())
+        run = run_online(t, execution.HiddenState(g, hidden), FastDownward())
         assert run.solved, run.reason
         state = execution.initial_state(g, hidden)
         for step in run.trace:  # replay the trace: every action applicable, goal at the end
@@ -163,7 +165,11 @@ def test_forall_precondition_is_grounded_away_within_a_small_memory_limit(tmp_pa
         "(:objects a b - room)", f"(:objects a b - room {objects} - cell)"
     )
     t = translate(tiny(tmp_path, domain, problem))
-    run = run_online(t, frozenset({pddl.Atom("open")}), FastDownward(memory_limit_mb=512))
+    run = run_online(
+        t,
+        execution.HiddenState(t.problem, frozenset({pddl.Atom("open")})),
+        FastDownward(memory_limit_mb=512),
+    )
     assert run.solved, run.reason
     assert "forall" not in write_domain(t)
 

@@ -89,7 +89,10 @@ def solve_files(
             write_problem(translation, initial_knowledge(translation)),
         )
     if mode == "online":
-        runs = [run_online(translation, hidden, planner) for hidden in states]
+        runs = [
+            run_online(translation, execution.HiddenState(ground_problem, hidden), planner)
+            for hidden in states
+        ]
         for number, run in enumerate(runs):
             log.append(
                 f"hidden state {number}: {'solved' if run.solved else 'failed'} in "

@@ -1,4 +1,11 @@
-"""The true world a contingent plan runs in: hidden initial states and real action effects."""
+"""The true world a contingent plan runs in: hidden initial states and real action effects.
+
+An :class:`Environment` carries out ground actions and answers sensing
+actions; :class:`HiddenState` is one that simulates a hidden initial state,
+as the contingent benchmarks do. A mission's robot is another.
+"""
+
+from typing import Protocol
 
 import numpy as np
 
@@ -80,3 +87,37 @@ def _true(state: State, literal: Literal) -> bool:
 
 def _clause_text(clause) -> str:
     return "(or " + " ".join(str(a) if v else f"(not {a})" for a, v in clause) + ")"
+
+
+class Environment(Protocol):
+    def act(self, action: GroundAction) -> bool:
+        """Carry out an action; False when it failed (the executive then replans)."""
+        ...
+
+    def observe(self, action: GroundAction) -> bool:
+        """Carry out a sensing action; return whether its atom holds."""
+        ...
+
+    def finished(self) -> bool:
+        """Whether the task is done whatever the plan says (a mission found its target)."""
+        ...
+
+
+class HiddenState:
+    """A simulated world in one hidden initial state."""
+
+    def __init__(self, problem: GroundProblem, hidden: frozenset[pddl.Atom]):
+        self.problem = problem
+        self.state = initial_state(problem, hidden)
+
+    def act(self, action: GroundAction) -> bool:
+        if not applicable(self.state, action):
+            raise RuntimeError(f"unsound plan: {action.name} is not applicable")
+        self.state = apply(self.state, action)
+        return True
+
+    def observe(self, action: GroundAction) -> bool:
+        return action.observe in self.state
+
+    def finished(self) -> bool:
+        return False

@@ -10,7 +10,6 @@ import time
 from dataclasses import dataclass, field
 
 from kbsearch.errors import PlannerError, PlannerMissing
-from kbsearch.planning import execution
 from kbsearch.planning.translation import (
     Knowledge,
     Translation,
@@ -56,16 +55,20 @@ class Replanner:
 
 def run_online(
     translation: Translation,
-    hidden,
+    environment,
     planner,
     max_planner_calls: int = 200,
     time_limit: float = 600.0,
+    on_plan=None,
 ) -> OnlineRun:
-    """Run the K-replanner on one hidden state until the goal is known to hold."""
+    """Run the K-replanner in ``environment`` until the goal is known to hold.
+
+    Args:
+        environment: a :class:`kbsearch.planning.execution.Environment`.
+        on_plan: called with each new plan (a list of compiled actions).
+    """
     start = time.perf_counter()
     replanner = Replanner(translation, planner)
-    problem = translation.problem
-    state = execution.initial_state(problem, hidden)
     knowledge = initial_knowledge(translation)
     run = OnlineRun(solved=False)
 
@@ -76,6 +79,8 @@ def run_online(
         return run
 
     while not goal_known(translation, knowledge):
+        if environment.finished():
+            return finish(True)
         if replanner.calls >= max_planner_calls or time.perf_counter() - start > time_limit:
             return finish(False, "planner call or time budget spent")
         if replanner.calls:
@@ -86,6 +91,8 @@ def run_online(
             raise
         except PlannerError as error:
             return finish(False, str(error))
+        if on_plan is not None:
+            on_plan(plan)
         for step in plan:
             if not holds(knowledge, step.precondition):
                 break  # the plan no longer fits what is known: replan
@@ -94,21 +101,19 @@ def run_online(
                 continue
             action = step.source
             if step.kind == "act":
-                if not execution.applicable(state, action):
-                    return finish(False, f"unsound: {action.name} is not applicable")
-                state = execution.apply(state, action)
+                if not environment.act(action):
+                    run.trace.append(f"{action.name} -> failed")
+                    run.steps += 1
+                    break
                 knowledge = propagate(translation, progress(knowledge, step))
                 run.trace.append(action.name)
             else:
-                atom = action.observe
-                seen = (atom, atom in state)
+                seen = (action.observe, environment.observe(action))
                 knowledge = propagate(translation, knowledge | {seen})
                 run.trace.append(f"{action.name} -> {'yes' if seen[1] else 'no'}")
             run.steps += 1
+            if environment.finished() or goal_known(translation, knowledge):
+                break
             if step.kind == "assume" and seen != step.assumed:
                 break
-            if goal_known(translation, knowledge):
-                break
-    if not execution.goal_holds(problem, state):
-        return finish(False, "unsound: the goal was believed but does not hold")
     return finish(True)

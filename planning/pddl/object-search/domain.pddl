@@ -1,0 +1,42 @@
+; The object-search contingent domain of kbsearch (after the paper's Section IV).
+;
+; The hidden state is which candidate scene is the true world: the problem
+; says (oneof (scene s1) ... (scene sk)) and ties to each scene, with clauses,
+; which edges are open and which observation tokens would be seen.
+;
+;   navigate          move along an edge between waypoints; it must be open in
+;                     every scene still possible on the branch (the planner
+;                     must know it is open)
+;   sense-view-cone   capture at an inspection point
+;   observe-face      look for a face from a waypoint and branch on whether it
+;                     is seen: a token stands for a face seen from a waypoint
+;
+; Costs are travel times in seconds (a capture costs its 1 s dwell).
+(define (domain object-search)
+  (:requirements :strips :typing :negative-preconditions :action-costs)
+  (:types waypoint edge token scene)
+  (:predicates
+    (at ?w - waypoint)
+    (connects ?e - edge ?from - waypoint ?to - waypoint)
+    (open ?e - edge)
+    (inspection-point ?w - waypoint)
+    (sensed ?w - waypoint)
+    (visible-from ?t - token ?w - waypoint)
+    (seen ?t - token)
+    (scene ?s - scene))
+  (:functions (travel-time ?e - edge) - number (total-cost) - number)
+
+  (:action navigate
+    :parameters (?e - edge ?from - waypoint ?to - waypoint)
+    :precondition (and (at ?from) (connects ?e ?from ?to) (open ?e))
+    :effect (and (not (at ?from)) (at ?to) (increase (total-cost) (travel-time ?e))))
+
+  (:action sense-view-cone
+    :parameters (?w - waypoint)
+    :precondition (and (at ?w) (inspection-point ?w))
+    :effect (and (sensed ?w) (increase (total-cost) 1)))
+
+  (:action observe-face
+    :parameters (?t - token ?w - waypoint)
+    :precondition (and (at ?w) (visible-from ?t ?w))
+    :observe (seen ?t)))

@@ -1,0 +1,176 @@
+"""Inspection points: where to look next, by weighting view cones over the voxel map.
+
+Candidates are drawn uniformly over the reachable floor (free or unknown),
+each with a heading. A candidate's weight sums its view cone: each voxel
+that is occupied or unknown counts positively, a voxel inside an object the
+KB already holds counts negatively (do not look again at what is found),
+and a voxel of the best disambiguating face counts a great deal. Rays stop
+at the first occupied voxel. The top N, kept apart by a minimum separation,
+become the inspection points. The very first set, before anything is
+known, is drawn at random over the AoI, as in the paper.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from kbsearch.geometry import Pose, Pose2D, quaternion_to_matrix
+from kbsearch.mapping import OCCUPIED, UNKNOWN, VoxelMap
+from kbsearch.navigation import cell_centre
+from kbsearch.shapes import Shape
+from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
+
+
+@dataclass(frozen=True)
+class InspectionSettings:
+    candidates: int = 500
+    count: int = 5
+    min_separation: float = 1.0  # m
+    unknown_weight: float = 1.0
+    occupied_weight: float = 1.0
+    known_object_weight: float = -2.0
+    disambiguating_weight: float = 60.0
+    disambiguating_radius: float = 0.3  # m around the face's centre
+    yaw_samples: int = 9
+    pitch_samples: int = 5
+    range_step: float = 0.2  # m
+
+
+@dataclass(frozen=True)
+class InspectionPoint:
+    pose: Pose2D
+    weight: float
+
+
+def cone_rays(spec: RobotSpec, settings: InspectionSettings) -> tuple[np.ndarray, np.ndarray]:
+    """Unit directions (R, 3) of a view cone facing +x, and the ranges (D,) sampled on them."""
+    aspect = spec.width / spec.height_px
+    half_v = np.radians(spec.fov_vertical_deg) / 2
+    half_h = np.arctan(np.tan(half_v) * aspect)
+    yaws = np.linspace(-half_h, half_h, settings.yaw_samples)
+    pitches = np.linspace(-half_v, half_v, settings.pitch_samples)
+    y, p = np.meshgrid(yaws, pitches)
+    rays = np.stack([np.cos(p) * np.cos(y), np.cos(p) * np.sin(y), np.sin(p)], axis=-1)
+    ranges = np.arange(spec.min_range, spec.max_range + 1e-9, settings.range_step)
+    return rays.reshape(-1, 3), ranges
+
+
+def cone_points(pose: Pose2D, rays, ranges, camera_height: float) -> np.ndarray:
+    """(R, D, 3) world points of the view cone at ``pose``."""
+    c, s = np.cos(pose.yaw), np.sin(pose.yaw)
+    turn = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])
+    directions = rays @ turn.T
+    eye = np.array([pose.x, pose.y, camera_height])
+    return eye + directions[:, None, :] * ranges[None, :, None]
+
+
+def _inside_objects(points: np.ndarray, objects: list[tuple[Shape, Pose]]) -> np.ndarray:
+    inside = np.zeros(len(points), bool)
+    for shape, pose in objects:
+        lo, hi = shape.bounds()
+        local = (points - pose.position) @ quaternion_to_matrix(pose.quaternion)
+        inside |= ((local >= lo - 0.05) & (local <= hi + 0.05)).all(axis=1)
+    return inside
+
+
+def weigh(
+    pose: Pose2D,
+    voxels: VoxelMap,
+    objects,
+    targets: list[np.ndarray],
+    rays,
+    ranges,
+    spec: RobotSpec,
+    settings: InspectionSettings,
+) -> float:
+    """The weight of one candidate's view cone."""
+    points = cone_points(pose, rays, ranges, spec.camera_height)
+    shape = points.shape
+    flat = points.reshape(-1, 3)
+    states = voxels.state_at(flat).reshape(shape[:2])
+    # A ray ends at its first occupied voxel.
+    blocked = np.cumsum(states == OCCUPIED, axis=1)
+    visible = (blocked == 0) | ((blocked == 1) & (states == OCCUPIED))
+    above = (flat[:, 2] >= 0) & (flat[:, 2] <= voxels.top)
+    visible &= above.reshape(shape[:2])
+    weight = settings.unknown_weight * float((visible & (states == UNKNOWN)).sum())
+    weight += settings.occupied_weight * float((visible & (states == OCCUPIED)).sum())
+    if objects:
+        inside = _inside_objects(flat, objects).reshape(shape[:2])
+        weight += settings.known_object_weight * float((visible & inside).sum())
+    for centre in targets:
+        near = np.linalg.norm(flat - centre, axis=1) <= settings.disambiguating_radius
+        weight += settings.disambiguating_weight * float((visible & near.reshape(shape[:2])).sum())
+    return weight
+
+
+def reachable_cells(grid: np.ndarray, start_cell) -> np.ndarray:
+    """(nx, ny) bool: the free cells connected to ``start_cell``."""
+    seen = np.zeros_like(grid)
+    x, y = start_cell
+    if not (0 <= x < grid.shape[0] and 0 <= y < grid.shape[1]):
+        return seen
+    seen[x, y] = True
+    frontier = [(x, y)]
+    while frontier:
+        nxt = []
+        for i, j in frontier:
+            for a, b in ((i + 1, j), (i - 1, j), (i, j + 1), (i, j - 1)):
+                if (
+                    0 <= a < grid.shape[0]
+                    and 0 <= b < grid.shape[1]
+                    and grid[a, b]
+                    and not seen[a, b]
+                ):
+                    seen[a, b] = True
+                    nxt.append((a, b))
+        frontier = nxt
+    return seen
+
+
+def inspection_points(
+    rng: np.random.Generator,
+    voxels: VoxelMap,
+    robot: Pose2D,
+    objects: list[tuple[Shape, Pose]] = (),
+    targets: list[np.ndarray] = (),
+    first: bool = False,
+    spec: RobotSpec = DEFAULT_ROBOT,
+    settings: InspectionSettings = InspectionSettings(),
+) -> list[InspectionPoint]:
+    """Choose the next inspection points.
+
+    Args:
+        objects: the objects the KB holds (in any scene), to look away from.
+        targets: world centres of the best disambiguating face, one per candidate.
+        first: draw the points at random over the AoI, as before anything is known.
+    """
+    grid = voxels.navigation_grid(spec.radius + 0.05)
+    start = (int(robot.x / voxels.resolution), int(robot.y / voxels.resolution))
+    grid[start] = True
+    cells = np.argwhere(reachable_cells(grid, start))
+    if len(cells) == 0:
+        return []
+    picks = cells[rng.integers(len(cells), size=settings.candidates)]
+    jitter = rng.uniform(-0.5, 0.5, size=picks.shape) * voxels.resolution
+    xy = np.array([cell_centre(c, voxels.resolution) for c in picks]) + jitter
+    yaws = rng.uniform(-np.pi, np.pi, size=len(xy))
+    candidates = [Pose2D(float(x), float(y), float(t)) for (x, y), t in zip(xy, yaws, strict=True)]
+    if first:
+        weights = rng.random(len(candidates))
+    else:
+        rays, ranges = cone_rays(spec, settings)
+        weights = np.array(
+            [
+                weigh(p, voxels, list(objects), list(targets), rays, ranges, spec, settings)
+                for p in candidates
+            ]
+        )
+    chosen: list[InspectionPoint] = []
+    for i in np.argsort(-weights):
+        p = candidates[i]
+        if all(np.hypot(p.x - q.pose.x, p.y - q.pose.y) >= settings.min_separation for q in chosen):
+            chosen.append(InspectionPoint(p, float(weights[i])))
+        if len(chosen) == settings.count:
+            break
+    return chosen

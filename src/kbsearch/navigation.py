@@ -1,0 +1,129 @@
+"""Grid path planning for the base: A* over the navigation grid, then shortcuts.
+
+Grids are (nx, ny) bool arrays, True where the robot's centre may go, with
+cells of ``resolution`` metres from the world origin.
+"""
+
+import heapq
+
+import numpy as np
+
+from kbsearch.geometry import Pose2D
+
+_STEPS = [
+    (1, 0, 1.0),
+    (-1, 0, 1.0),
+    (0, 1, 1.0),
+    (0, -1, 1.0),
+    (1, 1, 2**0.5),
+    (1, -1, 2**0.5),
+    (-1, 1, 2**0.5),
+    (-1, -1, 2**0.5),
+]
+
+
+def to_cell(x: float, y: float, resolution: float) -> tuple[int, int]:
+    return int(x / resolution), int(y / resolution)
+
+
+def cell_centre(cell, resolution: float) -> tuple[float, float]:
+    return (cell[0] + 0.5) * resolution, (cell[1] + 0.5) * resolution
+
+
+def nearest_free(grid: np.ndarray, cell, max_radius: int = 6):
+    """The free cell nearest to ``cell`` (itself if free), or None within ``max_radius``."""
+    x, y = cell
+    if 0 <= x < grid.shape[0] and 0 <= y < grid.shape[1] and grid[x, y]:
+        return cell
+    for r in range(1, max_radius + 1):
+        best = None
+        for dx in range(-r, r + 1):
+            for dy in range(-r, r + 1):
+                a, b = x + dx, y + dy
+                if 0 <= a < grid.shape[0] and 0 <= b < grid.shape[1] and grid[a, b]:
+                    d = dx * dx + dy * dy
+                    if best is None or d < best[0]:
+                        best = (d, (a, b))
+        if best:
+            return best[1]
+    return None
+
+
+def line_free(grid: np.ndarray, a, b) -> bool:
+    """Whether every cell on the straight line between two cells is free."""
+    n = int(max(abs(b[0] - a[0]), abs(b[1] - a[1]))) * 2 + 1
+    xs = np.rint(np.linspace(a[0], b[0], n)).astype(int)
+    ys = np.rint(np.linspace(a[1], b[1], n)).astype(int)
+    return bool(grid[xs, ys].all())
+
+
+def plan_path(
+    grid: np.ndarray, start: Pose2D, goal: Pose2D, resolution: float = 0.1
+) -> list[Pose2D] | None:
+    """Return waypoints from ``start`` to ``goal`` (ending at its yaw), or None.
+
+    The start cell may be blocked (the robot stands near an obstacle); the
+    goal is moved to the nearest free cell.
+    """
+    s = to_cell(start.x, start.y, resolution)
+    g = nearest_free(grid, to_cell(goal.x, goal.y, resolution))
+    if g is None:
+        return None
+    free = grid.copy()
+    if 0 <= s[0] < grid.shape[0] and 0 <= s[1] < grid.shape[1]:
+        free[s] = True
+    else:
+        return None
+    cells = _astar(free, s, g)
+    if cells is None:
+        return None
+    kept = [cells[0]]
+    i = 0
+    while i < len(cells) - 1:
+        j = len(cells) - 1
+        while j > i + 1 and not line_free(free, cells[i], cells[j]):
+            j -= 1
+        kept.append(cells[j])
+        i = j
+    path = [Pose2D(*cell_centre(c, resolution), 0.0) for c in kept[1:]]
+    if g == to_cell(goal.x, goal.y, resolution):
+        path[-1:] = [Pose2D(goal.x, goal.y, goal.yaw)]
+    elif path:
+        path[-1] = Pose2D(path[-1].x, path[-1].y, goal.yaw)
+    else:
+        path = [Pose2D(start.x, start.y, goal.yaw)]
+    return path
+
+
+def path_length(start: Pose2D, path: list[Pose2D]) -> float:
+    points = np.array([[start.x, start.y]] + [[p.x, p.y] for p in path])
+    return float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum())
+
+
+def _astar(grid: np.ndarray, start, goal):
+    nx, ny = grid.shape
+    frontier = [(0.0, 0.0, start)]
+    came = {start: None}
+    cost = {start: 0.0}
+    while frontier:
+        _, g, cell = heapq.heappop(frontier)
+        if cell == goal:
+            out = [cell]
+            while came[out[-1]] is not None:
+                out.append(came[out[-1]])
+            return out[::-1]
+        if g > cost[cell]:
+            continue
+        for dx, dy, step in _STEPS:
+            nxt = (cell[0] + dx, cell[1] + dy)
+            if not (0 <= nxt[0] < nx and 0 <= nxt[1] < ny) or not grid[nxt]:
+                continue
+            if dx and dy and not (grid[cell[0] + dx, cell[1]] and grid[cell[0], cell[1] + dy]):
+                continue
+            new = g + step
+            if new < cost.get(nxt, np.inf):
+                cost[nxt] = new
+                came[nxt] = cell
+                h = np.hypot(goal[0] - nxt[0], goal[1] - nxt[1])
+                heapq.heappush(frontier, (new + h, new, nxt))
+    return None

@@ -1,0 +1,261 @@
+"""The contingent problem of the search, built from the belief and the map (Section IV).
+
+Waypoints are the robot's pose and the inspection points; an edge is the
+grid path between two of them, *open* in a scene when the robot's footprint
+swept along it hits no object of that scene (FCL). A *token* stands for a
+face that some scenes have and others lack, as seen from a waypoint: it is
+seen in the scenes that hold the face unoccluded there (a z-buffer over
+that scene's objects). The problem is written in the object-search domain's
+contingent PDDL, with the true scene as the hidden state.
+"""
+
+import logging
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from kbsearch.collision import ShapeCollider
+from kbsearch.geometry import Pose, Pose2D, matrix_to_quaternion, pose_from_2d
+from kbsearch.navigation import path_length, plan_path
+from kbsearch.resources import pddl_dir
+from kbsearch.robot import Intrinsics
+from kbsearch.shapes import ShapeLibrary
+from kbsearch.visibility import predicted_faces
+from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
+
+_log = logging.getLogger(__name__)
+
+Scene = list[tuple[str, Pose2D]]  # (shape name, floor pose) of each object
+
+
+@dataclass(frozen=True)
+class Edge:
+    name: str
+    ends: tuple[int, int]  # waypoint indices
+    path: tuple[Pose2D, ...]  # from the first end to the second
+    seconds: float
+    open_in: frozenset[int]  # scene indices
+
+
+@dataclass(frozen=True)
+class Token:
+    name: str
+    waypoint: int
+    colour: str
+    centre: np.ndarray  # world centre (m) of the face
+    seen_in: frozenset[int]
+
+
+@dataclass(frozen=True)
+class SearchProblem:
+    name: str
+    waypoints: tuple[Pose2D, ...]  # 0 is the robot; the rest are inspection points
+    edges: tuple[Edge, ...]
+    tokens: tuple[Token, ...]
+    scenes: int
+    dropped: tuple[int, ...]  # inspection points left out: unreachable in some scene
+
+    def domain_file(self):
+        return pddl_dir() / "object-search" / "domain.pddl"
+
+
+def _camera_facing(at: Pose2D, point: np.ndarray, height: float) -> Pose:
+    eye = np.array([at.x, at.y, height])
+    forward = point - eye
+    forward[2] = 0.0
+    forward /= max(np.linalg.norm(forward), 1e-9)
+    right = np.cross(forward, [0.0, 0.0, 1.0])
+    down = np.cross(forward, right)
+    return Pose(eye, matrix_to_quaternion(np.column_stack([right, down, forward])))
+
+
+def _travel_seconds(start: Pose2D, path: list[Pose2D], spec: RobotSpec) -> float:
+    turns, heading, here = 0.0, start.yaw, start
+    for p in path:
+        if np.hypot(p.x - here.x, p.y - here.y) > 1e-6:
+            new = np.arctan2(p.y - here.y, p.x - here.x)
+            turns += abs(np.arctan2(np.sin(new - heading), np.cos(new - heading)))
+            heading = new
+        here = p
+    return path_length(start, path) / spec.speed + turns / spec.turn_rate
+
+
+def build_search_problem(
+    name: str,
+    robot: Pose2D,
+    points: list[Pose2D],
+    scenes: list[Scene],
+    library: ShapeLibrary,
+    collider: ShapeCollider,
+    grid: np.ndarray,
+    resolution: float,
+    intrinsics: Intrinsics,
+    spec: RobotSpec = DEFAULT_ROBOT,
+    max_tokens: int = 24,
+) -> SearchProblem:
+    """Build the contingent problem over ``scenes`` for visiting ``points``."""
+    waypoints = [robot, *points]
+    n_scenes = max(1, len(scenes))
+    posed = [[(library[s].iri, s, pose_from_2d(p)) for s, p in scene] for scene in scenes]
+    everywhere = frozenset(range(n_scenes))
+    edges = []
+    for i in range(len(waypoints)):
+        for j in range(i + 1, len(waypoints)):
+            path = plan_path(grid, waypoints[i], waypoints[j], resolution)
+            if path is None:
+                continue
+            samples = _samples(waypoints[i], path)
+            open_in = (
+                frozenset(
+                    k
+                    for k, objects in enumerate(posed)
+                    if not any(
+                        collider.disc_collides(iri, pose, point, spec.radius)
+                        for iri, _, pose in objects
+                        for point in samples
+                    )
+                )
+                if posed
+                else everywhere
+            )
+            if open_in:
+                edges.append(
+                    Edge(
+                        f"e{len(edges)}",
+                        (i, j),
+                        tuple(path),
+                        _travel_seconds(waypoints[i], path, spec),
+                        open_in,
+                    )
+                )
+    keep = [
+        k for k in range(1, len(waypoints)) if all(_reachable(edges, k, s) for s in range(n_scenes))
+    ]
+    dropped = tuple(k for k in range(1, len(waypoints)) if k not in keep)
+    for k in dropped:
+        _log.info(
+            "inspection point %d at (%.2f, %.2f) is unreachable in some scene: dropped",
+            k,
+            waypoints[k].x,
+            waypoints[k].y,
+        )
+    tokens = _tokens(waypoints, posed, library, intrinsics, spec, max_tokens)
+    return SearchProblem(name, tuple(waypoints), tuple(edges), tokens, n_scenes, dropped)
+
+
+def _samples(start: Pose2D, path: list[Pose2D], step: float = 0.1) -> list[np.ndarray]:
+    points, here = [], np.array([start.x, start.y])
+    for p in path:
+        there = np.array([p.x, p.y])
+        n = max(1, int(np.ceil(np.linalg.norm(there - here) / step)))
+        points += [here + (there - here) * t for t in np.linspace(0, 1, n + 1)[1:]]
+        here = there
+    return points
+
+
+def _reachable(edges: list[Edge], target: int, scene: int) -> bool:
+    reached, frontier = {0}, [0]
+    while frontier:
+        here = frontier.pop()
+        for e in edges:
+            if scene in e.open_in and here in e.ends:
+                other = e.ends[1] if e.ends[0] == here else e.ends[0]
+                if other not in reached:
+                    reached.add(other)
+                    frontier.append(other)
+    return target in reached
+
+
+def _tokens(waypoints, posed, library, intrinsics, spec, max_tokens) -> tuple[Token, ...]:
+    n = len(posed)
+    if n < 2:
+        return ()
+    counts: dict[str, int] = {}
+    for objects in posed:
+        for _, shape, pose in objects:
+            key = f"{shape}@{np.round(pose.position[:2], 1)}"
+            counts[key] = counts.get(key, 0) + 1
+    # Faces of objects that some scenes hold and others do not.
+    uncertain = {}
+    for objects in posed:
+        for _, shape, pose in objects:
+            key = f"{shape}@{np.round(pose.position[:2], 1)}"
+            if counts[key] < n:
+                for j, face in enumerate(library[shape].faces):
+                    centre = pose.apply(face.corners()).mean(axis=0)
+                    uncertain[(face.colour, tuple(np.round(centre, 1)))] = (face.colour, centre)
+    found: dict[tuple, set] = {}
+    for w, at in enumerate(waypoints):
+        for key, (colour, centre) in uncertain.items():
+            camera = _camera_facing(at, centre, spec.camera_height)
+            seen_in = set()
+            for k, objects in enumerate(posed):
+                shapes = [(library[s], p) for _, s, p in objects]
+                for i, j in predicted_faces(camera, intrinsics, shapes):
+                    face = shapes[i][0].faces[j]
+                    c = shapes[i][1].apply(face.corners()).mean(axis=0)
+                    if face.colour == colour and np.linalg.norm(c - centre) < 0.15:
+                        seen_in.add(k)
+                        break
+            if 0 < len(seen_in) < n:
+                found.setdefault((w, frozenset(seen_in)), set()).add(key)
+    ranked = sorted(found.items(), key=lambda kv: (abs(len(kv[0][1]) - n / 2), kv[0][0]))
+    tokens = []
+    for (w, seen_in), keys in ranked[:max_tokens]:
+        colour, centre = uncertain[sorted(keys)[0]]
+        tokens.append(Token(f"t{len(tokens)}", w, colour, centre, seen_in))
+    return tuple(tokens)
+
+
+def _clean(name: str) -> str:
+    return re.sub(r"[^a-z0-9-]+", "-", name.lower()).strip("-") or "search"
+
+
+def write_problem(problem: SearchProblem) -> str:
+    """Return the problem in the object-search domain's contingent PDDL."""
+    w = [f"w{i}" for i in range(len(problem.waypoints))]
+    s = [f"s{k}" for k in range(problem.scenes)]
+    everywhere = frozenset(range(problem.scenes))
+    lines = [
+        f"; the search problem {problem.name}, written by kbsearch",
+        f"(define (problem {_clean(problem.name)})",
+        "  (:domain object-search)",
+        "  (:objects " + " ".join(w) + " - waypoint",
+        "    " + " ".join(e.name for e in problem.edges) + " - edge" if problem.edges else "",
+        "    " + " ".join(t.name for t in problem.tokens) + " - token" if problem.tokens else "",
+        "    " + " ".join(s) + " - scene)",
+        "  (:init",
+        "    (at w0)",
+    ]
+    goal = [f"w{k}" for k in range(1, len(problem.waypoints)) if k not in problem.dropped]
+    lines += [f"    (inspection-point {x})" for x in goal]
+    for e in problem.edges:
+        a, b = e.ends
+        lines += [
+            f"    (connects {e.name} w{a} w{b}) (connects {e.name} w{b} w{a})",
+            f"    (= (travel-time {e.name}) {e.seconds:.2f})",
+        ]
+        if e.open_in == everywhere:
+            lines.append(f"    (open {e.name})")
+    for t in problem.tokens:
+        lines.append(f"    (visible-from {t.name} w{t.waypoint})")
+    if problem.scenes > 1:
+        lines.append("    (oneof " + " ".join(f"(scene {x})" for x in s) + ")")
+        for e in problem.edges:
+            if e.open_in != everywhere:
+                lines += [_tie(k, f"(open {e.name})", k in e.open_in) for k in everywhere]
+        for t in problem.tokens:
+            lines += [_tie(k, f"(seen {t.name})", k in t.seen_in) for k in everywhere]
+    else:
+        lines.append("    (scene s0)")
+    lines += [
+        "    (= (total-cost) 0))",
+        "  (:goal (and " + " ".join(f"(sensed {x})" for x in goal) + "))",
+        "  (:metric minimize (total-cost)))",
+    ]
+    return "\n".join(line for line in lines if line) + "\n"
+
+
+def _tie(scene: int, atom: str, holds: bool) -> str:
+    return f"    (or (not (scene s{scene})) {atom if holds else f'(not {atom})'})"
