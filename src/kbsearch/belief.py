@@ -135,6 +135,22 @@ class Belief:
         pose = queries.term_pose(row["P"])
         return Pose2D(float(pose.position[0]), float(pose.position[1]), _yaw(pose))
 
+    def face_targets(self, recent: int = 12) -> list[np.ndarray]:
+        """World corners (4, 3) of faces worth seeing whole: the best disambiguating face
+        of each target candidate, and the latest faces seen only in part."""
+        out = []
+        hint = self.disambiguation()
+        if hint is not None:
+            for obj in hint.placements:
+                row = self.kb.ask_one("object_face_corners(%p, %p, C)", obj, hint.face)
+                if row:
+                    out.append(np.array(row["C"], dtype=float))
+        rows = self.kb.ask(
+            "is_observed_face(F), \\+ observed_face_complete(F), observed_face_corners(F, C)"
+        )
+        out += [np.array(r["C"], dtype=float) for r in rows[-recent:]]
+        return out
+
     def disambiguation(self) -> queries.Disambiguation | None:
         """The best face to look at next, over the target candidates in all scenes."""
         targets = sorted(

@@ -127,6 +127,33 @@ def cmd_scenario_generate(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_run(args: argparse.Namespace) -> int:
+    """Run one search mission; exit 0 when the target is found, 1 when not."""
+    from kbsearch.mission.executive import MissionConfig, run_mission, summary_line
+    from kbsearch.resources import sim_dir
+
+    scenario = args.scenario or sim_dir() / "scenarios" / "paper" / "s4.yaml"
+    out = args.out or Path("results") / f"run-{scenario.stem}-{args.strategy}-{args.seed}"
+    result = run_mission(
+        MissionConfig(
+            scenario,
+            args.strategy,
+            args.seed,
+            out,
+            args.time_limit,
+            not args.no_compute_time,
+            planner=args.planner,
+            progress=sys.stderr.isatty() or args.progress,
+            pictures=not args.no_pictures,
+        )
+    )
+    print(("\n" if sys.stderr.isatty() else "") + summary_line(result))
+    print(f"wrote {out}/result.json")
+    if result["outcome"] == "error":
+        print(f"kbsearch: mission failed: {result['error']}", file=sys.stderr)
+    return 0 if result["outcome"] == "found" else 1
+
+
 BENCHMARKS = ("kb", "world", "perception", "belief", "planner")
 
 
@@ -164,6 +191,22 @@ def build_parser() -> argparse.ArgumentParser:
     export.add_argument("--format", choices=["xml", "turtle"], default="xml")
     export.add_argument("--out", type=Path, metavar="FILE", help="default: standard output")
     export.set_defaults(run=cmd_export_owl)
+
+    run = sub.add_parser("run", help="run one search mission")
+    run.add_argument("scenario", type=Path, nargs="?", help="default: sim/scenarios/paper/s4.yaml")
+    run.add_argument("--strategy", choices=["planned", "reactive", "frontier"], default="planned")
+    run.add_argument("--seed", type=int, default=0)
+    run.add_argument("--out", type=Path, metavar="DIR")
+    run.add_argument("--time-limit", type=float, default=1800.0, metavar="S")
+    run.add_argument(
+        "--no-compute-time",
+        action="store_true",
+        help="leave compute time out of mission time, for exact repeatability",
+    )
+    run.add_argument("--planner", choices=["fd", "ff"], default="fd")
+    run.add_argument("--progress", action="store_true", help="show progress even when piped")
+    run.add_argument("--no-pictures", action="store_true", help="skip map.png and mission.gif")
+    run.set_defaults(run=cmd_run)
 
     render = sub.add_parser("render", help="draw a scenario, or render the camera at a pose")
     render.add_argument("scenario", type=Path)

@@ -30,10 +30,11 @@ class InspectionSettings:
     occupied_weight: float = 1.0
     known_object_weight: float = -2.0
     disambiguating_weight: float = 60.0
-    disambiguating_radius: float = 0.3  # m around the face's centre
     yaw_samples: int = 9
     pitch_samples: int = 5
     range_step: float = 0.2  # m
+    clearance: float = 0.7  # m kept between a candidate and anything occupied
+    structure_height: float = 0.9  # m: occupied columns taller than this are not objects
 
 
 @dataclass(frozen=True)
@@ -82,8 +83,13 @@ def weigh(
     ranges,
     spec: RobotSpec,
     settings: InspectionSettings,
+    structure: np.ndarray | None = None,
 ) -> float:
-    """The weight of one candidate's view cone."""
+    """The weight of one candidate's view cone.
+
+    Args:
+        structure: (nx, ny) columns of walls and containers, whose voxels weigh nothing.
+    """
     points = cone_points(pose, rays, ranges, spec.camera_height)
     shape = points.shape
     flat = points.reshape(-1, 3)
@@ -94,14 +100,50 @@ def weigh(
     above = (flat[:, 2] >= 0) & (flat[:, 2] <= voxels.top)
     visible &= above.reshape(shape[:2])
     weight = settings.unknown_weight * float((visible & (states == UNKNOWN)).sum())
-    weight += settings.occupied_weight * float((visible & (states == OCCUPIED)).sum())
+    if structure is not None:  # occupied columns taller than any shape are walls, containers
+        ix = np.clip((flat[:, 0] / voxels.resolution).astype(int), 0, structure.shape[0] - 1)
+        iy = np.clip((flat[:, 1] / voxels.resolution).astype(int), 0, structure.shape[1] - 1)
+        candidate = ~structure[ix, iy].reshape(shape[:2])
+    else:
+        candidate = True
+    weight += settings.occupied_weight * float((visible & (states == OCCUPIED) & candidate).sum())
     if objects:
         inside = _inside_objects(flat, objects).reshape(shape[:2])
         weight += settings.known_object_weight * float((visible & inside).sum())
-    for centre in targets:
-        near = np.linalg.norm(flat - centre, axis=1) <= settings.disambiguating_radius
-        weight += settings.disambiguating_weight * float((visible & near.reshape(shape[:2])).sum())
+    for corners in targets:
+        if sees_whole(pose, corners, spec):
+            weight += settings.disambiguating_weight * 100.0
     return weight
+
+
+def sees_whole(
+    pose: Pose2D,
+    corners: np.ndarray,
+    spec: RobotSpec,
+    margin_deg: float = 3.0,
+    max_angle_deg: float = 60.0,
+) -> bool:
+    """Whether a camera at ``pose`` would see the face with these world corners whole."""
+    eye = np.array([pose.x, pose.y, spec.camera_height])
+    rel = corners - eye
+    c, s = np.cos(pose.yaw), np.sin(pose.yaw)
+    forward = rel[:, 0] * c + rel[:, 1] * s
+    left = -rel[:, 0] * s + rel[:, 1] * c
+    if (forward < 0.9).any() or (np.linalg.norm(rel, axis=1) > spec.max_range - 0.6).any():
+        return False
+    half_v = np.radians(spec.fov_vertical_deg / 2 - margin_deg)
+    half_h = np.arctan(
+        np.tan(np.radians(spec.fov_vertical_deg / 2)) * spec.width / spec.height_px
+    ) - np.radians(margin_deg)
+    if (np.abs(np.arctan2(left, forward)) > half_h).any() or (
+        np.abs(np.arctan2(rel[:, 2], forward)) > half_v
+    ).any():
+        return False
+    normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])
+    view = eye - corners.mean(axis=0)
+    return float(np.dot(normal, view)) >= np.cos(np.radians(max_angle_deg)) * np.linalg.norm(
+        normal
+    ) * np.linalg.norm(view)
 
 
 def reachable_cells(grid: np.ndarray, start_cell) -> np.ndarray:
@@ -142,27 +184,40 @@ def inspection_points(
 
     Args:
         objects: the objects the KB holds (in any scene), to look away from.
-        targets: world centres of the best disambiguating face, one per candidate.
+        targets: (4, 3) world corners of faces to see whole: the best
+            disambiguating face of each target candidate, and faces seen in part.
         first: draw the points at random over the AoI, as before anything is known.
     """
     grid = voxels.navigation_grid(spec.radius + 0.05)
     start = (int(robot.x / voxels.resolution), int(robot.y / voxels.resolution))
     grid[start] = True
-    cells = np.argwhere(reachable_cells(grid, start))
+    reach = reachable_cells(grid, start)
+    # Faces are seen whole only from some way off: keep candidates clear of what is occupied.
+    clear = reach & voxels.navigation_grid(settings.clearance)
+    cells = np.argwhere(clear if clear.sum() >= 20 else reach)
     if len(cells) == 0:
         return []
     picks = cells[rng.integers(len(cells), size=settings.candidates)]
     jitter = rng.uniform(-0.5, 0.5, size=picks.shape) * voxels.resolution
     xy = np.array([cell_centre(c, voxels.resolution) for c in picks]) + jitter
     yaws = rng.uniform(-np.pi, np.pi, size=len(xy))
+    if len(targets):  # half the candidates look at a target face
+        aim = rng.random(len(xy)) < 0.5
+        which = rng.integers(len(targets), size=len(xy))
+        centres = np.array([np.asarray(t).mean(axis=0) for t in targets])[which]
+        yaws = np.where(aim, np.arctan2(centres[:, 1] - xy[:, 1], centres[:, 0] - xy[:, 0]), yaws)
     candidates = [Pose2D(float(x), float(y), float(t)) for (x, y), t in zip(xy, yaws, strict=True)]
     if first:
         weights = rng.random(len(candidates))
     else:
         rays, ranges = cone_rays(spec, settings)
+        top = int(np.ceil(settings.structure_height / voxels.resolution))
+        structure = (voxels.states()[:, :, top:] == OCCUPIED).any(axis=2)
         weights = np.array(
             [
-                weigh(p, voxels, list(objects), list(targets), rays, ranges, spec, settings)
+                weigh(
+                    p, voxels, list(objects), list(targets), rays, ranges, spec, settings, structure
+                )
                 for p in candidates
             ]
         )

@@ -67,13 +67,20 @@ def plan_path(
     """
     s = to_cell(start.x, start.y, resolution)
     g = nearest_free(grid, to_cell(goal.x, goal.y, resolution))
-    if g is None:
+    if g is None or not (0 <= s[0] < grid.shape[0] and 0 <= s[1] < grid.shape[1]):
         return None
     free = grid.copy()
-    if 0 <= s[0] < grid.shape[0] and 0 <= s[1] < grid.shape[1]:
-        free[s] = True
-    else:
-        return None
+    if not free[s]:
+        # The robot stands inside an obstacle's margin (it got there, so it fits):
+        # let it step straight out to the nearest free cell.
+        out = nearest_free(grid, s)
+        if out is None:
+            return None
+        n = int(max(abs(out[0] - s[0]), abs(out[1] - s[1]))) + 1
+        for t in np.linspace(0.0, 1.0, n + 1):
+            free[int(round(s[0] + t * (out[0] - s[0]))), int(round(s[1] + t * (out[1] - s[1])))] = (
+                True
+            )
     cells = _astar(free, s, g)
     if cells is None:
         return None

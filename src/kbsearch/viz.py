@@ -193,3 +193,72 @@ def save_voxel_map(path, voxels, track=(), views=(), title: str = "") -> None:
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
+
+
+def draw_belief(ax, scenes, library: ShapeLibrary) -> None:
+    """Outline every object of every scene (dashed), so the ambiguity shows."""
+    for scene in scenes:
+        for name, pose in scene:
+            corners = pose_from_2d(pose).apply(np.c_[library[name].footprint(), np.zeros(4)])[:, :2]
+            ax.add_patch(
+                Polygon(
+                    corners,
+                    closed=True,
+                    fill=False,
+                    edgecolor="#7b2cbf",
+                    linestyle="--",
+                    linewidth=1.0,
+                )
+            )
+
+
+def save_mission_map(
+    path, scenario: Scenario, library: ShapeLibrary, palette, voxels, record, scenes
+) -> None:
+    """The final map: voxels, the true world, the scenes' objects, the track and the views."""
+    fig, ax = plt.subplots(figsize=(9, 7.4), dpi=110)
+    draw_voxel_map(ax, voxels, record.track, record.views)
+    draw_scenario(ax, scenario, library, palette, labels=True)
+    draw_belief(ax, scenes, library)
+    if record.track:
+        draw_robot(ax, record.track[-1], colour="#1f77b4")
+    ax.set_title(f"{scenario.name}: {len(scenes)} scenes (dashed), track and views")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def save_mission_gif(
+    path, scenario: Scenario, library: ShapeLibrary, palette, record, max_frames: int = 60
+) -> None:
+    """An animated top-down view of the mission, with the camera frame inset."""
+    from PIL import Image
+
+    frames = []
+    n = len(record.views)
+    picks = np.unique(np.linspace(0, n - 1, min(n, max_frames)).astype(int)) if n else []
+    for k in picks:
+        fig, ax = plt.subplots(figsize=(6, 5), dpi=70)
+        draw_scenario(ax, scenario, library, palette, labels=False)
+        upto = record.views[: k + 1]
+        xy = np.array([[p.x, p.y] for p in upto])
+        ax.plot(xy[:, 0], xy[:, 1], color="#1f77b4", linewidth=1.2)
+        draw_robot(ax, upto[-1], colour="#1f77b4")
+        inset = ax.inset_axes([0.62, 0.62, 0.36, 0.36])
+        inset.imshow(record.thumbnails[k])
+        inset.set_xticks([])
+        inset.set_yticks([])
+        ax.set_title(f"capture {k + 1} of {n}")
+        fig.canvas.draw()
+        frames.append(Image.fromarray(np.asarray(fig.canvas.buffer_rgba())[..., :3]))
+        plt.close(fig)
+    if frames:
+        import io
+
+        buffer = io.BytesIO()
+        frames[0].save(
+            buffer, format="GIF", save_all=True, append_images=frames[1:], duration=400, loop=0
+        )
+        from kbsearch.files import write_atomically
+
+        write_atomically(path, lambda tmp: tmp.write_bytes(buffer.getvalue()))

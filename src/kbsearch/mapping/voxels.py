@@ -90,6 +90,17 @@ class VoxelMap:
             view[touched].astype(np.uint32) + 1, np.iinfo(np.uint16).max
         ).astype(np.uint16)
 
+    def mark_obstacle(self, x: float, y: float, radius: float = 0.12, top: float = 0.4) -> None:
+        """Mark a low column at (x, y) occupied: what a bumper felt, below the camera's view."""
+        r = self.resolution
+        xs = np.arange(x - radius, x + radius + 1e-9, r / 2)
+        ys = np.arange(y - radius, y + radius + 1e-9, r / 2)
+        zs = np.arange(0.1 + r / 2, top, r / 2)
+        grid = np.stack(np.meshgrid(xs, ys, zs, indexing="ij"), axis=-1).reshape(-1, 3)
+        grid = grid[np.hypot(grid[:, 0] - x, grid[:, 1] - y) <= radius]
+        for _ in range(4):  # weigh as several frames' hits, so rays do not clear it at once
+            self._add(self.hits, grid)
+
     # ---- reading the map -------------------------------------------------------------
 
     def states(self) -> np.ndarray:

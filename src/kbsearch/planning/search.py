@@ -182,7 +182,7 @@ def _tokens(waypoints, posed, library, intrinsics, spec, max_tokens) -> tuple[To
         for _, shape, pose in objects:
             key = f"{shape}@{np.round(pose.position[:2], 1)}"
             if counts[key] < n:
-                for j, face in enumerate(library[shape].faces):
+                for face in library[shape].faces:
                     centre = pose.apply(face.corners()).mean(axis=0)
                     uncertain[(face.colour, tuple(np.round(centre, 1)))] = (face.colour, centre)
     found: dict[tuple, set] = {}

@@ -75,7 +75,12 @@ class SimulatedWorld:
         return self._time
 
     def capture(self) -> RGBDFrame:
-        """Render RGB and metric depth (noisy by default) from the robot's camera."""
+        """Render RGB and metric depth (noisy by default); the robot dwells for it."""
+        self._time += self.spec.dwell
+        return self.scan()
+
+    def scan(self) -> RGBDFrame:
+        """Render RGB and metric depth (noisy by default) from the robot's camera, now."""
         rgb, depth = self.render_rgbd()
         invalid = (depth < self.spec.min_range) | (depth > self.spec.max_range)
         if self.spec.depth_noise:
@@ -83,7 +88,6 @@ class SimulatedWorld:
                 depth
             ).astype(np.float32)
         depth[invalid] = np.nan  # judged on the true depth: noise does not bring the sky in
-        self._time += self.spec.dwell
         return RGBDFrame(
             rgb, depth.astype(np.float32), self.intrinsics(), self.camera_pose(), self._time
         )

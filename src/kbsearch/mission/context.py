@@ -1,0 +1,213 @@
+"""What every strategy uses: sensing and belief updates, moving, the clock, and the record.
+
+Mission time is the robot's simulated motion and dwell time plus the
+measured compute time (planning, perception and mapping, KB updates),
+unless compute time is left out for exact repeatability.
+"""
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from kbsearch.belief import Belief
+from kbsearch.geometry import Pose2D
+from kbsearch.mapping import VoxelMap
+from kbsearch.navigation import path_length, plan_path
+from kbsearch.perception import FaceDetector
+from kbsearch.robot import FollowResult
+from kbsearch.world.spec import RobotSpec
+
+
+class MissionOver(Exception):
+    """Raised inside a strategy when the mission has ended (found, false find, timeout)."""
+
+
+@dataclass
+class Record:
+    """Everything a mission did, for its result, log and pictures."""
+
+    captures: int = 0
+    replans: int = 0
+    planner_calls: int = 0
+    planner_fallbacks: int = 0
+    motion_s: float = 0.0
+    planning_s: float = 0.0
+    perception_s: float = 0.0
+    kb_s: float = 0.0
+    path_length_m: float = 0.0
+    scenes_max: int = 0
+    events: list[str] = field(default_factory=list)
+    scenes_over_time: list[tuple[float, int]] = field(default_factory=list)
+    track: list[Pose2D] = field(default_factory=list)
+    views: list[Pose2D] = field(default_factory=list)
+    thumbnails: list[np.ndarray] = field(default_factory=list)
+    observations: int = 0
+    unexplained: int = 0
+
+
+class MissionContext:
+    """The robot, the senses and the belief of one mission, and its record."""
+
+    def __init__(
+        self,
+        robot,
+        spec: RobotSpec,
+        belief: Belief,
+        voxels: VoxelMap,
+        detector: FaceDetector,
+        target_truth: Pose2D,
+        time_limit: float,
+        count_compute: bool,
+        rng: np.random.Generator,
+        progress=None,
+    ):
+        self.robot, self.spec, self.belief, self.voxels = robot, spec, belief, voxels
+        self.detector, self.truth, self.time_limit = detector, target_truth, time_limit
+        self.count_compute, self.rng, self.progress = count_compute, rng, progress
+        self.record = Record()
+        self.record.track.append(robot.pose())
+        self.outcome: str | None = None
+        self.found_at: Pose2D | None = None
+
+    # ---- time ------------------------------------------------------------------------
+
+    def compute_s(self) -> float:
+        r = self.record
+        return r.planning_s + r.perception_s + r.kb_s
+
+    def mission_time(self) -> float:
+        return self.robot.clock() + (self.compute_s() if self.count_compute else 0.0)
+
+    def log(self, text: str) -> None:
+        self.record.events.append(f"{self.mission_time():8.1f} s  {text}")
+
+    def check_time(self) -> None:
+        if self.outcome is None and self.mission_time() >= self.time_limit:
+            self.outcome = "timeout"
+            self.log("time limit reached")
+        if self.outcome is not None:
+            raise MissionOver(self.outcome)
+
+    # ---- sensing -----------------------------------------------------------------------
+
+    def sense(self) -> list:
+        """Capture, detect faces, integrate the map, update the KB; check for the target."""
+        self.check_time()
+        r = self.record
+        frame = self.robot.capture()
+        start = time.perf_counter()
+        faces = self.detector.detect(frame)
+        self.voxels.integrate(frame)
+        r.perception_s += time.perf_counter() - start
+        update = self.belief.add_view(faces, frame.camera)
+        r.kb_s += update.seconds
+        r.captures += 1
+        r.observations += update.faces
+        r.unexplained += update.unexplained
+        r.scenes_max = max(r.scenes_max, update.scenes)
+        r.scenes_over_time.append((self.mission_time(), update.scenes))
+        pose = self.robot.pose()
+        r.views.append(pose)
+        r.thumbnails.append(frame.rgb[::4, ::4].copy())
+        self.log(
+            f"capture {r.captures} at ({pose.x:.2f}, {pose.y:.2f}): {len(faces)} faces "
+            f"({sum(f.complete for f in faces)} complete), {update.scenes} scenes, "
+            f"{update.pruned} pruned"
+        )
+        if self.progress:
+            self.progress(self)
+        self.check_target()
+        return faces
+
+    def check_target(self) -> None:
+        start = time.perf_counter()
+        located = self.belief.target_location()
+        self.record.kb_s += time.perf_counter() - start
+        if located is None:
+            return
+        self.found_at = located
+        off = np.hypot(located.x - self.truth.x, located.y - self.truth.y)
+        turn = abs(
+            np.arctan2(np.sin(located.yaw - self.truth.yaw), np.cos(located.yaw - self.truth.yaw))
+        )
+        self.outcome = "found" if off <= 0.25 and turn <= np.radians(15) else "false_find"
+        self.log(
+            f"target located at ({located.x:.2f}, {located.y:.2f}): {self.outcome} "
+            f"({off:.2f} m, {np.degrees(turn):.0f} deg from the truth)"
+        )
+        raise MissionOver(self.outcome)
+
+    # ---- moving ------------------------------------------------------------------------
+
+    def go_to(self, goal: Pose2D) -> bool:
+        """Drive to ``goal`` through the navigation grid; False when no path or blocked."""
+        self.check_time()
+        start = time.perf_counter()
+        grid = self.voxels.navigation_grid(self.spec.radius + 0.04)
+        here = self.robot.pose()
+        path = plan_path(grid, here, goal, self.voxels.resolution)
+        self.record.planning_s += time.perf_counter() - start
+        if path is None:
+            self.log(f"no path to ({goal.x:.2f}, {goal.y:.2f})")
+            return False
+        before = self.robot.clock()
+        result = self.follow_mapping(path)
+        self.record.motion_s += self.robot.clock() - before
+        self.record.path_length_m += result.distance
+        self.record.track += (
+            [p for p in path[: result.failed_step]] if not result.completed else list(path)
+        )
+        self.record.track.append(result.pose)
+        if not result.completed:
+            ahead = self.spec.radius + 0.12
+            p = result.pose
+            self.voxels.mark_obstacle(
+                p.x + ahead * np.cos(p.yaw), p.y + ahead * np.sin(p.yaw), radius=0.06
+            )
+            self.log(
+                f"move to ({goal.x:.2f}, {goal.y:.2f}) blocked at "
+                f"({p.x:.2f}, {p.y:.2f}); the bumper marks the map"
+            )
+        return result.completed
+
+    def follow_mapping(self, path: list[Pose2D], every: float = 0.5):
+        """Follow ``path`` in pieces of at most ``every`` metres, mapping from the stream."""
+        pieces, here = [], self.robot.pose()
+        for goal in path:
+            n = max(1, int(np.ceil(np.hypot(goal.x - here.x, goal.y - here.y) / every)))
+            heading = np.arctan2(goal.y - here.y, goal.x - here.x)
+            for k in range(1, n):
+                pieces.append(
+                    Pose2D(
+                        here.x + (goal.x - here.x) * k / n,
+                        here.y + (goal.y - here.y) * k / n,
+                        heading,
+                    )
+                )
+            pieces.append(goal)
+            here = goal
+        distance = 0.0
+        for index, piece in enumerate(pieces):
+            result = self.robot.follow([piece])
+            distance += result.distance
+            start = time.perf_counter()
+            self.voxels.integrate(self.robot.scan())
+            self.record.perception_s += time.perf_counter() - start
+            if not result.completed:
+                failed = (
+                    next(i for i, p in enumerate(path) if p == piece) if piece in path else index
+                )
+                return FollowResult(False, result.pose, failed, distance)
+        return FollowResult(True, self.robot.pose(), None, distance)
+
+    def turn_to(self, yaw: float) -> None:
+        here = self.robot.pose()
+        before = self.robot.clock()
+        self.robot.follow([Pose2D(here.x, here.y, yaw)])
+        self.record.motion_s += self.robot.clock() - before
+
+    def planned_length(self, goal: Pose2D) -> float | None:
+        grid = self.voxels.navigation_grid(self.spec.radius + 0.04)
+        path = plan_path(grid, self.robot.pose(), goal, self.voxels.resolution)
+        return None if path is None else path_length(self.robot.pose(), path)

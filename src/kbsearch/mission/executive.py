@@ -1,0 +1,200 @@
+"""The executive: one mission of a strategy in a scenario, and everything it leaves behind.
+
+A mission is a function of (scenario, strategy, seed): every random choice
+draws from generators spawned from the seed. Its output folder holds
+result.json, events.log, the KB snapshot (kb.ttl), the generated PDDL,
+map.png and mission.gif. The result is written even when the mission
+fails or is interrupted, and every file is written atomically.
+"""
+
+import json
+import sys
+import tempfile
+import time
+import traceback
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from kbsearch.belief import Belief
+from kbsearch.errors import KbsearchError
+from kbsearch.files import write_text_atomically
+from kbsearch.loading import open_scenario
+from kbsearch.mapping import VoxelMap
+from kbsearch.mission import strategies
+from kbsearch.mission.context import MissionContext, MissionOver
+from kbsearch.perception import FaceDetector
+from kbsearch.planning.planners import make_planner
+from kbsearch.world.sim import SimulatedWorld
+from kbsearch.world.spec import DEFAULT_ROBOT
+
+STRATEGIES = {
+    "planned": strategies.planned,
+    "reactive": strategies.reactive,
+    "frontier": strategies.frontier,
+}
+
+
+@dataclass(frozen=True)
+class MissionConfig:
+    scenario: Path
+    strategy: str = "planned"
+    seed: int = 0
+    out: Path | None = None
+    time_limit: float = 1800.0  # s of mission time
+    count_compute: bool = True
+    max_scenes: int = 500
+    planner: str = "fd"
+    progress: bool = False
+    pictures: bool = True
+
+
+class Mission:
+    """Runs one mission; ``result`` holds its figures afterwards."""
+
+    def __init__(self, config: MissionConfig):
+        if config.strategy not in STRATEGIES:
+            raise KbsearchError(
+                f"unknown strategy {config.strategy!r}; use one of {', '.join(STRATEGIES)}"
+            )
+        self.config = config
+        self.result: dict = {}
+
+    def run(self) -> dict:
+        c = self.config
+        world_rng, detector_rng, strategy_rng = np.random.default_rng(c.seed).spawn(3)
+        loaded = open_scenario(c.scenario)
+        scenario = loaded.scenario
+        planner = make_planner(c.planner)
+        started = time.perf_counter()
+        with SimulatedWorld(scenario, loaded.library, loaded.palette, world_rng) as world:
+            voxels = VoxelMap(scenario.aoi)
+            belief = Belief(
+                loaded.kb,
+                loaded.library,
+                scenario.target,
+                scenario.aoi,
+                c.max_scenes,
+                voxels,
+                world.intrinsics(),
+            )
+            ctx = MissionContext(
+                world,
+                DEFAULT_ROBOT,
+                belief,
+                voxels,
+                FaceDetector(loaded.palette, detector_rng),
+                scenario.target_object().pose,
+                c.time_limit,
+                c.count_compute,
+                strategy_rng,
+                _progress if c.progress else None,
+            )
+            error = None
+            with tempfile.TemporaryDirectory(prefix="kbsearch-pddl-") as scratch:
+                pddl = (c.out / "pddl") if c.out is not None else Path(scratch)
+                pddl.mkdir(parents=True, exist_ok=True)
+                try:
+                    ctx.log(f"{c.strategy} mission in {scenario.name}, seed {c.seed}")
+                    ctx.sense()
+                    STRATEGIES[c.strategy](ctx, planner=planner, pddl=pddl)
+                except MissionOver:
+                    pass
+                except KeyboardInterrupt:
+                    error = "interrupted by the user"
+                except Exception as exc:  # noqa: BLE001 - any failure still writes a result
+                    error = f"{type(exc).__name__}: {exc}"
+                    ctx.log("error: " + "".join(traceback.format_exception_only(exc)).strip())
+            self.result = self._result(ctx, error, time.perf_counter() - started)
+            if c.out is not None:
+                self._write(ctx, loaded)
+        return self.result
+
+    def _result(self, ctx: MissionContext, error: str | None, wall: float) -> dict:
+        r, c = ctx.record, self.config
+        outcome = "error" if error else (ctx.outcome or "timeout")
+        compute = ctx.compute_s()
+        mission_time = ctx.mission_time()
+        found = ctx.found_at
+        return {
+            "scenario": str(c.scenario),
+            "strategy": c.strategy,
+            "seed": c.seed,
+            "outcome": outcome,
+            "error": error,
+            "mission_time_s": mission_time,
+            "motion_s": r.motion_s,
+            "dwell_s": ctx.robot.clock() - r.motion_s,
+            "planning_s": r.planning_s,
+            "perception_s": r.perception_s,
+            "kb_s": r.kb_s,
+            "compute_counted": c.count_compute,
+            "compute_share": compute / mission_time if mission_time and c.count_compute else 0.0,
+            "replans": r.replans,
+            "planner_calls": r.planner_calls,
+            "planner_fallbacks": r.planner_fallbacks,
+            "scenes_max": r.scenes_max,
+            "scenes_final": ctx.belief.scene_count(),
+            "belief_exact": ctx.belief.exact(),
+            "captures": r.captures,
+            "observations": r.observations,
+            "unexplained_faces": r.unexplained,
+            "path_length_m": r.path_length_m,
+            "target_truth": list(ctx.truth),
+            "target_found_at": list(found) if found else None,
+            "scenes_over_time": r.scenes_over_time,
+            "wall_s": wall,
+        }
+
+    def _write(self, ctx: MissionContext, loaded) -> None:
+        out = self.config.out
+        out.mkdir(parents=True, exist_ok=True)
+        write_text_atomically(out / "result.json", json.dumps(self.result, indent=1) + "\n")
+        write_text_atomically(out / "events.log", "\n".join(ctx.record.events) + "\n")
+        try:
+            ctx.belief.kb.save_snapshot(out / "kb.ttl")
+        except KbsearchError as error:
+            ctx.log(f"no snapshot: {error}")
+        if self.config.pictures:
+            from kbsearch import viz
+
+            viz.save_mission_map(
+                out / "map.png",
+                loaded.scenario,
+                loaded.library,
+                loaded.palette,
+                ctx.voxels,
+                ctx.record,
+                ctx.belief.scenes(),
+            )
+            viz.save_mission_gif(
+                out / "mission.gif", loaded.scenario, loaded.library, loaded.palette, ctx.record
+            )
+
+
+def _progress(ctx: MissionContext) -> None:
+    r = ctx.record
+    print(
+        f"\rstep {r.captures:4d}  mission time {ctx.mission_time():7.1f} s  "
+        f"scenes {ctx.belief.scene_count():4d}  replans {r.replans:3d}",
+        end="",
+        file=sys.stderr,
+        flush=True,
+    )
+
+
+def run_mission(config: MissionConfig) -> dict:
+    """Run one mission and return its result (also written to ``config.out``)."""
+    return Mission(config).run()
+
+
+def summary_line(result: dict) -> str:
+    return (
+        f"{result['strategy']} in {Path(result['scenario']).stem} (seed {result['seed']}): "
+        f"{result['outcome']} after {result['mission_time_s']:.1f} s "
+        f"({result['motion_s']:.1f} s motion, {result['planning_s']:.1f} s planning, "
+        f"{result['perception_s']:.1f} s perception, {result['kb_s']:.1f} s KB), "
+        f"{result['captures']} captures, {result['replans']} replans, "
+        f"up to {result['scenes_max']} scenes, {result['path_length_m']:.1f} m"
+    )

@@ -1,0 +1,232 @@
+"""How to search: the paper's planned system, its reactive baseline, and frontier exploration.
+
+- ``planned``: inspection points weighted by the map, the KB's objects and
+  the best disambiguating face; a contingent plan over the scenes orders
+  navigation, captures and face observations; replan when a move fails or
+  every point has been visited. A planner error falls back to the reactive
+  choice for that round, and says so.
+- ``reactive``: the same detector and a similar point generator, but no KB
+  objects and no disambiguating face; it greedily visits the point with the
+  greatest expected increase in area viewed.
+- ``frontier``: after Yamauchi (1997), go to the nearest frontier between
+  known free floor and unknown floor, look, repeat.
+"""
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+from kbsearch.errors import PlannerError, PlannerMissing
+from kbsearch.files import write_text_atomically
+from kbsearch.geometry import Pose2D, pose_from_2d
+from kbsearch.inspection import InspectionSettings, inspection_points, reachable_cells
+from kbsearch.mission.context import MissionContext
+from kbsearch.navigation import cell_centre
+from kbsearch.planning.grounding import ground
+from kbsearch.planning.online import run_online
+from kbsearch.planning.reader import read_domain, read_problem
+from kbsearch.planning.search import build_search_problem, write_problem
+from kbsearch.planning.translation import translate
+from kbsearch.resources import pddl_dir
+
+REACTIVE = InspectionSettings(known_object_weight=0.0, disambiguating_weight=0.0)
+PLANNING_SCENES = 24  # at most this many scenes (the fewest objects first) go to the planner
+
+
+def _visit_greedily(ctx: MissionContext, points) -> None:
+    reached = 0
+    for point in sorted(points, key=lambda p: -p.weight):
+        if ctx.go_to(point.pose):
+            ctx.sense()
+            reached += 1
+    if not reached:
+        look_around(ctx)
+
+
+def look_around(ctx: MissionContext) -> None:
+    """Turn a quarter and look: what to do when nothing can be reached (time goes on)."""
+    ctx.turn_to(ctx.robot.pose().yaw + np.pi / 2)
+    ctx.sense()
+
+
+def reactive(ctx: MissionContext, **_) -> None:
+    """Visit the points with the largest view of unknown and occupied space, greedily."""
+    first = True
+    while True:
+        ctx.check_time()
+        start = time.perf_counter()
+        points = inspection_points(
+            ctx.rng, ctx.voxels, ctx.robot.pose(), first=first, spec=ctx.spec, settings=REACTIVE
+        )
+        ctx.record.planning_s += time.perf_counter() - start
+        if not first:
+            ctx.record.replans += 1
+        first = False
+        if not points:
+            look_around(ctx)
+            continue
+        _visit_greedily(ctx, points)
+
+
+def frontier(ctx: MissionContext, **_) -> None:
+    """Go to the nearest frontier cell not yet looked from, face the unknown, look; repeat."""
+    looked: list[Pose2D] = []
+    while True:
+        ctx.check_time()
+        start = time.perf_counter()
+        goal = nearest_frontier(ctx, looked)
+        ctx.record.planning_s += time.perf_counter() - start
+        if goal is None:
+            look_around(ctx)
+            continue
+        ctx.record.replans += 1
+        looked.append(goal)
+        if ctx.go_to(goal):
+            ctx.sense()
+        else:
+            look_around(ctx)
+
+
+def nearest_frontier(ctx: MissionContext, looked=(), apart: float = 0.6) -> Pose2D | None:
+    """The nearest reachable free cell next to unknown floor, facing the unknown, at least
+    ``apart`` metres from every pose in ``looked``."""
+    v = ctx.voxels
+    grid = v.navigation_grid(ctx.spec.radius + 0.04)
+    here = ctx.robot.pose()
+    start = (int(here.x / v.resolution), int(here.y / v.resolution))
+    grid[start] = True
+    reach = reachable_cells(grid, start)
+    known = v.known_floor()
+    unknown = ~known
+    near_unknown = np.zeros_like(unknown)
+    near_unknown[1:] |= unknown[:-1]
+    near_unknown[:-1] |= unknown[1:]
+    near_unknown[:, 1:] |= unknown[:, :-1]
+    near_unknown[:, :-1] |= unknown[:, 1:]
+    cells = np.argwhere(reach & known & near_unknown)
+    if len(cells) == 0:
+        return None
+    centres = np.array([cell_centre(c, v.resolution) for c in cells])
+    if looked:
+        seen = np.array([[p.x, p.y] for p in looked])
+        fresh = np.min(np.linalg.norm(centres[:, None] - seen[None], axis=2), axis=1) >= apart
+        if not fresh.any():
+            return None
+        cells, centres = cells[fresh], centres[fresh]
+    distance = np.hypot(centres[:, 0] - here.x, centres[:, 1] - here.y)
+    order = np.argsort(distance)
+    pick = next((i for i in order if distance[i] > 0.5), order[0])
+    x, y = centres[pick]
+    a, b = cells[pick]
+    window = unknown[max(a - 8, 0) : a + 9, max(b - 8, 0) : b + 9]
+    ux, uy = np.argwhere(window).mean(axis=0) + [max(a - 8, 0), max(b - 8, 0)]
+    yaw = float(np.arctan2((uy + 0.5) * v.resolution - y, (ux + 0.5) * v.resolution - x))
+    return Pose2D(float(x), float(y), yaw)
+
+
+class RobotEnvironment:
+    """Carries out the search plan's actions on the robot (an Environment)."""
+
+    def __init__(self, ctx: MissionContext, problem):
+        self.ctx, self.problem = ctx, problem
+        self.tokens = {t.name: t for t in problem.tokens}
+        self.rebuild = False  # a move failed: the round ends and the problem is built anew
+
+    def act(self, action) -> bool:
+        words = action.name.split()
+        if words[0] == "navigate":
+            goal = self.problem.waypoints[int(words[3][1:])]
+            if not self.ctx.go_to(goal):
+                self.ctx.record.replans += 1
+                self.rebuild = True
+                return False
+            return True
+        if words[0] == "sense-view-cone":
+            self.ctx.sense()
+            return True
+        raise PlannerError(f"the search plan has an unknown action {action.name!r}")
+
+    def observe(self, action) -> bool:
+        token = self.tokens[action.name.split()[1]]
+        here = self.ctx.robot.pose()
+        self.ctx.turn_to(float(np.arctan2(token.centre[1] - here.y, token.centre[0] - here.x)))
+        faces = self.ctx.sense()
+        return any(
+            f.colour == token.colour and np.linalg.norm(f.corners.mean(axis=0) - token.centre) < 0.3
+            for f in faces
+        )
+
+    def finished(self) -> bool:
+        return self.rebuild or self.ctx.outcome is not None
+
+
+def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
+    """The paper's system: contingent plans over the scenes, replanned round by round.
+
+    Args:
+        pddl: the folder that keeps each round's generated problem.
+    """
+    domain = read_domain(pddl_dir() / "object-search" / "domain.pddl")
+    first, rounds = True, 0
+    while True:
+        ctx.check_time()
+        rounds += 1
+        if rounds > 1:
+            ctx.record.replans += 1
+        start = time.perf_counter()
+        belief, library = ctx.belief, ctx.belief.library
+        scenes = sorted(belief.scenes(), key=len)[:PLANNING_SCENES]
+        objects = [(library[n], pose_from_2d(p)) for scene in scenes for n, p in scene]
+        targets = belief.face_targets()
+        points = inspection_points(
+            ctx.rng, ctx.voxels, ctx.robot.pose(), objects, targets, first=first, spec=ctx.spec
+        )
+        first = False
+        if not points:
+            ctx.record.planning_s += time.perf_counter() - start
+            look_around(ctx)
+            continue
+        grid = ctx.voxels.navigation_grid(ctx.spec.radius + 0.04)
+        geometry = belief.kb.geometry
+        problem = build_search_problem(
+            f"search-{rounds}",
+            ctx.robot.pose(),
+            [p.pose for p in points],
+            scenes,
+            library,
+            geometry.collider,
+            grid,
+            ctx.voxels.resolution,
+            geometry.intrinsics,
+            ctx.spec,
+        )
+        path = pddl / f"search-{rounds}.pddl"
+        write_text_atomically(path, write_problem(problem))
+        translation = translate(ground(domain, read_problem(path, domain)))
+        ctx.record.planning_s += time.perf_counter() - start
+        ctx.log(
+            f"round {rounds}: {len(points)} inspection points ({len(problem.dropped)} "
+            f"dropped), {problem.scenes} scenes, {len(problem.edges)} edges, "
+            f"{len(problem.tokens)} face tokens"
+        )
+        try:
+            run = run_online(
+                translation,
+                RobotEnvironment(ctx, problem),
+                planner,
+                time_limit=max(1.0, ctx.time_limit - ctx.mission_time()),
+            )
+        except PlannerMissing:
+            raise
+        except PlannerError as error:
+            run, reason = None, str(error)
+        else:
+            reason = run.reason
+            ctx.record.planning_s += run.planner_s
+            ctx.record.planner_calls += run.planner_calls
+            ctx.record.replans += run.replans
+        if run is None or not run.solved:
+            ctx.record.planner_fallbacks += 1
+            ctx.log(f"round {rounds}: the planner failed ({reason}); the reactive choice instead")
+            _visit_greedily(ctx, points)
