@@ -155,10 +155,6 @@ class MissionContext:
         result = self.follow_mapping(path)
         self.record.motion_s += self.robot.clock() - before
         self.record.path_length_m += result.distance
-        self.record.track += (
-            [p for p in path[: result.failed_step]] if not result.completed else list(path)
-        )
-        self.record.track.append(result.pose)
         if not result.completed:
             ahead = self.spec.radius + 0.12
             p = result.pose
@@ -191,6 +187,7 @@ class MissionContext:
         for index, piece in enumerate(pieces):
             result = self.robot.follow([piece])
             distance += result.distance
+            self.record.track.append(self.robot.pose())
             start = time.perf_counter()
             self.voxels.integrate(self.robot.scan())
             self.record.perception_s += time.perf_counter() - start

@@ -1,0 +1,194 @@
+"""Missions: finding the target, repeatability, faults and interruptions, the outputs."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import yaml
+
+from conftest import ROOT, run_cli
+from kbsearch.geometry import Pose2D
+from kbsearch.mission import MissionConfig, run_mission
+
+# One TargetBox; from the start the robot sees its yellow right face and red front:
+# only the target has both, so the first capture can settle it.
+ONE_OBJECT = {
+    "name": "one-object",
+    "aoi": [9.0, 7.0],
+    "robot": [6.3, 1.8, 2.385],
+    "target": "TargetBox",
+    "objects": [{"shape": "TargetBox", "pose": [4.5, 3.5, 0.0]}],
+    "obstacles": [{"size": [2.0, 0.6, 1.0], "pose": [2.0, 6.0, 0.0]}],
+}
+
+
+@pytest.fixture
+def one_object(tmp_path):
+    path = tmp_path / "one-object.yaml"
+    path.write_text(yaml.safe_dump(ONE_OBJECT))
+    return path
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("strategy", ["planned", "reactive", "frontier"])
+def test_a_one_object_scenario_is_found(one_object, tmp_path, strategy):
+    out = tmp_path / strategy
+    result = run_mission(
+        MissionConfig(
+            one_object, strategy, seed=1, out=out, time_limit=300, pictures=strategy == "planned"
+        )
+    )
+    assert result["outcome"] == "found", result["error"]
+    found = result["target_found_at"]
+    assert np.hypot(found[0] - 4.5, found[1] - 3.5) < 0.25
+    saved = json.loads((out / "result.json").read_text())
+    for key in (
+        "outcome",
+        "mission_time_s",
+        "motion_s",
+        "planning_s",
+        "perception_s",
+        "kb_s",
+        "replans",
+        "scenes_max",
+        "captures",
+        "path_length_m",
+    ):
+        assert key in saved
+    assert (out / "events.log").read_text().strip()
+    assert (out / "kb.ttl").stat().st_size > 0
+    if strategy == "planned":
+        assert (out / "map.png").read_bytes()[:4] == b"\x89PNG"
+        assert (out / "mission.gif").read_bytes()[:3] == b"GIF"
+
+
+@pytest.mark.slow
+def test_the_same_seed_without_compute_time_gives_the_same_result(tmp_path):
+    scenario = ROOT / "sim" / "scenarios" / "paper" / "s2.yaml"
+    results = []
+    for k in range(2):
+        done = run_cli(
+            "run",
+            str(scenario),
+            "--strategy",
+            "reactive",
+            "--seed",
+            "3",
+            "--time-limit",
+            "90",
+            "--no-compute-time",
+            "--no-pictures",
+            "--out",
+            str(tmp_path / f"r{k}"),
+            timeout=600,
+        )
+        assert done.returncode in (0, 1), done.stderr
+        result = json.loads((tmp_path / f"r{k}" / "result.json").read_text())
+        for key in ("wall_s", "planning_s", "perception_s", "kb_s", "compute_share"):
+            result.pop(key)
+        results.append(result)
+    assert results[0] == results[1]
+    assert results[0]["captures"] > 1
+
+
+@pytest.mark.slow
+def test_an_interrupted_mission_still_writes_its_result(tmp_path):
+    out = tmp_path / "interrupted"
+    process = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "kbsearch",
+            "run",
+            str(ROOT / "sim/scenarios/paper/s3.yaml"),
+            "--strategy",
+            "reactive",
+            "--no-pictures",
+            "--out",
+            str(out),
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    time.sleep(12)
+    process.send_signal(signal.SIGINT)
+    process.communicate(timeout=120)
+    result = json.loads((out / "result.json").read_text())
+    assert result["outcome"] == "error" and result["error"] == "interrupted by the user"
+    assert result["captures"] >= 1
+    assert not list(out.glob(".*.tmp"))
+
+
+def test_a_failing_part_ends_the_mission_with_a_written_failure(tmp_path):
+    # The planned strategy with FF, which this machine does not have; the robot starts
+    # facing away from the target, so the first round must call the planner.
+    scenario = tmp_path / "away.yaml"
+    scenario.write_text(yaml.safe_dump({**ONE_OBJECT, "robot": [6.3, 1.8, -0.756]}))
+    env = {**os.environ, "PATH": str(tmp_path)}
+    out = tmp_path / "failed"
+    done = run_cli(
+        "run",
+        str(scenario),
+        "--planner",
+        "ff",
+        "--no-pictures",
+        "--out",
+        str(out),
+        "--time-limit",
+        "60",
+        env=env,
+        timeout=300,
+    )
+    result = json.loads((out / "result.json").read_text())
+    assert result["outcome"] == "error" and "no ff binary" in result["error"]
+    assert done.returncode == 1 and "mission failed" in done.stderr
+
+
+def test_a_blocked_move_is_reported_and_marks_the_map(tmp_path):
+    from kbsearch.belief import Belief
+    from kbsearch.loading import open_scenario
+    from kbsearch.mapping import OCCUPIED, VoxelMap
+    from kbsearch.mission.context import MissionContext
+    from kbsearch.perception import FaceDetector
+    from kbsearch.world.sim import SimulatedWorld
+    from kbsearch.world.spec import DEFAULT_ROBOT
+
+    path = tmp_path / "wall.yaml"
+    path.write_text(
+        yaml.safe_dump(
+            {
+                **ONE_OBJECT,
+                "robot": [1.0, 3.5, 0.0],
+                "objects": [{"shape": "TargetBox", "pose": [2.2, 3.5, 1.5708]}],
+                "obstacles": [],
+            }
+        )
+    )
+    loaded = open_scenario(path)
+    rng = np.random.default_rng(0)
+    with SimulatedWorld(loaded.scenario, loaded.library, loaded.palette, rng) as world:
+        voxels = VoxelMap(loaded.scenario.aoi)
+        belief = Belief(loaded.kb, loaded.library, "TargetBox", loaded.scenario.aoi, voxels=voxels)
+        ctx = MissionContext(
+            world,
+            DEFAULT_ROBOT,
+            belief,
+            voxels,
+            FaceDetector(loaded.palette, rng),
+            Pose2D(2.2, 3.5, 1.5708),
+            600,
+            True,
+            rng,
+        )
+        # The box is below the camera's view at this range: only the bumper finds it.
+        assert not ctx.go_to(Pose2D(4.0, 3.5, 0.0))
+        assert world.pose().x < 2.2 - 0.15
+        ahead = [[world.pose().x + 0.3, 3.5, 0.2]]
+        assert voxels.state_at(np.array(ahead))[0] == OCCUPIED
+        assert "blocked" in ctx.record.events[-1]
