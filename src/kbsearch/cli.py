@@ -160,9 +160,24 @@ BENCHMARKS = ("kb", "world", "perception", "belief", "planner")
 def cmd_bench(args: argparse.Namespace) -> int:
     """Run component benchmarks and write each one's figures to a results file."""
     import importlib
+    import json
 
     from kbsearch.experiment.results import write_results
 
+    if args.target == "missions":
+        from kbsearch.experiment import bench_missions
+
+        summary = bench_missions.run(
+            args.out / "missions.jsonl",
+            args.suite,
+            tuple(args.strategies.split(",")),
+            args.trials,
+            args.jobs,
+            args.time_limit,
+            not args.no_resume,
+        )
+        print(json.dumps(summary, indent=1))
+        return 0
     names = BENCHMARKS if args.target == "all" else (args.target,)
     for name in names:
         module = importlib.import_module(f"kbsearch.experiment.bench_{name}")
@@ -241,7 +256,19 @@ def build_parser() -> argparse.ArgumentParser:
     plan.set_defaults(run=cmd_plan)
 
     bench = sub.add_parser("bench", help="measure the components; write results files")
-    bench.add_argument("target", choices=["all", *BENCHMARKS], nargs="?", default="all")
+    bench.add_argument(
+        "target",
+        choices=["all", *BENCHMARKS, "missions"],
+        nargs="?",
+        default="all",
+        help="a component, or missions over a suite",
+    )
+    bench.add_argument("--suite", default="paper", help="missions: paper, scaling or a FILE")
+    bench.add_argument("--strategies", default="planned,reactive")
+    bench.add_argument("--trials", type=int, default=5)
+    bench.add_argument("--jobs", type=int, default=2)
+    bench.add_argument("--time-limit", type=float, default=1800.0, metavar="S")
+    bench.add_argument("--no-resume", action="store_true", help="run trials already done")
     bench.add_argument("--out", type=Path, default=Path("results"), metavar="DIR")
     bench.set_defaults(run=cmd_bench)
     return parser
