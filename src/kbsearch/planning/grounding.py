@@ -64,13 +64,13 @@ class _Grounder:
         self.domain, self.problem = domain, problem
         self.objects = {**domain.constants, **problem.objects}
         self.functions = {f.fluent: f.value for f in problem.init if isinstance(f, pddl.Assign)}
-        changed = {a.predicate for act in domain.actions for a in _effect_atoms(act.effect)}
+        changed = {a.predicate for act in domain.actions for a in pddl.effect_atoms(act.effect)}
         self.changed = changed
         uncertain_predicates = {
             a.predicate
             for f in problem.init
             if not isinstance(f, pddl.Atom | pddl.Assign)
-            for a in _atoms(f)
+            for a in pddl.atoms(f)
         }
         self.rigid = set(domain.predicates) - changed - uncertain_predicates
         self.known = {f for f in problem.init if isinstance(f, pddl.Atom)}
@@ -302,32 +302,6 @@ def _top_literals(formula) -> list[Literal]:
         return [(formula.arg, False)]
     if isinstance(formula, pddl.Atom):
         return [(formula, True)]
-    return []
-
-
-def _atoms(formula) -> list[pddl.Atom]:
-    if isinstance(formula, pddl.Atom):
-        return [formula]
-    if isinstance(formula, pddl.Not):
-        return _atoms(formula.arg)
-    if isinstance(formula, pddl.And | pddl.Or | pddl.OneOf):
-        return [a for f in formula.args for a in _atoms(f)]
-    if isinstance(formula, pddl.Unknown):
-        return [formula.atom]
-    return []
-
-
-def _effect_atoms(formula) -> list[pddl.Atom]:
-    if isinstance(formula, pddl.Atom):
-        return [formula]
-    if isinstance(formula, pddl.Not):
-        return _effect_atoms(formula.arg)
-    if isinstance(formula, pddl.And):
-        return [a for f in formula.args for a in _effect_atoms(f)]
-    if isinstance(formula, pddl.Forall):
-        return _effect_atoms(formula.body)
-    if isinstance(formula, pddl.When):
-        return _effect_atoms(formula.effect)
     return []
 
 

@@ -127,3 +127,39 @@ class Problem:
     goal: Formula
     hidden: tuple[frozenset[Atom], ...] = field(default=())  # true atoms of each hidden state
     metric: str | None = None  # "minimize (total-cost)" when given
+
+
+def atoms(formula) -> list[Atom]:
+    """Return every atom in a formula (not those inside Increase amounts)."""
+    if formula is None:
+        return []
+    if isinstance(formula, Atom):
+        return [formula]
+    if isinstance(formula, Not):
+        return atoms(formula.arg)
+    if isinstance(formula, And | Or | OneOf):
+        return [a for f in formula.args for a in atoms(f)]
+    if isinstance(formula, Imply):
+        return atoms(formula.antecedent) + atoms(formula.consequent)
+    if isinstance(formula, Exists | Forall):
+        return atoms(formula.body)
+    if isinstance(formula, When):
+        return atoms(formula.condition) + atoms(formula.effect)
+    if isinstance(formula, Unknown):
+        return [formula.atom]
+    return []
+
+
+def effect_atoms(formula) -> list[Atom]:
+    """Return the atoms an effect sets or clears."""
+    if isinstance(formula, Atom):
+        return [formula]
+    if isinstance(formula, Not):
+        return effect_atoms(formula.arg)
+    if isinstance(formula, And):
+        return [a for f in formula.args for a in effect_atoms(f)]
+    if isinstance(formula, Forall):
+        return effect_atoms(formula.body)
+    if isinstance(formula, When):
+        return effect_atoms(formula.effect)
+    return []

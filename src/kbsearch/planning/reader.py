@@ -209,7 +209,7 @@ class _Reader:
         for action in domain.actions:
             names = {p for p, _ in action.parameters}
             for part in (action.precondition, action.effect, action.observe):
-                for atom in _atoms(part):
+                for atom in pddl.atoms(part):
                     self.check_atom(
                         domain, atom, names | set(domain.constants), top, f"action {action.name}"
                     )
@@ -268,9 +268,9 @@ class _Reader:
                 )
             names = set(objects) | set(domain.constants)
             for fact in init:
-                for atom in _atoms(fact):
+                for atom in pddl.atoms(fact):
                     self.check_atom(domain, atom, names, top, ":init")
-            for atom in _atoms(goal):
+            for atom in pddl.atoms(goal):
                 self.check_atom(domain, atom, names, top, ":goal")
         return pddl.Problem(
             str(name), domain_name or "", objects, tuple(init), goal, tuple(hidden), metric
@@ -279,27 +279,6 @@ class _Reader:
 
 def _is_bound_variable(arg: str) -> bool:
     return arg.startswith("?")  # quantified variables; their scope is not tracked here
-
-
-def _atoms(formula) -> list[pddl.Atom]:
-    """Return every atom in a formula (not those inside Increase amounts)."""
-    if formula is None:
-        return []
-    if isinstance(formula, pddl.Atom):
-        return [formula]
-    if isinstance(formula, pddl.Not):
-        return _atoms(formula.arg)
-    if isinstance(formula, pddl.And | pddl.Or | pddl.OneOf):
-        return [a for f in formula.args for a in _atoms(f)]
-    if isinstance(formula, pddl.Imply):
-        return _atoms(formula.antecedent) + _atoms(formula.consequent)
-    if isinstance(formula, pddl.Exists | pddl.Forall):
-        return _atoms(formula.body)
-    if isinstance(formula, pddl.When):
-        return _atoms(formula.condition) + _atoms(formula.effect)
-    if isinstance(formula, pddl.Unknown):
-        return [formula.atom]
-    return []
 
 
 def _show(item) -> str:
