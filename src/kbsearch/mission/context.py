@@ -61,10 +61,12 @@ class MissionContext:
         count_compute: bool,
         rng: np.random.Generator,
         progress=None,
+        observe_while_moving: bool = True,
     ):
         self.robot, self.spec, self.belief, self.voxels = robot, spec, belief, voxels
         self.detector, self.truth, self.time_limit = detector, target_truth, time_limit
         self.count_compute, self.rng, self.progress = count_compute, rng, progress
+        self.observe_while_moving = observe_while_moving
         self.record = Record()
         self.record.track.append(robot.pose())
         self.outcome: str | None = None
@@ -188,15 +190,30 @@ class MissionContext:
             result = self.robot.follow([piece])
             distance += result.distance
             self.record.track.append(self.robot.pose())
-            start = time.perf_counter()
-            self.voxels.integrate(self.robot.scan())
-            self.record.perception_s += time.perf_counter() - start
+            self.glance()
             if not result.completed:
                 failed = (
                     next(i for i, p in enumerate(path) if p == piece) if piece in path else index
                 )
                 return FollowResult(False, result.pose, failed, distance)
         return FollowResult(True, self.robot.pose(), None, distance)
+
+    def glance(self) -> None:
+        """Take a frame from the camera's stream while moving: map it and, when
+        ``observe_while_moving``, detect faces in it too (no stop, no dwell)."""
+        frame = self.robot.scan()
+        start = time.perf_counter()
+        self.voxels.integrate(frame)
+        faces = self.detector.detect(frame) if self.observe_while_moving else []
+        self.record.perception_s += time.perf_counter() - start
+        if any(f.complete for f in faces):
+            update = self.belief.add_view(faces, frame.camera)
+            self.record.kb_s += update.seconds
+            self.record.observations += update.faces
+            self.record.unexplained += update.unexplained
+            self.record.scenes_max = max(self.record.scenes_max, update.scenes)
+            self.record.scenes_over_time.append((self.mission_time(), update.scenes))
+            self.check_target()
 
     def turn_to(self, yaw: float) -> None:
         here = self.robot.pose()

@@ -48,6 +48,8 @@ class MissionConfig:
     planner: str = "fd"
     progress: bool = False
     pictures: bool = True
+    #: detect faces in the camera stream while moving, not only at captures
+    observe_while_moving: bool = True
 
 
 class Mission:
@@ -90,6 +92,7 @@ class Mission:
                 c.count_compute,
                 strategy_rng,
                 _progress if c.progress else None,
+                c.observe_while_moving,
             )
             error = None
             with tempfile.TemporaryDirectory(prefix="kbsearch-pddl-") as scratch:
