@@ -4,12 +4,12 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT
+from kbsearch.resources import clg_dir
 from kbsearch.errors import PddlError
 from kbsearch.planning import pddl
 from kbsearch.planning.reader import read_domain, read_hidden, read_problem
 
-CLG = ROOT.parent / "shared" / "benchmarks" / "contingent" / "clg"
+CLG = clg_dir()  # ../shared/benchmarks/contingent/clg, or $KBSEARCH_CLG
 INSTANCES = sorted(p.parent for p in CLG.glob("*/*/p.pddl"))
 
 DOMAIN = """(define (domain tiny)
@@ -34,7 +34,7 @@ def write(tmp_path: Path, name: str, text: str) -> Path:
 
 
 def test_the_benchmarks_are_there():
-    assert len(INSTANCES) >= 50, f"expected the CLG benchmarks in {CLG}"
+    assert len(INSTANCES) >= 50, f"expected the CLG benchmarks in {CLG} (set KBSEARCH_CLG)"
 
 
 @pytest.mark.parametrize("instance", INSTANCES, ids=lambda p: p.name)

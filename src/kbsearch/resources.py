@@ -42,3 +42,16 @@ def sim_dir() -> Path:
 def pddl_dir() -> Path:
     """Return the folder of the hand-written PDDL."""
     return data_root() / "planning" / "pddl"
+
+
+def clg_dir() -> Path:
+    """Return the CLG contingent benchmarks: $KBSEARCH_CLG, or shared/ beside the checkout."""
+    import os
+
+    if os.environ.get("KBSEARCH_CLG"):
+        return Path(os.environ["KBSEARCH_CLG"])
+    for parent in [Path.cwd(), _SOURCE_ROOT, *_SOURCE_ROOT.parents]:
+        candidate = parent.parent / "shared" / "benchmarks" / "contingent" / "clg"
+        if candidate.is_dir():
+            return candidate
+    return _SOURCE_ROOT.parent / "shared" / "benchmarks" / "contingent" / "clg"

@@ -7,7 +7,6 @@ processes; the results file is rewritten after each one, so an
 interrupted run keeps what it finished.
 """
 
-import os
 import statistics
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -18,6 +17,7 @@ import numpy as np
 from kbsearch.experiment.results import write_results
 from kbsearch.planning.contingent import solve_files
 from kbsearch.planning.planners import FastDownward
+from kbsearch.resources import clg_dir
 
 OFFLINE = (
     "doors5",
@@ -34,13 +34,8 @@ OFFLINE = (
 
 
 def clg_root() -> Path:
-    """Return the shared CLG benchmark folder, beside the repository."""
-    here = Path(__file__).resolve()
-    for parent in here.parents:
-        candidate = parent.parent / "shared" / "benchmarks" / "contingent" / "clg"
-        if candidate.is_dir():
-            return candidate
-    return Path(os.environ.get("KBSEARCH_CLG", "../shared/benchmarks/contingent/clg"))
+    """Return the CLG benchmark folder."""
+    return clg_dir()
 
 
 def instances(root: Path) -> list[Path]:
