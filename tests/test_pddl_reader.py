@@ -4,10 +4,10 @@ from pathlib import Path
 
 import pytest
 
-from kbsearch.resources import clg_dir
 from kbsearch.errors import PddlError
 from kbsearch.planning import pddl
 from kbsearch.planning.reader import read_domain, read_hidden, read_problem
+from kbsearch.resources import clg_dir
 
 CLG = clg_dir()  # ../shared/benchmarks/contingent/clg, or $KBSEARCH_CLG
 INSTANCES = sorted(p.parent for p in CLG.glob("*/*/p.pddl"))
