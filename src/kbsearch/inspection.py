@@ -84,11 +84,13 @@ def weigh(
     spec: RobotSpec,
     settings: InspectionSettings,
     structure: np.ndarray | None = None,
+    occupied: np.ndarray | None = None,
 ) -> float:
     """The weight of one candidate's view cone.
 
     Args:
         structure: (nx, ny) columns of walls and containers, whose voxels weigh nothing.
+        occupied: (nx, ny, nz) occupied voxels, which may hide a target face.
     """
     points = cone_points(pose, rays, ranges, spec.camera_height)
     shape = points.shape
@@ -111,9 +113,38 @@ def weigh(
         inside = _inside_objects(flat, objects).reshape(shape[:2])
         weight += settings.known_object_weight * float((visible & inside).sum())
     for corners in targets:
-        if sees_whole(pose, corners, spec):
+        if sees_whole(pose, corners, spec) and clear_view(
+            pose, corners, spec, occupied, voxels.resolution
+        ):
             weight += settings.disambiguating_weight * 100.0
     return weight
+
+
+def clear_view(
+    pose: Pose2D,
+    corners: np.ndarray,
+    spec: RobotSpec,
+    occupied: np.ndarray | None,
+    resolution: float,
+    near_face: float = 0.2,
+) -> bool:
+    """Whether nothing the map holds stands between the camera and the face's corners."""
+    if occupied is None:
+        return True
+    eye = np.array([pose.x, pose.y, spec.camera_height])
+    targets = np.vstack([corners, corners.mean(axis=0)])
+    for target in targets:
+        length = float(np.linalg.norm(target - eye))
+        n = int(length / (resolution / 2))
+        if n < 2:
+            continue
+        t = np.linspace(0.0, 1.0, n)[: -max(1, int(near_face / (resolution / 2)))]
+        samples = eye + np.outer(t, target - eye)
+        index = (samples / resolution).astype(int)
+        inside = ((index >= 0) & (index < occupied.shape)).all(axis=1)
+        if occupied[tuple(index[inside].T)].any():
+            return False
+    return True
 
 
 def sees_whole(
@@ -212,11 +243,21 @@ def inspection_points(
     else:
         rays, ranges = cone_rays(spec, settings)
         top = int(np.ceil(settings.structure_height / voxels.resolution))
-        structure = (voxels.states()[:, :, top:] == OCCUPIED).any(axis=2)
+        occupied = voxels.states() == OCCUPIED
+        structure = occupied[:, :, top:].any(axis=2)
         weights = np.array(
             [
                 weigh(
-                    p, voxels, list(objects), list(targets), rays, ranges, spec, settings, structure
+                    p,
+                    voxels,
+                    list(objects),
+                    list(targets),
+                    rays,
+                    ranges,
+                    spec,
+                    settings,
+                    structure,
+                    occupied,
                 )
                 for p in candidates
             ]

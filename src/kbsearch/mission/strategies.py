@@ -21,6 +21,7 @@ from kbsearch.errors import PlannerError, PlannerMissing
 from kbsearch.files import write_text_atomically
 from kbsearch.geometry import Pose2D, pose_from_2d
 from kbsearch.inspection import InspectionSettings, inspection_points, reachable_cells
+from kbsearch.mapping import OCCUPIED
 from kbsearch.mission.context import MissionContext
 from kbsearch.navigation import cell_centre
 from kbsearch.planning.grounding import ground
@@ -200,6 +201,7 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
             ctx.voxels.resolution,
             geometry.intrinsics,
             ctx.spec,
+            occluders=ctx.voxels.voxel_centres(ctx.voxels.states() == OCCUPIED),
         )
         path = pddl / f"search-{rounds}.pddl"
         write_text_atomically(path, write_problem(problem))

@@ -93,8 +93,14 @@ def build_search_problem(
     intrinsics: Intrinsics,
     spec: RobotSpec = DEFAULT_ROBOT,
     max_tokens: int = 24,
+    occluders: np.ndarray | None = None,
 ) -> SearchProblem:
-    """Build the contingent problem over ``scenes`` for visiting ``points``."""
+    """Build the contingent problem over ``scenes`` for visiting ``points``.
+
+    Args:
+        occluders: (N, 3) centres of the map's occupied voxels, which hide faces
+            from a waypoint whatever the scene.
+    """
     waypoints = [robot, *points]
     n_scenes = max(1, len(scenes))
     posed = [[(library[s].iri, s, pose_from_2d(p)) for s, p in scene] for scene in scenes]
@@ -140,7 +146,7 @@ def build_search_problem(
             waypoints[k].x,
             waypoints[k].y,
         )
-    tokens = _tokens(waypoints, posed, library, intrinsics, spec, max_tokens)
+    tokens = _tokens(waypoints, posed, library, intrinsics, spec, max_tokens, occluders)
     return SearchProblem(name, tuple(waypoints), tuple(edges), tokens, n_scenes, dropped)
 
 
@@ -167,7 +173,9 @@ def _reachable(edges: list[Edge], target: int, scene: int) -> bool:
     return target in reached
 
 
-def _tokens(waypoints, posed, library, intrinsics, spec, max_tokens) -> tuple[Token, ...]:
+def _tokens(
+    waypoints, posed, library, intrinsics, spec, max_tokens, occluders=None
+) -> tuple[Token, ...]:
     n = len(posed)
     if n < 2:
         return ()
@@ -192,7 +200,7 @@ def _tokens(waypoints, posed, library, intrinsics, spec, max_tokens) -> tuple[To
             seen_in = set()
             for k, objects in enumerate(posed):
                 shapes = [(library[s], p) for _, s, p in objects]
-                for i, j in predicted_faces(camera, intrinsics, shapes):
+                for i, j in predicted_faces(camera, intrinsics, shapes, occluders):
                     face = shapes[i][0].faces[j]
                     c = shapes[i][1].apply(face.corners()).mean(axis=0)
                     if face.colour == colour and np.linalg.norm(c - centre) < 0.15:
