@@ -18,8 +18,8 @@ seeing that it is not there, removes those distractors.
 
 :- use_module(library(semweb/rdf11)).
 :- use_module(library(error), [must_be/2]).
-:- use_module(library(lists), [member/2, max_member/2, sum_list/2]).
-:- use_module(library(apply), [include/3, exclude/3, maplist/3]).
+:- use_module(library(lists), [member/2, max_member/2]).
+:- use_module(library(apply), [include/3]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(poses, [point_distance/3, vector_dot/3]).
 :- use_module(shapes, [face_colour/2, face_size/3]).

@@ -22,7 +22,6 @@ object frame in the world, snapped to the floor (yaw only).
 :- use_module(library(semweb/rdf11)).
 :- use_module(library(error), [must_be/2]).
 :- use_module(library(lists), [member/2, nth0/3]).
-:- use_module(library(option), [option/2]).
 :- use_module(shapes, [shape_face/2, face_colour/2, face_size/3, face_corners/2]).
 :- use_module(poses, [pose_rotate/3, pose2d_pose/2, pose_apply/3]).
 :- use_module(observations, [observed_face_complete/1, observed_face_colour/2,

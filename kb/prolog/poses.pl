@@ -19,7 +19,7 @@ relations need; the heavy numerics (pose fits) are Python callbacks.
 */
 
 :- use_module(library(semweb/rdf11)).
-:- use_module(library(error), [must_be/2, domain_error/2]).
+:- use_module(library(error), [domain_error/2]).
 :- use_module(ontology, [kb_number/3, kb_new_individual/2, kb_assert_number/3]).
 
 %!  pose_compose(+A, +B, -AB) is det.

@@ -33,10 +33,10 @@ dropped and the belief is marked as no longer exact.
 
 :- use_module(library(semweb/rdf11)).
 :- use_module(library(error), [must_be/2]).
-:- use_module(library(lists), [member/2, subtract/3, sum_list/2, max_member/2]).
+:- use_module(library(lists), [member/2, append/3]).
 :- use_module(library(pairs), [group_pairs_by_key/2]).
 :- use_module(library(ordsets), [ord_intersection/3]).
-:- use_module(library(apply), [maplist/2, maplist/3, include/3, exclude/3, partition/4]).
+:- use_module(library(apply), [maplist/2, maplist/3, partition/4]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(ontology, [kb_new_individual/2, kb_abox_graph/1]).
 :- use_module(poses, [point_distance/3]).

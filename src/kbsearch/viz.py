@@ -3,6 +3,8 @@
 Drawn with matplotlib (Agg, no display). Map coordinates are world metres.
 """
 
+import io
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -10,8 +12,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
+from PIL import Image  # noqa: E402  (Pillow comes with matplotlib)
 
+from kbsearch.files import write_atomically  # noqa: E402
 from kbsearch.geometry import Pose2D, pose_from_2d  # noqa: E402
+from kbsearch.mapping import FREE, OCCUPIED  # noqa: E402
 from kbsearch.robot import RGBDFrame  # noqa: E402
 from kbsearch.shapes import ShapeLibrary  # noqa: E402
 from kbsearch.world.scenario import Scenario, obstacle_footprint  # noqa: E402
@@ -148,8 +153,6 @@ def draw_voxel_map(
     ax, voxels, track=(), views=(), fov_deg: float = 57.0, view_range: float = 4.5
 ) -> None:
     """Draw the 2D map (occupied dark, seen free light, unknown grey), the track and views."""
-    from kbsearch.mapping import FREE, OCCUPIED
-
     states = voxels.states()
     layer = states[:, :, 1:5]
     image = np.full(layer.shape[:2], 0.72)
@@ -232,8 +235,6 @@ def save_mission_gif(
     path, scenario: Scenario, library: ShapeLibrary, palette, record, max_frames: int = 60
 ) -> None:
     """An animated top-down view of the mission, with the camera frame inset."""
-    from PIL import Image
-
     frames = []
     n = len(record.views)
     picks = np.unique(np.linspace(0, n - 1, min(n, max_frames)).astype(int)) if n else []
@@ -253,12 +254,8 @@ def save_mission_gif(
         frames.append(Image.fromarray(np.asarray(fig.canvas.buffer_rgba())[..., :3]))
         plt.close(fig)
     if frames:
-        import io
-
         buffer = io.BytesIO()
         frames[0].save(
             buffer, format="GIF", save_all=True, append_images=frames[1:], duration=400, loop=0
         )
-        from kbsearch.files import write_atomically
-
         write_atomically(path, lambda tmp: tmp.write_bytes(buffer.getvalue()))

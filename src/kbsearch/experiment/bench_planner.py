@@ -33,11 +33,6 @@ OFFLINE = (
 )
 
 
-def clg_root() -> Path:
-    """Return the CLG benchmark folder."""
-    return clg_dir()
-
-
 def instances(root: Path) -> list[Path]:
     return sorted(p.parent for p in root.glob("*/*/p.pddl"))
 
@@ -90,7 +85,7 @@ def run(
     names: list[str] | None = None,
 ) -> dict:
     """Run the benchmark; return its figures (and keep them in ``out`` as it goes)."""
-    folders = [f for f in instances(clg_root()) if names is None or f.name in names]
+    folders = [f for f in instances(clg_dir()) if names is None or f.name in names]
     tasks = [(f, "online") for f in folders] + [
         (f, "offline") for f in folders if f.name in OFFLINE
     ]

@@ -13,7 +13,7 @@ import numpy as np
 from kbsearch.belief import Belief
 from kbsearch.geometry import Pose2D
 from kbsearch.mapping import VoxelMap
-from kbsearch.navigation import path_length, plan_path
+from kbsearch.navigation import plan_path
 from kbsearch.perception import FaceDetector
 from kbsearch.robot import FollowResult
 from kbsearch.world.spec import RobotSpec
@@ -220,8 +220,3 @@ class MissionContext:
         before = self.robot.clock()
         self.robot.follow([Pose2D(here.x, here.y, yaw)])
         self.record.motion_s += self.robot.clock() - before
-
-    def planned_length(self, goal: Pose2D) -> float | None:
-        grid = self.voxels.navigation_grid(self.spec.radius + 0.04)
-        path = plan_path(grid, self.robot.pose(), goal, self.voxels.resolution)
-        return None if path is None else path_length(self.robot.pose(), path)
