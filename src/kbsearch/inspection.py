@@ -99,8 +99,8 @@ def weigh(
     # A ray ends at its first occupied voxel.
     blocked = np.cumsum(states == OCCUPIED, axis=1)
     visible = (blocked == 0) | ((blocked == 1) & (states == OCCUPIED))
-    above = (flat[:, 2] >= 0) & (flat[:, 2] <= voxels.top)
-    visible &= above.reshape(shape[:2])
+    # Nothing outside the mapped AoI is worth looking at: beyond its walls is no search area.
+    visible &= voxels.contains(flat).reshape(shape[:2])
     weight = settings.unknown_weight * float((visible & (states == UNKNOWN)).sum())
     if structure is not None:  # occupied columns taller than any shape are walls, containers
         ix = np.clip((flat[:, 0] / voxels.resolution).astype(int), 0, structure.shape[0] - 1)
@@ -126,23 +126,40 @@ def clear_view(
     spec: RobotSpec,
     occupied: np.ndarray | None,
     resolution: float,
-    near_face: float = 0.2,
+    near_face: float = 0.15,
 ) -> bool:
-    """Whether nothing the map holds stands between the camera and the face's corners."""
+    """Whether nothing the map holds stands between the camera and the face's corners.
+
+    The floor hides nothing, and neither do occupied voxels within ``near_face`` of the
+    face (in front of it or behind, over the face grown by as much): they are the face's
+    own object, and seen obliquely, a ray to a far corner runs close along the face.
+    """
     if occupied is None:
         return True
     eye = np.array([pose.x, pose.y, spec.camera_height])
-    targets = np.vstack([corners, corners.mean(axis=0)])
-    for target in targets:
-        length = float(np.linalg.norm(target - eye))
-        n = int(length / (resolution / 2))
+    origin, u, v = corners[0], corners[1] - corners[0], corners[3] - corners[0]
+    normal = np.cross(u, v)
+    normal /= np.linalg.norm(normal)
+    for target in np.vstack([corners, corners.mean(axis=0)]):
+        n = int(float(np.linalg.norm(target - eye)) / (resolution / 2))
         if n < 2:
             continue
-        t = np.linspace(0.0, 1.0, n)[: -max(1, int(near_face / (resolution / 2)))]
-        samples = eye + np.outer(t, target - eye)
+        samples = eye + np.outer(np.linspace(0.0, 1.0, n), target - eye)
         index = (samples / resolution).astype(int)
-        inside = ((index >= 0) & (index < occupied.shape)).all(axis=1)
-        if occupied[tuple(index[inside].T)].any():
+        # Layer 0 is the floor, which rays to a face's lower corners graze.
+        index = index[((index >= 0) & (index < occupied.shape)).all(axis=1) & (index[:, 2] > 0)]
+        offset = (index + 0.5) * resolution - origin
+        a = offset @ u / np.dot(u, u)
+        b = offset @ v / np.dot(v, v)
+        grow_u, grow_v = near_face / np.linalg.norm(u), near_face / np.linalg.norm(v)
+        own = (
+            (np.abs(offset @ normal) <= near_face)
+            & (a >= -grow_u)
+            & (a <= 1 + grow_u)
+            & (b >= -grow_v)
+            & (b <= 1 + grow_v)
+        )
+        if occupied[tuple(index[~own].T)].any():
             return False
     return True
 
@@ -201,6 +218,31 @@ def reachable_cells(grid: np.ndarray, start_cell) -> np.ndarray:
     return seen
 
 
+def _in_front(
+    rng, targets, which, reach, voxels: VoxelMap, fallback: np.ndarray, tries: int = 16
+) -> np.ndarray:
+    """(N, 2) reachable floor points in front of target face ``which[i]``, from where a
+    camera could see it whole (1.4 to 3.6 m off, within 58 degrees of its normal); the
+    robot may stand anywhere it fits, for the few poses that see a face whole can lie
+    close to a wall. ``fallback[i]`` where ``tries`` draws find no such point."""
+    corners = np.array([np.asarray(t) for t in targets])[which]
+    centre = corners.mean(axis=1)
+    normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 3] - corners[:, 0])
+    n = len(which)
+    heading = np.arctan2(normal[:, 1], normal[:, 0])[:, None] + rng.uniform(-1, 1, (n, tries))
+    distance = rng.uniform(1.4, 3.6, (n, tries))
+    xy = centre[:, None, :2] + distance[..., None] * np.stack(
+        [np.cos(heading), np.sin(heading)], axis=-1
+    )
+    cell = np.floor(xy / voxels.resolution).astype(int)
+    inside = ((cell >= 0) & (cell < reach.shape)).all(axis=-1)
+    ok = np.zeros((n, tries), bool)
+    ok[inside] = reach[tuple(cell[inside].T)]
+    first = np.argmax(ok, axis=1)
+    chosen = xy[np.arange(n), first]
+    return np.where(ok.any(axis=1)[:, None], chosen, fallback)
+
+
 def inspection_points(
     rng: np.random.Generator,
     voxels: VoxelMap,
@@ -223,19 +265,21 @@ def inspection_points(
     start = (int(robot.x / voxels.resolution), int(robot.y / voxels.resolution))
     grid[start] = True
     reach = reachable_cells(grid, start)
-    # Faces are seen whole only from some way off: keep candidates clear of what is occupied.
+    # Views of the open AoI keep clear of what is occupied: faces are seen whole only
+    # from some way off.
     clear = reach & voxels.navigation_grid(settings.clearance)
     cells = np.argwhere(clear if clear.sum() >= 20 else reach)
     if len(cells) == 0:
         return []
+    aim = (rng.random(settings.candidates) < 0.5) if len(targets) else None
     picks = cells[rng.integers(len(cells), size=settings.candidates)]
     jitter = rng.uniform(-0.5, 0.5, size=picks.shape) * voxels.resolution
     xy = np.array([cell_centre(c, voxels.resolution) for c in picks]) + jitter
     yaws = rng.uniform(-np.pi, np.pi, size=len(xy))
-    if len(targets):  # half the candidates look at a target face
-        aim = rng.random(len(xy)) < 0.5
+    if aim is not None:  # half the candidates look at a target face from in front of it
         which = rng.integers(len(targets), size=len(xy))
         centres = np.array([np.asarray(t).mean(axis=0) for t in targets])[which]
+        xy = np.where(aim[:, None], _in_front(rng, targets, which, reach, voxels, xy), xy)
         yaws = np.where(aim, np.arctan2(centres[:, 1] - xy[:, 1], centres[:, 0] - xy[:, 0]), yaws)
     candidates = [Pose2D(float(x), float(y), float(t)) for (x, y), t in zip(xy, yaws, strict=True)]
     if first:

@@ -10,7 +10,7 @@ import numpy as np
 
 from kbsearch.geometry import Pose2D
 
-_STEPS = [
+GRID_STEPS = [
     (1, 0, 1.0),
     (-1, 0, 1.0),
     (0, 1, 1.0),
@@ -121,7 +121,7 @@ def _astar(grid: np.ndarray, start, goal):
             return out[::-1]
         if g > cost[cell]:
             continue
-        for dx, dy, step in _STEPS:
+        for dx, dy, step in GRID_STEPS:
             nxt = (cell[0] + dx, cell[1] + dy)
             if not (0 <= nxt[0] < nx and 0 <= nxt[1] < ny) or not grid[nxt]:
                 continue

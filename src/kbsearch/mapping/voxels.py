@@ -120,10 +120,15 @@ class VoxelMap:
         """World centres (N, 3) of the voxels where ``mask`` is true."""
         return (np.argwhere(mask) + 0.5) * self.resolution
 
+    def contains(self, points: np.ndarray) -> np.ndarray:
+        """(N,) bool: whether each (N, 3) point lies inside the mapped box."""
+        index = np.floor(np.asarray(points) / self.resolution).astype(np.int64)
+        return ((index >= 0) & (index < self.shape)).all(axis=1)
+
     def state_at(self, points: np.ndarray) -> np.ndarray:
         """The state of the voxel of each (N, 3) point; UNKNOWN outside the map."""
         index = np.floor(np.asarray(points) / self.resolution).astype(np.int64)
-        inside = ((index >= 0) & (index < self.shape)).all(axis=1)
+        inside = self.contains(points)
         out = np.full(len(index), UNKNOWN, np.uint8)
         out[inside] = self.states()[tuple(index[inside].T)]
         return out

@@ -109,12 +109,14 @@ class Mission:
                 except Exception as exc:  # noqa: BLE001 - any failure still writes a result
                     error = f"{type(exc).__name__}: {exc}"
                     ctx.log("error: " + "".join(traceback.format_exception_only(exc)).strip())
-            self.result = self._result(ctx, error, time.perf_counter() - started)
+            self.result = self._result(
+                ctx, error, time.perf_counter() - started, len(scenario.objects)
+            )
             if c.out is not None:
                 self._write(ctx, loaded)
         return self.result
 
-    def _result(self, ctx: MissionContext, error: str | None, wall: float) -> dict:
+    def _result(self, ctx: MissionContext, error: str | None, wall: float, objects: int) -> dict:
         r, c = ctx.record, self.config
         outcome = "error" if error else (ctx.outcome or "timeout")
         compute = ctx.compute_s()
@@ -124,9 +126,11 @@ class Mission:
             "scenario": str(c.scenario),
             "strategy": c.strategy,
             "seed": c.seed,
+            "objects": objects,
             "outcome": outcome,
             "error": error,
             "mission_time_s": mission_time,
+            "time_limit_s": c.time_limit,
             "motion_s": r.motion_s,
             "dwell_s": ctx.robot.clock() - r.motion_s,
             "planning_s": r.planning_s,

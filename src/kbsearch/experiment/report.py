@@ -1,0 +1,224 @@
+"""The report of a mission sweep (``kbsearch report RESULTS``).
+
+From a JSON lines results file it makes a markdown table per scenario and
+strategy, the paper's Fig. 6 (successes, mean replans and mean time, side by
+side per scenario) and two figures of compute time and scene count against
+the number of objects. It adds the honest comparisons the paper's figure
+lacks: the ratio of mission times over trials that both strategies solved,
+with a bootstrap confidence interval, and a success-weighted mean that
+counts a failure as the time limit. Each scenario's oracle time (see
+:mod:`kbsearch.experiment.oracle`) bounds what any strategy can reach.
+"""
+
+import statistics
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from kbsearch.errors import KbsearchError
+from kbsearch.experiment.bench_missions import read_results
+from kbsearch.files import write_text_atomically
+
+DEFAULT_TIME_LIMIT = 1800.0
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One (scenario, strategy) of the sweep."""
+
+    scenario: str
+    strategy: str
+    objects: int | None
+    trials: int
+    found: int
+    false_finds: int
+    errors: int
+    mean_time_s: float | None  # of successful trials
+    median_time_s: float | None
+    weighted_time_s: float  # every trial, a failure counted as the time limit
+    mean_replans: float
+    planning_s: float
+    perception_kb_s: float
+    motion_s: float
+    compute_share: float
+    scenes_max: float
+
+
+def scenario_name(row: dict) -> str:
+    return Path(row["scenario"]).stem
+
+
+def _time_or_limit(row: dict) -> float:
+    if row["outcome"] == "found":
+        return row["mission_time_s"]
+    return row.get("time_limit_s", DEFAULT_TIME_LIMIT)
+
+
+def _mean(values) -> float | None:
+    values = list(values)
+    return statistics.mean(values) if values else None
+
+
+def cells(rows: list[dict]) -> list[Cell]:
+    """Summarise the rows per (scenario, strategy), in the order first seen."""
+    groups: dict[tuple[str, str], list[dict]] = {}
+    for row in rows:
+        groups.setdefault((scenario_name(row), row["strategy"]), []).append(row)
+    out = []
+    for (scenario, strategy), mine in groups.items():
+        found = [r for r in mine if r["outcome"] == "found"]
+        times = [r["mission_time_s"] for r in found]
+        out.append(
+            Cell(
+                scenario,
+                strategy,
+                mine[0].get("objects"),
+                len(mine),
+                len(found),
+                sum(r["outcome"] == "false_find" for r in mine),
+                sum(r["outcome"] == "error" for r in mine),
+                _mean(times),
+                statistics.median(times) if times else None,
+                statistics.mean(_time_or_limit(r) for r in mine),
+                statistics.mean(r["replans"] for r in mine),
+                statistics.mean(r["planning_s"] for r in mine),
+                statistics.mean(r["perception_s"] + r["kb_s"] for r in mine),
+                statistics.mean(r["motion_s"] for r in mine),
+                statistics.mean(r.get("compute_share", 0.0) for r in mine),
+                statistics.mean(r["scenes_max"] for r in mine),
+            )
+        )
+    return out
+
+
+@dataclass(frozen=True)
+class PairedRatio:
+    """Mission time of ``a`` over that of ``b``, over the trials both found."""
+
+    a: str
+    b: str
+    pairs: int
+    ratio: float | None  # sum of a's times over sum of b's
+    low: float | None  # 95 % bootstrap interval
+    high: float | None
+    weighted_ratio: float | None  # over every shared trial, failures at the time limit
+
+
+def paired_ratio(
+    rows: list[dict], a: str, b: str, rng: np.random.Generator, resamples: int = 10_000
+) -> PairedRatio:
+    """Pair the trials of strategies ``a`` and ``b`` by (scenario, seed)."""
+    by_key: dict[tuple, dict[str, dict]] = {}
+    for row in rows:
+        by_key.setdefault((scenario_name(row), row["seed"]), {})[row["strategy"]] = row
+    shared = [v for v in by_key.values() if a in v and b in v]
+    both = [
+        (v[a]["mission_time_s"], v[b]["mission_time_s"])
+        for v in shared
+        if v[a]["outcome"] == "found" and v[b]["outcome"] == "found"
+    ]
+    weighted = (
+        sum(_time_or_limit(v[a]) for v in shared) / sum(_time_or_limit(v[b]) for v in shared)
+        if shared
+        else None
+    )
+    if not both:
+        return PairedRatio(a, b, 0, None, None, None, weighted)
+    times = np.array(both)
+    ratio = float(times[:, 0].sum() / times[:, 1].sum())
+    picks = rng.integers(len(times), size=(resamples, len(times)))
+    boot = times[picks, 0].sum(axis=1) / times[picks, 1].sum(axis=1)
+    low, high = np.percentile(boot, [2.5, 97.5])
+    return PairedRatio(a, b, len(times), ratio, float(low), float(high), weighted)
+
+
+def _fmt(value, digits: int = 1) -> str:
+    return "-" if value is None else f"{value:.{digits}f}"
+
+
+def markdown(rows: list[dict], oracle: dict[str, float | None] | None = None) -> str:
+    """The report's tables, as markdown."""
+    oracle = oracle or {}
+    lines = [
+        "| scenario (objects) | strategy | found | false finds | mean time (s) | median (s) "
+        "| weighted mean (s) | vs oracle | replans | planning (s) | perception + KB (s) "
+        "| motion (s) | compute share | scenes max |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for c in cells(rows):
+        bound = oracle.get(c.scenario)
+        versus = f"{c.mean_time_s / bound:.1f}x" if bound and c.mean_time_s else "-"
+        lines.append(
+            f"| {c.scenario} ({c.objects if c.objects is not None else '?'}) | {c.strategy} "
+            f"| {c.found}/{c.trials} | {c.false_finds} | {_fmt(c.mean_time_s)} "
+            f"| {_fmt(c.median_time_s)} | {_fmt(c.weighted_time_s)} | {versus} "
+            f"| {c.mean_replans:.1f} | {c.planning_s:.1f} | {c.perception_kb_s:.1f} "
+            f"| {c.motion_s:.1f} | {100 * c.compute_share:.1f} % | {c.scenes_max:.0f} |"
+        )
+    strategies = sorted({r["strategy"] for r in rows})
+    lines += [
+        "",
+        "| strategy | found | false finds | mean time of successes (s) | weighted mean (s) |",
+        "|---|---|---|---|---|",
+    ]
+    for s in strategies:
+        mine = [r for r in rows if r["strategy"] == s]
+        found = [r["mission_time_s"] for r in mine if r["outcome"] == "found"]
+        lines.append(
+            f"| {s} | {len(found)}/{len(mine)} "
+            f"| {sum(r['outcome'] == 'false_find' for r in mine)} | {_fmt(_mean(found))} "
+            f"| {_fmt(statistics.mean(_time_or_limit(r) for r in mine))} |"
+        )
+    if oracle:
+        lines += ["", "| scenario | oracle time (s) |", "|---|---|"]
+        lines += [f"| {name} | {_fmt(t)} |" for name, t in sorted(oracle.items())]
+    if "planned" in strategies:
+        rng = np.random.default_rng(0)
+        lines += [
+            "",
+            "| paired | trials both found | time ratio | 95 % bootstrap interval "
+            "| ratio, failures at the limit |",
+            "|---|---|---|---|---|",
+        ]
+        for other in strategies:
+            if other == "planned":
+                continue
+            p = paired_ratio(rows, "planned", other, rng)
+            interval = f"{p.low:.2f} to {p.high:.2f}" if p.low is not None else "-"
+            lines.append(
+                f"| planned / {other} | {p.pairs} | {_fmt(p.ratio, 2)} | {interval} "
+                f"| {_fmt(p.weighted_ratio, 2)} |"
+            )
+    return "\n".join(lines) + "\n"
+
+
+def oracle_times(rows: list[dict]) -> dict[str, float | None]:
+    """The oracle time of each scenario the rows name (None where no view tells apart)."""
+    from kbsearch.experiment.oracle import oracle_view
+    from kbsearch.loading import open_scenario
+
+    out = {}
+    for path in dict.fromkeys(r["scenario"] for r in rows):
+        loaded = open_scenario(Path(path))
+        view = oracle_view(loaded.scenario, loaded.library)
+        out[Path(path).stem] = view.time_s if view else None
+    return out
+
+
+def write_report(results: Path, out: Path, with_oracle: bool = True) -> tuple[str, list[Path]]:
+    """Read ``results``; return the markdown and write it and the figures into ``out``."""
+    from kbsearch import viz
+
+    rows = read_results(Path(results))
+    if not rows:
+        raise KbsearchError(f"{results}: no trial results to report")
+    oracle = oracle_times(rows) if with_oracle else {}
+    text = markdown(rows, oracle)
+    out.mkdir(parents=True, exist_ok=True)
+    written = [out / "report.md", out / "fig6.png", out / "growth.png"]
+    write_text_atomically(written[0], text)
+    summary = cells(rows)
+    viz.save_fig6(written[1], summary)
+    viz.save_growth(written[2], summary)
+    return text, written
