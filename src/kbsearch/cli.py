@@ -164,21 +164,27 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
     from kbsearch.experiment.results import write_results
 
-    if args.target == "missions":
+    target = args.target or ("missions" if args.suite else "all")
+    if target == "missions":
         from kbsearch.experiment import bench_missions
 
+        strategies = tuple(args.strategies.split(","))
+        unknown = set(strategies) - {"planned", "reactive", "frontier"}
+        if unknown:
+            raise KbsearchError(f"unknown strategies {', '.join(sorted(unknown))}")
         summary = bench_missions.run(
             args.out / "missions.jsonl",
-            args.suite,
-            tuple(args.strategies.split(",")),
+            args.suite or "paper",
+            strategies,
             args.trials,
             args.jobs,
             args.time_limit,
-            not args.no_resume,
+            args.resume,
+            args.scheduler,
         )
         print(json.dumps(summary, indent=1))
         return 0
-    names = BENCHMARKS if args.target == "all" else (args.target,)
+    names = BENCHMARKS if target == "all" else (target,)
     for name in names:
         module = importlib.import_module(f"kbsearch.experiment.bench_{name}")
         path = args.out / f"bench-{name}.json"
@@ -189,6 +195,18 @@ def cmd_bench(args: argparse.Namespace) -> int:
             if key == "rows":
                 continue
             print(f"  {key}: {value:.4g}" if isinstance(value, float) else f"  {key}: {value}")
+    return 0
+
+
+def cmd_report(args: argparse.Namespace) -> int:
+    """Print the sweep's markdown tables; write them and the figures."""
+    from kbsearch.experiment.report import write_report
+
+    if not args.results.is_file():
+        raise KbsearchError(f"{args.results}: no such results file")
+    text, written = write_report(args.results, args.out or args.results.parent, not args.no_oracle)
+    print(text, end="")
+    print("wrote " + ", ".join(str(p) for p in written))
     return 0
 
 
@@ -260,17 +278,25 @@ def build_parser() -> argparse.ArgumentParser:
         "target",
         choices=["all", *BENCHMARKS, "missions"],
         nargs="?",
-        default="all",
-        help="a component, or missions over a suite",
+        help="a component, or missions over a suite (the default with --suite; else all)",
     )
-    bench.add_argument("--suite", default="paper", help="missions: paper, scaling or a FILE")
+    bench.add_argument("--suite", help="missions: paper (the default), scaling or a FILE")
     bench.add_argument("--strategies", default="planned,reactive")
     bench.add_argument("--trials", type=int, default=5)
-    bench.add_argument("--jobs", type=int, default=2)
+    bench.add_argument("--jobs", type=int, default=2, help="local processes")
+    bench.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="a Dask scheduler")
     bench.add_argument("--time-limit", type=float, default=1800.0, metavar="S")
-    bench.add_argument("--no-resume", action="store_true", help="run trials already done")
+    bench.add_argument(
+        "--resume", action="store_true", help="go on with the trials the results file holds"
+    )
     bench.add_argument("--out", type=Path, default=Path("results"), metavar="DIR")
     bench.set_defaults(run=cmd_bench)
+
+    report = sub.add_parser("report", help="tables and figures from a mission sweep")
+    report.add_argument("results", type=Path, help="a results file (JSON lines)")
+    report.add_argument("--out", type=Path, metavar="DIR", help="default: beside RESULTS")
+    report.add_argument("--no-oracle", action="store_true", help="skip the oracle times")
+    report.set_defaults(run=cmd_report)
     return parser
 
 

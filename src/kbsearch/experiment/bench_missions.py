@@ -11,9 +11,12 @@ import json
 import logging
 import os
 import statistics
+import sys
+import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
+from kbsearch.errors import KbsearchError
 from kbsearch.mission.executive import MissionConfig, run_mission
 from kbsearch.resources import sim_dir
 
@@ -53,6 +56,76 @@ def _trial(scenario: Path, strategy: str, seed: int, time_limit: float) -> dict:
     return result
 
 
+def _pending(out: Path, suite: str, strategies, trials: int, resume: bool) -> list[tuple]:
+    rows = read_results(out)
+    if rows and not resume:
+        raise KbsearchError(
+            f"{out} already holds {len(rows)} trials: pass --resume to go on with them, "
+            "or choose another --out"
+        )
+    done = {(Path(r["scenario"]).name, r["strategy"], r["seed"]) for r in rows}
+    return [
+        (f, s, seed)
+        for f in suite_files(suite)
+        for seed in range(trials)
+        for s in strategies
+        if (f.name, s, seed) not in done
+    ]
+
+
+def _completed(tasks, jobs: int, time_limit: float, scheduler: str | None):
+    """Run the trials; yield each result as it finishes."""
+    if scheduler is None:
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            futures = [pool.submit(_trial, f, s, seed, time_limit) for f, s, seed in tasks]
+            for future in as_completed(futures):
+                yield future.result()
+        return
+    import distributed  # the one place dask is used
+
+    try:
+        client = distributed.Client(scheduler, timeout="20s")
+    except OSError as error:
+        raise KbsearchError(f"no Dask scheduler at {scheduler}: {error}") from None
+    with client:
+        crowded = {w: n for w, n in client.nthreads().items() if n != 1}
+        if crowded:
+            raise KbsearchError(
+                f"Dask workers {', '.join(crowded)} run {sorted(set(crowded.values()))} "
+                "threads: start them with --nthreads 1, as pyswip is one Prolog per process"
+            )
+        futures = [
+            client.submit(_trial, f, s, seed, time_limit, pure=False) for f, s, seed in tasks
+        ]
+        for future in distributed.as_completed(futures):
+            yield future.result()
+
+
+class Progress:
+    """A progress line on stderr: trials done, successes so far, and the time left."""
+
+    def __init__(self, total: int, stream=sys.stderr):
+        self.total, self.done, self.found, self.stream = total, 0, 0, stream
+        self.started = time.monotonic()
+
+    def update(self, result: dict) -> None:
+        self.done += 1
+        self.found += result["outcome"] == "found"
+        elapsed = time.monotonic() - self.started
+        left = elapsed / self.done * (self.total - self.done)
+        width = 30
+        bar = "#" * round(width * self.done / self.total)
+        line = (
+            f"[{bar:<{width}}] {self.done}/{self.total} trials, {self.found} found, "
+            f"{elapsed / 60:.1f} min so far, about {left / 60:.1f} min left"
+        )
+        tty = self.stream.isatty()
+        self.stream.write(("\r" + line) if tty else line + "\n")
+        if tty and self.done == self.total:
+            self.stream.write("\n")
+        self.stream.flush()
+
+
 def run(
     out: Path | None = None,
     suite: str = "paper",
@@ -61,30 +134,33 @@ def run(
     jobs: int = 2,
     time_limit: float = 1800.0,
     resume: bool = True,
+    scheduler: str | None = None,
+    progress: bool = True,
 ) -> dict:
-    """Run the suite; append each trial to ``out`` (JSON lines); return a summary."""
+    """Run the suite; append each trial to ``out`` (JSON lines); return a summary.
+
+    Args:
+        resume: go on with the trials ``out`` holds; without it, a non-empty ``out``
+            is an error, so that nothing is overwritten.
+        scheduler: the address of a Dask scheduler to send the trials to, instead of
+            ``jobs`` local processes.
+    """
     out = Path(out) if out else Path("results/missions.jsonl")
     if out.suffix == ".json":
         out = out.with_suffix(".jsonl")
     out.parent.mkdir(parents=True, exist_ok=True)
-    done = (
-        {(Path(r["scenario"]).name, r["strategy"], r["seed"]) for r in read_results(out)}
-        if resume
-        else set()
-    )
-    tasks = [
-        (f, s, seed)
-        for f in suite_files(suite)
-        for seed in range(trials)
-        for s in strategies
-        if (f.name, s, seed) not in done
-    ]
-    with open(out, "a", encoding="utf-8") as stream, ProcessPoolExecutor(max_workers=jobs) as pool:
-        futures = [pool.submit(_trial, f, s, seed, time_limit) for f, s, seed in tasks]
-        for future in as_completed(futures):
-            stream.write(json.dumps(future.result()) + "\n")
+    tasks = _pending(out, suite, strategies, trials, resume)
+    started = time.monotonic()
+    bar = Progress(len(tasks)) if progress and tasks else None
+    with open(out, "a", encoding="utf-8") as stream:
+        if stream.tell() and not out.read_bytes().endswith(b"\n"):
+            stream.write("\n")  # end a line cut short, so that it stays one bad line
+        for result in _completed(tasks, jobs, time_limit, scheduler):
+            stream.write(json.dumps(result) + "\n")
             stream.flush()
             os.fsync(stream.fileno())
+            if bar:
+                bar.update(result)
     rows = read_results(out)
     summary = {}
     for strategy in strategies:
@@ -101,4 +177,9 @@ def run(
             if mine
             else None,
         }
-    return {"results_file": str(out), "ran": len(tasks), **summary}
+    return {
+        "results_file": str(out),
+        "ran": len(tasks),
+        "wall_s": time.monotonic() - started,
+        **summary,
+    }

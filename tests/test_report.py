@@ -1,0 +1,118 @@
+"""The sweep report, rebuilt from a fixture results file, and the oracle's lower bound."""
+
+import json
+
+import numpy as np
+import pytest
+
+from conftest import run_cli
+from kbsearch.experiment.report import cells, markdown, paired_ratio
+from kbsearch.resources import sim_dir
+
+
+def _row(scenario, strategy, seed, outcome, time, replans=2, objects=2):
+    return {
+        "scenario": f"sim/scenarios/paper/{scenario}.yaml",
+        "strategy": strategy,
+        "seed": seed,
+        "objects": objects,
+        "outcome": outcome,
+        "mission_time_s": time,
+        "time_limit_s": 1800.0,
+        "replans": replans,
+        "planning_s": 2.0,
+        "perception_s": 1.0,
+        "kb_s": 0.5,
+        "motion_s": time - 3.5,
+        "compute_share": 3.5 / time,
+        "scenes_max": 4,
+    }
+
+
+ROWS = [
+    _row("s1", "planned", 0, "found", 100.0, replans=1),
+    _row("s1", "planned", 1, "found", 300.0, replans=3),
+    _row("s1", "reactive", 0, "found", 200.0, replans=4),
+    _row("s1", "reactive", 1, "timeout", 1800.0, replans=6),
+    _row("s2", "planned", 0, "false_find", 50.0, objects=3),
+    _row("s2", "reactive", 0, "found", 400.0, objects=3),
+]
+
+
+def test_the_table_counts_successes_and_means_over_them():
+    table = {(c.scenario, c.strategy): c for c in cells(ROWS)}
+    planned = table["s1", "planned"]
+    assert (planned.trials, planned.found, planned.false_finds) == (2, 2, 0)
+    assert planned.mean_time_s == 200.0 and planned.median_time_s == 200.0
+    assert planned.mean_replans == 2.0
+    reactive = table["s1", "reactive"]
+    assert reactive.found == 1 and reactive.mean_time_s == 200.0
+    assert reactive.weighted_time_s == pytest.approx((200.0 + 1800.0) / 2)
+    wrong = table["s2", "planned"]
+    assert wrong.found == 0 and wrong.false_finds == 1 and wrong.mean_time_s is None
+    assert wrong.weighted_time_s == 1800.0  # a false find counts as the time limit
+    assert wrong.objects == 3
+
+
+def test_the_paired_ratio_uses_only_trials_both_found():
+    p = paired_ratio(ROWS, "planned", "reactive", np.random.default_rng(0))
+    assert p.pairs == 1  # only (s1, seed 0) was found by both
+    assert p.ratio == pytest.approx(0.5) and p.low == p.high == pytest.approx(0.5)
+    # every shared trial, failures at the limit: (100 + 300 + 1800) / (200 + 1800 + 400)
+    assert p.weighted_ratio == pytest.approx(2200 / 2400)
+
+
+def test_the_bootstrap_interval_brackets_the_ratio():
+    rows = []
+    for seed, (a, b) in enumerate([(100, 250), (120, 180), (300, 310), (90, 400), (200, 260)]):
+        rows += [_row("s1", "planned", seed, "found", a), _row("s1", "reactive", seed, "found", b)]
+    p = paired_ratio(rows, "planned", "reactive", np.random.default_rng(1))
+    assert p.pairs == 5
+    assert p.ratio == pytest.approx(810 / 1400)
+    assert p.low < p.ratio < p.high < 1.0
+
+
+def test_markdown_lists_every_cell_and_the_oracle():
+    text = markdown(ROWS, {"s1": 20.0, "s2": None})
+    assert "| s1 (2) | planned | 2/2 | 0 | 200.0 | 200.0 | 200.0 | 10.0x |" in text
+    assert "| s2 (3) | planned | 0/1 | 1 | - |" in text
+    assert "| planned / reactive | 1 | 0.50 |" in text
+    assert "| s1 | 20.0 |" in text and "| s2 | - |" in text
+
+
+def test_kbsearch_report_writes_tables_and_figures(tmp_path):
+    results = tmp_path / "missions.jsonl"
+    rows = [
+        dict(r, scenario=str(sim_dir() / "scenarios" / "paper" / r["scenario"].split("/")[-1]))
+        for r in ROWS
+    ]
+    results.write_text("".join(json.dumps(r) + "\n" for r in rows) + '{"scenario": "s1", "str')
+    done = run_cli("report", str(results), "--out", str(tmp_path / "report"), timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert "| s1 (2) | planned | 2/2 |" in done.stdout
+    assert "skipped a truncated" in done.stderr
+    for name in ("report.md", "fig6.png", "growth.png"):
+        assert (tmp_path / "report" / name).stat().st_size > 1000
+    oracle = [line for line in done.stdout.splitlines() if line.startswith("| s1 |")]
+    assert oracle and float(oracle[0].split("|")[2]) > 1.0
+
+
+def test_kbsearch_report_on_a_missing_file_is_one_line_and_status_2(tmp_path):
+    done = run_cli("report", str(tmp_path / "nothing.jsonl"))
+    assert done.returncode == 2
+    assert done.stderr.strip().count("\n") == 0 and "no such results file" in done.stderr
+
+
+def test_the_oracle_is_a_lower_bound_on_the_found_missions():
+    """An all-knowing robot beats a real one: s1's oracle is well under a minute, and its
+    view sees the target whole from a reachable pose."""
+    from kbsearch.experiment.oracle import oracle_view
+    from kbsearch.loading import open_scenario
+
+    loaded = open_scenario(sim_dir() / "scenarios" / "paper" / "s1.yaml")
+    view = oracle_view(loaded.scenario, loaded.library)
+    assert view is not None
+    assert 1.0 < view.time_s < 60.0
+    assert any(face.endswith("TargetBox_right") for face in view.faces)  # tells it from TwinOrange
+    start = loaded.scenario.robot_start
+    assert view.distance_m >= np.hypot(view.pose.x - start.x, view.pose.y - start.y) - 0.15
