@@ -64,6 +64,41 @@ def test_a_shared_face_gives_a_scene_per_shape_and_the_telling_face_leaves_one(b
     assert located is not None and np.hypot(located.x - 4.0, located.y - 3.0) < 0.02
 
 
+def part_of(face: ObservedFace, share: float) -> ObservedFace:
+    """The first ``share`` of a face along its width, as seen past an edge of the image."""
+    c = face.corners.copy()
+    c[1] = c[0] + share * (c[1] - c[0])
+    c[2] = c[3] + share * (c[2] - c[3])
+    return ObservedFace.from_corners(face.colour, c, complete=False)
+
+
+def test_faces_seen_only_in_part_tell_the_twins_apart(belief, library):
+    """A face seen in part prunes no scene by being unseen, but it contradicts the
+    scenes whose object has a face of another colour where it lies."""
+    pose = Pose2D(4.0, 3.0, 0.3)
+    belief.add_view(
+        [seen(library, "TargetBox", pose, "left")], camera_looking_at([4, 3, 0.2], [3.5, 5.0])
+    )
+    assert scene_shapes(belief) == [("TargetBox",), ("TwinBlueFront",), ("TwinOrange",)]
+    right = part_of(seen(library, "TargetBox", pose, "right"), 0.4)  # yellow, not orange
+    belief.add_view([right], camera_looking_at([4, 3, 0.2], [4.5, 1.0]))
+    assert scene_shapes(belief) == [("TargetBox",), ("TwinBlueFront",)]
+    front = part_of(seen(library, "TargetBox", pose, "front"), 0.3)  # red, not blue
+    belief.add_view([front], camera_looking_at([4, 3, 0.2], [6.0, 3.5]))
+    assert scene_shapes(belief) == [("TargetBox",)]
+
+
+def test_a_part_seen_first_keeps_its_twin_from_being_made(belief, library):
+    pose = Pose2D(4.0, 3.0, 0.3)
+    right = part_of(seen(library, "TargetBox", pose, "right"), 0.5)
+    belief.add_view([right], camera_looking_at([4, 3, 0.2], [4.5, 1.0]))
+    assert belief.scene_count() == 0  # a part alone makes no scene
+    belief.add_view(
+        [seen(library, "TargetBox", pose, "left")], camera_looking_at([4, 3, 0.2], [3.5, 5.0])
+    )
+    assert scene_shapes(belief) == [("TargetBox",), ("TwinBlueFront",)]
+
+
 def test_the_same_face_twice_merges_and_does_not_double(belief, library):
     pose = Pose2D(4.0, 3.0, 0.0)
     rng = np.random.default_rng(0)

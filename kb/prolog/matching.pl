@@ -1,5 +1,7 @@
 :- module(kb_matching,
           [ face_candidate/2,           % +ObservedFace, -Candidate
+            shape_contradicted/3,       % +Shape, +Pose, +ObservedFaces
+            matching_reset/0,
             same_pose/2,                % +PoseA, +PoseB
             belief_configure/1,         % +Options
             belief_option/1             % ?Option
@@ -12,8 +14,14 @@ Each match gives one candidate pose per corner correspondence that keeps
 the visible side outward: two for a rectangle, four for a square. The pose
 comes from the rigid fit of the face's corners (SVD, a Python callback); a
 candidate is kept when the fit is tight, the object stands upright on the
-floor, it lies inside the AoI and it does not fill space the map has seen
-to be free.
+floor, it lies inside the AoI, it does not fill space the map has seen
+to be free, and no face seen so far contradicts it.
+
+A seen face, complete or not, contradicts a shape at a pose when it lies
+on one of the shape's faces (the same plane and side, its centre within
+the face) but has another colour. This is positive evidence, unlike a
+face predicted but not seen whole, so a face seen only in part may tell
+two twins apart.
 
 Candidates are terms candidate(Shape, Face, Pose, Residual), with Pose the
 object frame in the world, snapped to the floor (yaw only).
@@ -22,13 +30,20 @@ object frame in the world, snapped to the floor (yaw only).
 :- use_module(library(semweb/rdf11)).
 :- use_module(library(error), [must_be/2]).
 :- use_module(library(lists), [member/2, nth0/3]).
-:- use_module(shapes, [shape_face/2, face_colour/2, face_size/3, face_corners/2]).
-:- use_module(poses, [pose_rotate/3, pose2d_pose/2, pose_apply/3]).
+:- use_module(shapes, [shape_face/2, face_colour/2, face_size/3, face_corners/2,
+                        face_placement/2]).
+:- use_module(poses, [pose_rotate/3, pose2d_pose/2, pose_apply/3, pose_compose/3,
+                       point_distance/3, vector_dot/3]).
 :- use_module(observations, [observed_face_complete/1, observed_face_colour/2,
-                             observed_face_size/3, observed_face_corners/2]).
+                             observed_face_size/3, observed_face_corners/2,
+                             observed_face_centre/3, is_observed_face/1]).
 :- use_module(callbacks, [pose_fit/4, free_space_overlap/3]).
 
 :- dynamic option_value/2.
+
+:- rdf_meta
+    shape_contradicted(r, +, +).
+:- dynamic seen_plane_memo/4.           % Face, Colour, Centre, Normal
 
 %   Defaults; belief_configure/1 changes them.
 default(size_tolerance, 0.05).          % m, observed against shape face sides
@@ -41,6 +56,7 @@ default(same_yaw, 0.26).                % rad (15 degrees)
 default(aoi, [9.0, 7.0]).               % m
 default(aoi_margin, 0.1).               % m
 default(max_scenes, 500).
+default(contradiction_tolerance, 0.05). % m, a seen face off a shape face's plane and edges
 
 %!  belief_configure(+Options) is det.
 %
@@ -95,7 +111,58 @@ face_candidate(Observed, candidate(Shape, Face, Pose, Residual)) :-
     inside_aoi(Shape, Pose),
     free_space_overlap(Shape, Pose, Free),
     option_(free_space_limit, MaxFree),
-    Free =< MaxFree.
+    Free =< MaxFree,
+    findall(F, is_observed_face(F), Faces),
+    \+ shape_contradicted(Shape, Pose, Faces).
+
+%!  shape_contradicted(+Shape, +Pose, +ObservedFaces) is semidet.
+%
+%   One of ObservedFaces lies on a face of Shape at Pose but has another
+%   colour: the world there is not Shape in that pose.
+
+shape_contradicted(Shape, Pose, Observed) :-
+    Pose = pose(Position, _),
+    option_(contradiction_tolerance, Tol),
+    member(Seen, Observed),
+    seen_plane(Seen, Colour, Centre, Normal),
+    point_distance(Position, Centre, Near),
+    Near =< 1.5,
+    shape_face(Shape, Face),
+    face_colour(Face, Other),
+    Other \== Colour,
+    face_placement(Face, Placement),
+    pose_compose(Pose, Placement, Frame),
+    lies_on(Frame, Face, Centre, Normal, Tol),
+    !.
+
+seen_plane(Face, Colour, Centre, Normal) :-
+    (   seen_plane_memo(Face, Colour0, Centre0, Normal0)
+    ->  true
+    ;   observed_face_colour(Face, Colour0),
+        observed_face_centre(Face, Centre0, Normal0),
+        assertz(seen_plane_memo(Face, Colour0, Centre0, Normal0))
+    ),
+    Colour = Colour0, Centre = Centre0, Normal = Normal0.
+
+%   Point, seen from the side of Normal, lies on the face at Frame.
+lies_on(pose([TX,TY,TZ], [W,X,Y,Z]), Face, [PX,PY,PZ], Normal, Tol) :-
+    pose_rotate(pose([0.0,0.0,0.0], [W,X,Y,Z]), [0.0,0.0,1.0], Out),
+    vector_dot(Out, Normal, Dot),
+    Dot >= 0.9,
+    IX is -X, IY is -Y, IZ is -Z,
+    DX is PX-TX, DY is PY-TY, DZ is PZ-TZ,
+    pose_rotate(pose([0.0,0.0,0.0], [W,IX,IY,IZ]), [DX,DY,DZ], [LX,LY,LZ]),
+    abs(LZ) =< Tol,
+    face_size(Face, FW, FH),
+    abs(LX) =< FW/2 + Tol,
+    abs(LY) =< FH/2 + Tol.
+
+%!  matching_reset is det.
+%
+%   Forget the memo of seen faces' planes (they go with the ABox).
+
+matching_reset :-
+    retractall(seen_plane_memo(_, _, _, _)).
 
 %   Seen corner I goes with model corner (I + Shift) mod 4: shifts 0 and 2
 %   keep width to width, 1 and 3 turn the face a quarter; a square allows all.

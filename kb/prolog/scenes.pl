@@ -24,9 +24,10 @@ pose merges with it (the face is then used by that object), and any other
 collision drops the pair. When no scene survives, the old scenes are kept
 and the face is recorded as unexplained: the belief is never emptied.
 
-After each view, a scene is deleted when it predicts that the camera must
-have seen a face completely (a z-buffer, in Python) and no face of that
-colour was observed there. The number of scenes is capped; past the cap
+After each view, a scene is deleted when a face seen in the view, complete
+or not, lies on a face of one of its objects but has another colour, or
+when it predicts that the camera must have seen a face completely (a
+z-buffer, in Python) and no face of that colour was observed there. The number of scenes is capped; past the cap
 the scenes with the most objects (the least economical explanations) are
 dropped and the belief is marked as no longer exact.
 */
@@ -45,7 +46,8 @@ dropped and the belief is marked as no longer exact.
                         object_face_centre/4]).
 :- use_module(observations, [observed_face_use/2, observed_face_colour/2,
                              observed_face_centre/3, observed_face_complete/1]).
-:- use_module(matching, [face_candidate/2, same_pose/2, belief_option/1]).
+:- use_module(matching, [face_candidate/2, same_pose/2, belief_option/1,
+                         shape_contradicted/3, matching_reset/0]).
 :- use_module(callbacks, [shapes_collide/4, disc_collides/4, objects_in_view/3,
                           predicted_visible_faces/3]).
 
@@ -99,6 +101,7 @@ unexplained_face(Face) :-
 %   themselves go with the ABox).
 
 belief_reset :-
+    matching_reset,
     retractall(collision_memo(_, _, _)),
     retractall(inexact),
     retractall(unexplained(_)).
@@ -225,9 +228,10 @@ cap :-
 
 %!  scene_prune_view(+CameraPose, +ObservedFaces, -Pruned) is det.
 %
-%   Delete each scene that predicts a face the camera at CameraPose must
-%   have seen completely, where none of ObservedFaces (those of this view,
-%   complete or not) of that colour was seen. Pruned is how many went.
+%   Delete each scene with an object that one of ObservedFaces (those of
+%   this view, complete or not) contradicts, or that predicts a face the
+%   camera at CameraPose must have seen completely, where none of
+%   ObservedFaces of that colour was seen. Pruned is how many went.
 %   If every scene would go, none is deleted.
 
 scene_prune_view(Camera, Observed, Pruned) :-
@@ -256,6 +260,11 @@ scene_prune_view(Camera, Observed, Pruned) :-
     ;   Pruned = 0
     ).
 
+group_contradicted(_Camera, Key, Objects, Observed) :-
+    member(O, Key),
+    memberchk(o(O, Shape, Pose), Objects),
+    shape_contradicted(Shape, Pose, Observed),
+    !.
 group_contradicted(Camera, Key, Objects, Observed) :-
     findall(o(O, Shape, Pose), ( member(O, Key), memberchk(o(O, Shape, Pose), Objects) ), Posed),
     predicted_visible_faces(Camera, Posed, Predicted),
