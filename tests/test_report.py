@@ -106,13 +106,36 @@ def test_kbsearch_report_on_a_missing_file_is_one_line_and_status_2(tmp_path):
 def test_the_oracle_is_a_lower_bound_on_the_found_missions():
     """An all-knowing robot beats a real one: s1's oracle is well under a minute, and its
     view sees the target whole from a reachable pose."""
-    from kbsearch.experiment.oracle import oracle_view
     from kbsearch.loading import open_scenario
+    from kbsearch.world.truth import oracle_view
 
     loaded = open_scenario(sim_dir() / "scenarios" / "paper" / "s1.yaml")
     view = oracle_view(loaded.scenario, loaded.library)
     assert view is not None
     assert 1.0 < view.time_s < 60.0
-    assert any(face.endswith("TargetBox_right") for face in view.faces)  # tells it from TwinOrange
+    assert view.faces and all(
+        face.startswith(loaded.library["TargetBox"].iri) for face in view.faces
+    )
     start = loaded.scenario.robot_start
     assert view.distance_m >= np.hypot(view.pose.x - start.x, view.pose.y - start.y) - 0.15
+
+
+def test_a_telling_face_against_a_container_makes_the_target_undiscernible():
+    """TwinBlueFront differs from the target only in its front. With the front 0.35 m
+    from a container, no view tells the two apart; turned to the open floor, one does."""
+    from kbsearch.loading import open_scenario
+    from kbsearch.world.scenario import check_scenario
+    from kbsearch.world.truth import undiscernible_from
+
+    loaded = open_scenario(sim_dir() / "scenarios" / "paper" / "s1.yaml")
+    raw = {
+        "aoi": [9.0, 7.0],
+        "robot": [1.0, 1.0, 0.0],
+        "target": "TargetBox",
+        "objects": [{"shape": "TargetBox", "pose": [4.5, 3.0, 0.0]}],  # front faces +x
+        "obstacles": [{"size": [0.6, 3.0, 1.0], "pose": [5.4, 3.0, 0.0]}],
+    }
+    blocked = check_scenario(raw, loaded.library)
+    assert "TwinBlueFront" in undiscernible_from(blocked, loaded.library)
+    raw["objects"][0]["pose"][2] = np.pi  # the front to the open floor
+    assert undiscernible_from(check_scenario(raw, loaded.library), loaded.library) == []

@@ -14,6 +14,7 @@ from kbsearch.loading import open_scenario
 from kbsearch.world.generate import generate_scenario
 from kbsearch.world.scenario import check_scenario
 from kbsearch.world.sim import SimulatedWorld, depth_sigma
+from kbsearch.world.truth import undiscernible_from
 
 BASE = {
     "name": "test",
@@ -218,6 +219,8 @@ def test_paper_scenarios_load_and_render(number):
     ) as w:
         frame = w.capture()
         assert frame.rgb.std() > 10 and np.isfinite(frame.depth).mean() > 0.2
+    # The target can be told from every other shape of the library, from some view.
+    assert undiscernible_from(loaded.scenario, loaded.library) == []
 
 
 @pytest.mark.parametrize("objects", [12, 16, 24])
@@ -225,6 +228,7 @@ def test_generated_scenarios_are_valid(library, objects):
     raw = generate_scenario(objects, np.random.default_rng(objects), library, "g")
     s = check_scenario(raw, library)
     assert len(s.objects) == objects and sum(o.shape == "TargetBox" for o in s.objects) == 1
+    assert undiscernible_from(s, library) == []
 
 
 def test_render_commands_write_pictures(tmp_path):

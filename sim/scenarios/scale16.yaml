@@ -1,56 +1,50 @@
 # kbsearch scenario generate --objects 16 --seed 16
 name: scale16
-seed: 1156579489
+seed: 1173341913
 aoi: [9.0, 7.0]
-robot: [0.715, 1.064, 0.0]
+robot: [0.584, 2.355, 0.0]
 target: TargetBox
 objects:
 - shape: TargetBox
-  pose: [5.722, 0.441, -0.068]
-- shape: TallPillar
-  pose: [0.976, 6.533, 4.854]
-- shape: GreenCube
-  pose: [3.292, 4.453, -0.255]
-- shape: TwinBlueFront
-  pose: [2.872, 6.55, -0.093]
-- shape: TwinBlueFront
-  pose: [6.274, 4.289, -0.266]
-- shape: TwinOrange
-  pose: [7.028, 2.383, 3.164]
-- shape: LongCrate
-  pose: [7.387, 4.538, 3.434]
-- shape: TwinOrange
-  pose: [6.943, 3.591, 0.148]
-- shape: TwinOrange
-  pose: [0.877, 4.319, 1.698]
-- shape: TwinOrange
-  pose: [8.109, 0.553, 1.777]
-- shape: TwinOrange
-  pose: [8.508, 2.597, 4.984]
-- shape: TwinBlueFront
-  pose: [4.621, 2.431, 3.44]
+  pose: [1.99, 4.185, 0.07]
 - shape: RedPost
-  pose: [3.977, 4.439, 0.083]
+  pose: [7.618, 4.441, 1.56]
+- shape: StepL
+  pose: [8.328, 0.943, 1.718]
+- shape: TwinOrange
+  pose: [5.073, 0.473, 3.276]
 - shape: GreenCube
-  pose: [0.575, 2.687, 1.379]
+  pose: [8.435, 4.784, -0.063]
+- shape: TwinOrange
+  pose: [0.483, 4.951, 1.568]
+- shape: RedPost
+  pose: [8.171, 5.499, 1.585]
+- shape: LongCrate
+  pose: [4.778, 6.221, 4.508]
 - shape: TwinBlueFront
-  pose: [1.138, 5.822, 1.426]
+  pose: [3.758, 0.731, 1.806]
+- shape: GreenCube
+  pose: [2.706, 5.816, 3.42]
+- shape: RedPost
+  pose: [0.452, 6.461, 2.918]
 - shape: TwinBlueFront
-  pose: [1.93, 4.418, -0.096]
+  pose: [7.504, 0.858, 0.103]
+- shape: TwinOrange
+  pose: [1.308, 0.677, 4.728]
+- shape: TwinOrange
+  pose: [4.905, 3.379, -0.227]
+- shape: TwinOrange
+  pose: [6.505, 3.579, 1.678]
+- shape: RedPost
+  pose: [2.77, 3.159, 3.109]
 obstacles:
-- size: [1.23, 0.6, 1.0]
-  pose: [2.512, 1.659, 0.0]
-- size: [2.22, 0.6, 1.0]
-  pose: [4.247, 1.659, 0.0]
-- size: [1.42, 0.6, 1.0]
-  pose: [7.448, 1.659, 0.0]
-- size: [2.35, 0.6, 1.0]
-  pose: [3.128, 3.293, 0.0]
-- size: [2.0, 0.6, 1.0]
-  pose: [5.313, 3.293, 0.0]
-- size: [1.87, 0.6, 1.0]
-  pose: [2.574, 5.523, 0.0]
-- size: [1.66, 0.6, 1.0]
-  pose: [5.323, 5.523, 0.0]
-- size: [1.7, 0.6, 1.0]
-  pose: [7.013, 5.523, 0.0]
+- size: [1.53, 0.6, 1.0]
+  pose: [2.28, 2.453, 0.0]
+- size: [1.63, 0.6, 1.0]
+  pose: [3.87, 2.453, 0.0]
+- size: [1.75, 0.6, 1.0]
+  pose: [6.721, 2.453, 0.0]
+- size: [1.43, 0.6, 1.0]
+  pose: [2.876, 4.963, 0.0]
+- size: [1.56, 0.6, 1.0]
+  pose: [5.764, 4.963, 0.0]

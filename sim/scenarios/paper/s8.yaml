@@ -1,42 +1,40 @@
 # kbsearch scenario generate --objects 8 --seed 108
 name: s8
-seed: 9693055
+seed: 1691943403
 aoi: [9.0, 7.0]
-robot: [0.816, 1.207, 0.0]
+robot: [0.718, 3.96, 0.0]
 target: TargetBox
 objects:
 - shape: TargetBox
-  pose: [3.34, 1.094, 4.786]
-- shape: RedPost
-  pose: [0.942, 3.752, 1.538]
-- shape: RedPost
-  pose: [1.389, 6.151, 4.669]
+  pose: [0.42, 0.735, 1.313]
+- shape: TwinBlueFront
+  pose: [7.691, 6.086, 0.095]
+- shape: GreenCube
+  pose: [6.203, 0.53, -0.012]
+- shape: TwinOrange
+  pose: [3.061, 6.198, 3.214]
+- shape: GreenCube
+  pose: [1.094, 5.869, 2.979]
+- shape: TwinBlueFront
+  pose: [1.206, 2.304, 3.211]
+- shape: GreenCube
+  pose: [6.224, 4.621, 3.236]
 - shape: LongCrate
-  pose: [1.193, 5.513, -0.127]
-- shape: RedPost
-  pose: [1.113, 2.696, 2.913]
-- shape: RedPost
-  pose: [2.923, 2.544, 3.0]
-- shape: TwinOrange
-  pose: [2.911, 6.16, 4.756]
-- shape: TwinOrange
-  pose: [5.921, 4.224, 0.262]
+  pose: [7.177, 3.099, 4.567]
 obstacles:
-- size: [1.29, 0.6, 1.0]
-  pose: [2.237, 1.66, 0.0]
-- size: [1.73, 0.6, 1.0]
-  pose: [5.183, 1.66, 0.0]
-- size: [1.84, 0.6, 1.0]
-  pose: [6.978, 1.66, 0.0]
-- size: [1.42, 0.6, 1.0]
-  pose: [2.909, 3.273, 0.0]
+- size: [2.04, 0.6, 1.0]
+  pose: [3.054, 1.928, 0.0]
 - size: [2.05, 0.6, 1.0]
-  pose: [5.678, 3.273, 0.0]
-- size: [1.29, 0.6, 1.0]
-  pose: [7.358, 3.273, 0.0]
+  pose: [6.438, 1.928, 0.0]
+- size: [1.43, 0.6, 1.0]
+  pose: [2.588, 3.235, 0.0]
+- size: [1.57, 0.6, 1.0]
+  pose: [4.098, 3.235, 0.0]
 - size: [1.64, 0.6, 1.0]
-  pose: [2.942, 5.012, 0.0]
-- size: [1.97, 0.6, 1.0]
-  pose: [4.757, 5.012, 0.0]
-- size: [1.84, 0.6, 1.0]
-  pose: [6.672, 5.012, 0.0]
+  pose: [5.713, 3.235, 0.0]
+- size: [1.69, 0.6, 1.0]
+  pose: [2.753, 5.399, 0.0]
+- size: [1.23, 0.6, 1.0]
+  pose: [4.223, 5.399, 0.0]
+- size: [2.13, 0.6, 1.0]
+  pose: [5.913, 5.399, 0.0]

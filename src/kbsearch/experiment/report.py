@@ -7,7 +7,7 @@ the number of objects. It adds the honest comparisons the paper's figure
 lacks: the ratio of mission times over trials that both strategies solved,
 with a bootstrap confidence interval, and a success-weighted mean that
 counts a failure as the time limit. Each scenario's oracle time (see
-:mod:`kbsearch.experiment.oracle`) bounds what any strategy can reach.
+:mod:`kbsearch.world.truth`) bounds what any strategy can reach.
 """
 
 import statistics
@@ -195,8 +195,8 @@ def markdown(rows: list[dict], oracle: dict[str, float | None] | None = None) ->
 
 def oracle_times(rows: list[dict]) -> dict[str, float | None]:
     """The oracle time of each scenario the rows name (None where no view tells apart)."""
-    from kbsearch.experiment.oracle import oracle_view
     from kbsearch.loading import open_scenario
+    from kbsearch.world.truth import oracle_view
 
     out = {}
     for path in dict.fromkeys(r["scenario"] for r in rows):

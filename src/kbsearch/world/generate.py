@@ -2,8 +2,11 @@
 containers that hide objects and block some routes, one target among distractors
 that share faces with it.
 
-Every scenario is checked by the loader, and every object must be reachable:
-some free floor within viewing distance of it connects to the robot's start.
+Every scenario is checked by the loader, every object must be reachable
+(some free floor within viewing distance of it connects to the robot's
+start), and the target must be discernible: for every other shape of the
+library, some face of the target that the shape lacks can be seen whole
+from a reachable pose (:mod:`kbsearch.world.truth`).
 """
 
 import numpy as np
@@ -19,6 +22,7 @@ from kbsearch.world.scenario import (
     rectangles_overlap,
 )
 from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
+from kbsearch.world.truth import undiscernible_from
 
 CONTAINER_DEPTH, CONTAINER_HEIGHT = 0.6, 1.0
 CLEARANCE = 0.25  # m kept free around every object, so the robot can pass between two
@@ -170,7 +174,10 @@ def generate_scenario(
             else:
                 placed = False
                 break
-        if placed and _reachable(raw, library, robot):
-            check_scenario(raw, library, robot)
+        if (
+            placed
+            and _reachable(raw, library, robot)
+            and not undiscernible_from(check_scenario(raw, library, robot), library, robot)
+        ):
             return raw
     raise ScenarioError(f"no valid layout with {objects} objects in {attempts} attempts")

@@ -1,11 +1,17 @@
-"""The oracle: how fast an all-knowing robot would find the target.
+"""What the true world allows: the oracle's lower bound, and whether a target can be found.
 
-It knows the world. It drives the shortest free path from the start to the
-nearest pose from which the target is told apart from every distractor in
-the scenario, and makes one capture there. A pose tells the target apart
-when the target faces it sees whole include, for every distractor's shape,
-a face (colour and size) that shape lacks. Turning is not counted, so the time is
-a lower bound on what any strategy can reach.
+Both know the world. The *oracle* drives the shortest free path from the
+start to the nearest pose from which the target is told apart from every
+distractor in the scenario, and makes one capture there. A pose tells the
+target apart when the target faces it sees whole include, for every
+distractor's shape, a face (colour and size) that shape lacks. Turning is
+not counted, so its time is a lower bound on what any strategy can reach.
+
+The KB does not know which distractors a scenario holds: it must tell the
+target from every shape of the library. A target is *discernible* when, for
+every other shape, some face of the target that the shape lacks can be
+seen whole from some reachable pose. Where it is not (a telling face
+against a container, say), no strategy can ever be sure of the target.
 """
 
 import heapq
@@ -82,13 +88,8 @@ def _distances(free: np.ndarray, start) -> np.ndarray:
     return dist
 
 
-def oracle_view(
-    scenario: Scenario,
-    library: ShapeLibrary,
-    spec: RobotSpec = DEFAULT_ROBOT,
-    resolution: float = 0.1,
-) -> OracleView | None:
-    """The oracle's view of the target, or None when no reachable pose tells it apart."""
+def _reachable_poses(scenario: Scenario, library: ShapeLibrary, spec: RobotSpec, resolution):
+    """The true occupancy, and every reachable cell with its path length (m), nearest first."""
     occupied = _occupancy(scenario, library, resolution, 2.0)
     blocked = occupied[:, :, 1:].any(axis=2)
     blocked[[0, -1], :] = blocked[:, [0, -1]] = True  # the walls
@@ -96,22 +97,61 @@ def oracle_view(
     start = to_cell(scenario.robot_start.x, scenario.robot_start.y, resolution)
     free[start] = True
     dist = _distances(free, start)
+    cells = np.argwhere(np.isfinite(dist))
+    metres = dist[tuple(cells.T)] * resolution
+    order = np.argsort(metres, kind="stable")
+    return occupied, cells[order], metres[order]
+
+
+def _views(scenario: Scenario, library: ShapeLibrary, spec: RobotSpec, resolution: float):
+    """Yield (metres, pose, faces seen whole) of the target from each reachable pose, the
+    nearest first; each cell is tried facing the target and each of its faces."""
+    occupied, cells, metres = _reachable_poses(scenario, library, spec, resolution)
     target = scenario.target_object()
     faces = library[target.shape].faces
-    distractors = [library[o.shape] for o in scenario.objects if o.shape != target.shape]
     corners = [pose_from_2d(target.pose).apply(f.corners()) for f in faces]
-    for cell in np.argwhere(np.isfinite(dist))[np.argsort(dist[np.isfinite(dist)])]:
+    aims = [np.array([target.pose.x, target.pose.y])] + [c.mean(axis=0)[:2] for c in corners]
+    for cell, m in zip(cells, metres, strict=True):
         x, y = cell_centre(cell, resolution)
-        for aim in [(target.pose.x, target.pose.y)] + [c.mean(axis=0) for c in corners]:
+        for aim in aims:
             pose = Pose2D(x, y, float(np.arctan2(aim[1] - y, aim[0] - x)))
-            seen = [
+            seen = tuple(
                 f
                 for f, c in zip(faces, corners, strict=True)
                 if sees_whole(pose, c, spec) and clear_view(pose, c, spec, occupied, resolution)
-            ]
-            if seen and _tells_apart(seen, distractors):
-                metres = float(dist[tuple(cell)]) * resolution
-                return OracleView(
-                    metres / spec.speed + spec.dwell, metres, pose, tuple(f.iri for f in seen)
-                )
+            )
+            if seen:
+                yield float(m), pose, seen
+
+
+def oracle_view(
+    scenario: Scenario,
+    library: ShapeLibrary,
+    spec: RobotSpec = DEFAULT_ROBOT,
+    resolution: float = 0.1,
+) -> OracleView | None:
+    """The oracle's view of the target, or None when no reachable pose tells it apart."""
+    target = scenario.target_object()
+    distractors = [library[o.shape] for o in scenario.objects if o.shape != target.shape]
+    for metres, pose, seen in _views(scenario, library, spec, resolution):
+        if _tells_apart(seen, distractors):
+            return OracleView(
+                metres / spec.speed + spec.dwell, metres, pose, tuple(f.iri for f in seen)
+            )
     return None
+
+
+def undiscernible_from(
+    scenario: Scenario,
+    library: ShapeLibrary,
+    spec: RobotSpec = DEFAULT_ROBOT,
+    resolution: float = 0.2,
+) -> list[str]:
+    """The library's shapes that no reachable view tells the target apart from."""
+    target = scenario.target_object().shape
+    left = {name: shape for name, shape in library.items() if name != target}
+    for _, _, seen in _views(scenario, library, spec, resolution):
+        left = {n: s for n, s in left.items() if not _tells_apart(seen, [s])}
+        if not left:
+            break
+    return sorted(left)
