@@ -199,3 +199,42 @@ def validate(tree: PlanTree, translation: Translation, states) -> Validation:
         else:
             failures.append(f"state {number}: the plan does not end")
     return Validation(len(states), tuple(failures))
+
+
+@dataclass(frozen=True)
+class TreeRun:
+    """What running a plan tree in an environment did."""
+
+    reached: str  # "goal", "replan" (a leaf marked for replanning), "failed" or "stopped"
+    steps: int
+    trace: tuple[str, ...]
+    reason: str = ""
+
+
+def run_tree(tree: PlanTree, translation: Translation, environment) -> TreeRun:
+    """Carry out the plan in ``environment``, taking at each OBSERVE node the branch that
+    the observation selects, until a leaf, a failed action, or the environment stops it.
+
+    Args:
+        environment: a :class:`kbsearch.planning.execution.Environment`.
+    """
+    index = {a.name: a for a in translation.problem.actions}
+    node, trace = tree.nodes[tree.root], []
+    while True:
+        if node.kind == "goal":
+            return TreeRun("goal", len(trace), tuple(trace))
+        if node.kind == "replan":
+            return TreeRun("replan", len(trace), tuple(trace), node.reason)
+        if environment.finished():
+            return TreeRun("stopped", len(trace), tuple(trace))
+        action = index[node.action]
+        if node.kind == "act":
+            if not environment.act(action):
+                trace.append(f"{action.name} -> failed")
+                return TreeRun("failed", len(trace), tuple(trace), f"{action.name} failed")
+            trace.append(action.name)
+            node = tree.nodes[node.next]
+        else:
+            seen = environment.observe(action)
+            trace.append(f"{action.name} -> {'yes' if seen else 'no'}")
+            node = tree.nodes[node.if_true if seen else node.if_false]

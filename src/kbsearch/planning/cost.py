@@ -1,0 +1,103 @@
+"""What a search plan costs: its expected travel time over the scenes, against a fixed order.
+
+The branching plan is run in each scene's world (the scene's open edges
+and visible faces); its travel time there is the sum of its moves' travel
+times. The expectation weighs the scenes uniformly, or by given weights
+(their support). The comparison is the best fixed order: the tour of the
+same inspection points, with no observation, that is cheapest while using
+only edges open in every scene, since without looking the robot cannot
+know which of the others it may take. Where no such tour exists, its cost
+is infinite: only observing can reach every point.
+"""
+
+import itertools
+import math
+from dataclasses import dataclass
+
+from kbsearch.planning import execution, pddl
+from kbsearch.planning.plantree import PlanTree
+from kbsearch.planning.search import SearchProblem
+from kbsearch.planning.translation import Translation
+
+
+@dataclass(frozen=True)
+class PlanCost:
+    expected_s: float  # the branching plan's expected travel time
+    per_scene_s: tuple[float, ...]  # math.inf where the plan does not reach the goal
+    fixed_order_s: float  # the best fixed order's travel time (math.inf: none exists)
+    fixed_order: tuple[int, ...]  # its waypoints, from the robot's
+
+
+def scene_state(problem: SearchProblem, translation: Translation, scene: int):
+    """The full initial state of the search problem's world when scene ``scene`` is true."""
+    true = {pddl.Atom("scene", (f"s{scene}",))} if problem.scenes > 1 else set()
+    true |= {pddl.Atom("open", (e.name,)) for e in problem.edges if scene in e.open_in}
+    true |= {pddl.Atom("seen", (t.name,)) for t in problem.tokens if scene in t.seen_in}
+    ground = translation.problem
+    return execution.initial_state(ground, frozenset(true & ground.uncertain))
+
+
+def travel_in(tree: PlanTree, translation: Translation, state) -> float:
+    """The travel time of the plan run in one full state; inf where it does not reach the goal."""
+    index = {a.name: a for a in translation.problem.actions}
+    node, total = tree.nodes[tree.root], 0.0
+    for _ in range(100_000):
+        if node.kind == "goal":
+            return total
+        if node.kind == "replan":
+            return math.inf
+        action = index[node.action]
+        if node.kind == "act":
+            if not execution.applicable(state, action):
+                return math.inf
+            state = execution.apply(state, action)
+            total += action.cost if action.name.startswith("navigate") else 0.0
+            node = tree.nodes[node.next]
+        else:
+            node = tree.nodes[node.if_true if action.observe in state else node.if_false]
+    return math.inf
+
+
+def fixed_order(problem: SearchProblem) -> tuple[float, tuple[int, ...]]:
+    """The cheapest tour from the robot through every inspection point kept, over edges
+    open in every scene (shortest paths between points, every order tried)."""
+    everywhere = frozenset(range(problem.scenes))
+    n = len(problem.waypoints)
+    dist = [[math.inf] * n for _ in range(n)]
+    for i in range(n):
+        dist[i][i] = 0.0
+    for e in problem.edges:
+        if e.open_in == everywhere:
+            a, b = e.ends
+            dist[a][b] = dist[b][a] = min(dist[a][b], e.seconds)
+    for k in range(n):  # Floyd-Warshall: a tour may pass through any waypoint
+        for i in range(n):
+            for j in range(n):
+                dist[i][j] = min(dist[i][j], dist[i][k] + dist[k][j])
+    points = [k for k in range(1, n) if k not in problem.dropped]
+    best, order = math.inf, ()
+    for perm in itertools.permutations(points):
+        total, here = 0.0, 0
+        for p in perm:
+            total += dist[here][p]
+            here = p
+        if total < best:
+            best, order = total, (0, *perm)
+    return best, order
+
+
+def plan_cost(
+    tree: PlanTree,
+    translation: Translation,
+    problem: SearchProblem,
+    weights: list[float] | None = None,
+) -> PlanCost:
+    """The plan's expected travel time over the scenes, and the best fixed order's."""
+    per_scene = tuple(
+        travel_in(tree, translation, scene_state(problem, translation, k))
+        for k in range(problem.scenes)
+    )
+    w = weights or [1.0] * problem.scenes
+    expected = sum(wk * c for wk, c in zip(w, per_scene, strict=True)) / sum(w)
+    fixed, order = fixed_order(problem)
+    return PlanCost(expected, per_scene, fixed, order)
