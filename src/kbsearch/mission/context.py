@@ -44,6 +44,7 @@ class Record:
     thumbnails: list[np.ndarray] = field(default_factory=list)
     observations: int = 0
     unexplained: int = 0
+    plans: list[dict] = field(default_factory=list)  # each round's plan: size and cost
 
 
 class MissionContext:

@@ -151,6 +151,7 @@ class Mission:
             "target_truth": list(ctx.truth),
             "target_found_at": list(found) if found else None,
             "scenes_over_time": r.scenes_over_time,
+            "plans": r.plans,
             "wall_s": wall,
         }
 

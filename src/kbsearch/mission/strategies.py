@@ -1,10 +1,13 @@
 """How to search: the paper's planned system, its reactive baseline, and frontier exploration.
 
 - ``planned``: inspection points weighted by the map, the KB's objects and
-  the best disambiguating face; a contingent plan over the scenes orders
-  navigation, captures and face observations; replan when a move fails or
-  every point has been visited. A planner error falls back to the reactive
-  choice for that round, and says so.
+  the best disambiguating face; a branching contingent plan over the scenes
+  (built whole, stored in the KB, priced against the best fixed order)
+  orders navigation, captures and face observations, and each OBSERVE-FACE
+  takes the branch that the observation selects; replan when a move fails,
+  a branch ends in a replan leaf, or every point has been visited. A
+  planner error falls back to the reactive choice for that round, and says
+  so.
 - ``reactive``: the same detector and a similar point generator, but no KB
   objects and no disambiguating face; it greedily visits the point with the
   greatest expected increase in area viewed.
@@ -12,6 +15,7 @@
   known free floor and unknown floor, look, repeat.
 """
 
+import json
 import time
 from pathlib import Path
 
@@ -21,11 +25,13 @@ from kbsearch.errors import PlannerError, PlannerMissing
 from kbsearch.files import write_text_atomically
 from kbsearch.geometry import Pose2D, pose_from_2d
 from kbsearch.inspection import InspectionSettings, inspection_points, reachable_cells
+from kbsearch.kb import queries
 from kbsearch.mapping import OCCUPIED
 from kbsearch.mission.context import MissionContext
 from kbsearch.navigation import cell_centre
+from kbsearch.planning.cost import plan_cost
 from kbsearch.planning.grounding import ground
-from kbsearch.planning.online import run_online
+from kbsearch.planning.plantree import build_plan_tree, run_tree
 from kbsearch.planning.reader import read_domain, read_problem
 from kbsearch.planning.search import build_search_problem, write_problem
 from kbsearch.planning.translation import translate
@@ -33,6 +39,7 @@ from kbsearch.resources import pddl_dir
 
 REACTIVE = InspectionSettings(known_object_weight=0.0, disambiguating_weight=0.0)
 PLANNING_SCENES = 24  # at most this many scenes (the fewest objects first) go to the planner
+PLAN_CALLS = 16  # planner calls for one round's branching plan; past them, branches replan
 
 
 def _visit_greedily(ctx: MissionContext, points) -> None:
@@ -212,23 +219,59 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
             f"dropped), {problem.scenes} scenes, {len(problem.edges)} edges, "
             f"{len(problem.tokens)} face tokens"
         )
+        start = time.perf_counter()
         try:
-            run = run_online(
-                translation,
-                RobotEnvironment(ctx, problem),
-                planner,
-                time_limit=max(1.0, ctx.time_limit - ctx.mission_time()),
-            )
+            tree = build_plan_tree(translation, planner, max_calls=PLAN_CALLS)
         except PlannerMissing:
             raise
         except PlannerError as error:
-            run, reason = None, str(error)
-        else:
-            reason = run.reason
-            ctx.record.planning_s += run.planner_s
-            ctx.record.planner_calls += run.planner_calls
-            ctx.record.replans += run.replans
-        if run is None or not run.solved:
+            tree, reason = None, str(error)
+        ctx.record.planning_s += time.perf_counter() - start
+        if tree is not None:
+            ctx.record.planner_calls += tree.planner_calls
+            reason = tree.nodes[tree.root].reason
+        if tree is None or tree.nodes[tree.root].kind == "replan":
             ctx.record.planner_fallbacks += 1
             ctx.log(f"round {rounds}: the planner failed ({reason}); the reactive choice instead")
             _visit_greedily(ctx, points)
+            continue
+        _keep_plan(ctx, rounds, problem, tree, translation, path)
+        run = run_tree(tree, translation, RobotEnvironment(ctx, problem))
+        if run.reached == "replan":
+            ctx.log(f"round {rounds}: the plan's branch ends in a replan ({run.reason})")
+
+
+def _finite(seconds: float) -> float | None:
+    """Seconds for a JSON file: None where no plan or order reaches the goal."""
+    return seconds if np.isfinite(seconds) else None
+
+
+def _keep_plan(ctx: MissionContext, rounds: int, problem, tree, translation, path: Path) -> None:
+    """Price the round's plan, store it in the KB, write it beside its problem, log it."""
+    start = time.perf_counter()
+    cost = plan_cost(tree, translation, problem)
+    ctx.record.planning_s += time.perf_counter() - start
+    start = time.perf_counter()
+    queries.store_plan(ctx.belief.kb, problem, tree, cost.expected_s, cost.fixed_order_s)
+    ctx.record.kb_s += time.perf_counter() - start
+    summary = {
+        "round": rounds,
+        "scenes": problem.scenes,
+        "steps": len(tree.nodes),
+        "observations": tree.count("observe"),
+        "expected_s": _finite(cost.expected_s),
+        "per_scene_s": [_finite(c) for c in cost.per_scene_s],
+        "fixed_order_s": _finite(cost.fixed_order_s),
+        "fixed_order": list(cost.fixed_order),
+    }
+    ctx.record.plans.append(summary)
+    document = {**summary, "problem": problem.to_dict(), "plan": json.loads(tree.to_json())}
+    write_text_atomically(
+        path.with_suffix(".plan.json"), json.dumps(document, indent=1, default=str) + "\n"
+    )
+    write_text_atomically(path.with_suffix(".plan.dot"), tree.to_dot())
+    ctx.log(
+        f"round {rounds}: a plan of {len(tree.nodes)} steps, {summary['observations']} "
+        f"observations; expected travel {cost.expected_s:.1f} s, the best fixed order "
+        f"{cost.fixed_order_s:.1f} s"
+    )

@@ -45,6 +45,7 @@ class Token:
     colour: str
     centre: np.ndarray  # world centre (m) of the face
     seen_in: frozenset[int]
+    face: str = ""  # the shape face's IRI (of a scene that holds it)
 
 
 @dataclass(frozen=True)
@@ -58,6 +59,36 @@ class SearchProblem:
 
     def domain_file(self):
         return pddl_dir() / "object-search" / "domain.pddl"
+
+    def to_dict(self) -> dict:
+        """The problem's geometry, for pictures and for readers of a mission's output."""
+        return {
+            "name": self.name,
+            "scenes": self.scenes,
+            "waypoints": [list(map(float, w)) for w in self.waypoints],
+            "dropped": list(self.dropped),
+            "edges": [
+                {
+                    "name": e.name,
+                    "ends": list(e.ends),
+                    "path": [[float(p.x), float(p.y)] for p in e.path],
+                    "seconds": e.seconds,
+                    "open_in": sorted(e.open_in),
+                }
+                for e in self.edges
+            ],
+            "tokens": [
+                {
+                    "name": t.name,
+                    "waypoint": t.waypoint,
+                    "colour": t.colour,
+                    "centre": [float(c) for c in t.centre],
+                    "seen_in": sorted(t.seen_in),
+                    "face": t.face,
+                }
+                for t in self.tokens
+            ],
+        }
 
 
 def _camera_facing(at: Pose2D, point: np.ndarray, height: float) -> Pose:
@@ -192,10 +223,14 @@ def _tokens(
             if counts[key] < n:
                 for face in library[shape].faces:
                     centre = pose.apply(face.corners()).mean(axis=0)
-                    uncertain[(face.colour, tuple(np.round(centre, 1)))] = (face.colour, centre)
+                    uncertain[(face.colour, tuple(np.round(centre, 1)))] = (
+                        face.colour,
+                        centre,
+                        face.iri,
+                    )
     found: dict[tuple, set] = {}
     for w, at in enumerate(waypoints):
-        for key, (colour, centre) in uncertain.items():
+        for key, (colour, centre, _) in uncertain.items():
             camera = _camera_facing(at, centre, spec.camera_height)
             seen_in = set()
             for k, objects in enumerate(posed):
@@ -211,8 +246,8 @@ def _tokens(
     ranked = sorted(found.items(), key=lambda kv: (abs(len(kv[0][1]) - n / 2), kv[0][0]))
     tokens = []
     for (w, seen_in), keys in ranked[:max_tokens]:
-        colour, centre = uncertain[sorted(keys)[0]]
-        tokens.append(Token(f"t{len(tokens)}", w, colour, centre, seen_in))
+        colour, centre, face = uncertain[sorted(keys)[0]]
+        tokens.append(Token(f"t{len(tokens)}", w, colour, centre, seen_in, face))
     return tuple(tokens)
 
 
