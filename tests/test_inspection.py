@@ -51,3 +51,85 @@ def test_an_unreachable_point_is_dropped_with_a_log_line(caplog):
     assert "unreachable" in caplog.text
     text = write_problem(problem)
     assert "(sensed w1)" in text and "(sensed w2)" not in text
+
+
+def test_points_look_away_from_known_objects():
+    """A view cone onto an object the KB already holds weighs less than the same view of
+    space not yet explained."""
+    from kbsearch.geometry import pose_from_2d
+    from kbsearch.inspection import InspectionSettings, cone_rays, weigh
+
+    voxels = VoxelMap((9.0, 7.0))
+    library = queries.shape_library(KnowledgeBase())
+    crate = [(library["LongCrate"], pose_from_2d(Pose2D(3.0, 1.0, 0.0)))]
+    settings = InspectionSettings()
+    rays, ranges = cone_rays(DEFAULT_ROBOT, settings)
+    facing = Pose2D(1.0, 1.0, 0.0)
+    args = (voxels, [], rays, ranges, DEFAULT_ROBOT, settings)
+    assert weigh(facing, voxels, crate, *args[1:]) < weigh(facing, voxels, [], *args[1:])
+    away = Pose2D(1.0, 1.0, np.pi / 2)  # the crate is out of this cone: no difference
+    assert weigh(away, voxels, crate, *args[1:]) == weigh(away, voxels, [], *args[1:])
+
+
+def _fig4_problem():
+    """The paper's Fig. 4, by hand: two routes from w0 to the inspection point w3, by w1
+    on the left or w2 on the right. In scene 0 a red wall blocks the right route's last
+    edge (and its red face is seen from w0); in scene 1 a green wall blocks the left."""
+    from kbsearch.planning.search import Edge, SearchProblem, Token
+
+    waypoints = (
+        Pose2D(4.0, 0.5, 1.57),
+        Pose2D(1.0, 3.0, 1.57),
+        Pose2D(7.0, 3.0, 1.57),
+        Pose2D(4.0, 6.0, 1.57),
+    )
+    both, left, right = frozenset({0, 1}), frozenset({0}), frozenset({1})
+    edges = (
+        Edge("e0", (0, 1), (waypoints[1],), 13.0, both),
+        Edge("e1", (1, 3), (waypoints[3],), 13.0, left),
+        Edge("e2", (0, 2), (waypoints[2],), 12.0, both),
+        Edge("e3", (2, 3), (waypoints[3],), 12.0, right),
+    )
+    red_face = Token("t0", 0, "red", np.array([5.5, 3.0, 0.2]), left, "red-wall-face")
+    return SearchProblem("fig4", waypoints, edges, (red_face,), 2, (), connecting=(1, 2))
+
+
+def test_the_fig4_plan_observes_then_takes_the_route_each_scene_allows(tmp_path):
+    import math
+
+    from kbsearch.planning.cost import plan_cost, scene_state
+    from kbsearch.planning.grounding import ground
+    from kbsearch.planning.planners import make_planner
+    from kbsearch.planning.plantree import build_plan_tree, validate
+    from kbsearch.planning.reader import read_domain, read_problem
+    from kbsearch.planning.translation import translate
+
+    problem = _fig4_problem()
+    path = tmp_path / "fig4.pddl"
+    path.write_text(write_problem(problem))
+    domain = read_domain(problem.domain_file())
+    translation = translate(ground(domain, read_problem(path, domain)))
+    tree = build_plan_tree(translation, make_planner("fd"))
+    root = tree.nodes[tree.root]
+    assert root.kind == "observe" and root.action == "observe-face t0 w0"
+
+    def moves(node_id):
+        out = []
+        while tree.nodes[node_id].kind == "act":
+            out.append(tree.nodes[node_id].action)
+            node_id = tree.nodes[node_id].next
+        assert tree.nodes[node_id].kind == "goal"
+        return [a for a in out if a.startswith("navigate")]
+
+    assert moves(root.if_true) == ["navigate e0 w0 w1", "navigate e1 w1 w3"]
+    assert moves(root.if_false) == ["navigate e2 w0 w2", "navigate e3 w2 w3"]
+    states = [scene_state(problem, translation, k) for k in range(2)]
+    assert validate(tree, translation, states).valid
+    cost = plan_cost(tree, translation, problem)
+    assert cost.per_scene_s == (26.0, 24.0) and cost.expected_s == 25.0
+    assert math.isinf(cost.fixed_order_s)  # without looking, no route is sure
+    kb = KnowledgeBase()
+    plan = queries.store_plan(kb, problem, tree, cost.expected_s, cost.fixed_order_s)
+    text = kb.ask("with_output_to(string(S), plan_print(%p))", plan)[0]["S"]
+    assert "expected travel 25.0 s, no fixed order" in text
+    assert "  seen:" in text and "not seen:" in text and "navigate to (1.00, 3.00)" in text

@@ -43,8 +43,8 @@ looking. Python builds the plan and hands it over as one term
 %   Assert a plan given as
 %   plan(Waypoints, Root, Steps, ExpectedCost, FixedOrderCost), where
 %
-%     - Waypoints are waypoint(Id, X, Y, Yaw, Kind), Kind robot or
-%       inspection;
+%     - Waypoints are waypoint(Id, X, Y, Yaw, Kind), Kind robot,
+%       inspection or waypoint (a connecting one);
 %     - Steps are navigate(Id, From, To, Seconds, Next), sense(Id, At,
 %       Next), observe(Id, At, Face, IfSeen, IfNotSeen), goal(Id) and
 %       replan(Id, Reason), linked by the Ids of steps and waypoints;

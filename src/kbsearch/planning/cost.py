@@ -74,7 +74,7 @@ def fixed_order(problem: SearchProblem) -> tuple[float, tuple[int, ...]]:
         for i in range(n):
             for j in range(n):
                 dist[i][j] = min(dist[i][j], dist[i][k] + dist[k][j])
-    points = [k for k in range(1, n) if k not in problem.dropped]
+    points = problem.goal_points()
     best, order = math.inf, ()
     for perm in itertools.permutations(points):
         total, here = 0.0, 0

@@ -50,7 +50,27 @@ class Replanner:
         self.calls += 1
         result = self.planner.solve(self.domain, write_problem(self.translation, knowledge))
         self.seconds += result.seconds
-        return [self.actions[name] for name in result.actions]
+        return without_detours(knowledge, [self.actions[name] for name in result.actions])
+
+
+def without_detours(knowledge: Knowledge, plan: list) -> list:
+    """Drop every stretch of a compiled plan that comes back to a state it passed through.
+
+    FF's search does not weigh costs, and may leave a detour in (there and back again);
+    the rest of the plan runs the same from the earlier, identical state.
+    """
+    states = [knowledge]
+    for step in plan:
+        states.append(progress(states[-1], step))
+    last = {state: i for i, state in enumerate(states)}
+    kept, i = [], 0
+    while i < len(plan):
+        if last[states[i]] > i:
+            i = last[states[i]]
+            continue
+        kept.append(plan[i])
+        i += 1
+    return kept
 
 
 def run_online(

@@ -56,6 +56,13 @@ class SearchProblem:
     tokens: tuple[Token, ...]
     scenes: int
     dropped: tuple[int, ...]  # inspection points left out: unreachable in some scene
+    connecting: tuple[int, ...] = ()  # waypoints that are not inspection points
+
+    def goal_points(self) -> list[int]:
+        """The inspection points to sense: every waypoint but the robot's, the dropped
+        and the connecting ones."""
+        skip = set(self.dropped) | set(self.connecting)
+        return [k for k in range(1, len(self.waypoints)) if k not in skip]
 
     def domain_file(self):
         return pddl_dir() / "object-search" / "domain.pddl"
@@ -67,6 +74,7 @@ class SearchProblem:
             "scenes": self.scenes,
             "waypoints": [list(map(float, w)) for w in self.waypoints],
             "dropped": list(self.dropped),
+            "connecting": list(self.connecting),
             "edges": [
                 {
                     "name": e.name,
@@ -271,7 +279,7 @@ def write_problem(problem: SearchProblem) -> str:
         "  (:init",
         "    (at w0)",
     ]
-    goal = [f"w{k}" for k in range(1, len(problem.waypoints)) if k not in problem.dropped]
+    goal = [f"w{k}" for k in problem.goal_points()]
     lines += [f"    (inspection-point {x})" for x in goal]
     for e in problem.edges:
         a, b = e.ends
