@@ -219,28 +219,46 @@ def reachable_cells(grid: np.ndarray, start_cell) -> np.ndarray:
 
 
 def _in_front(
-    rng, targets, which, reach, voxels: VoxelMap, fallback: np.ndarray, tries: int = 16
+    rng,
+    targets,
+    which,
+    reach,
+    voxels: VoxelMap,
+    fallback: np.ndarray,
+    spec: RobotSpec,
+    occupied: np.ndarray,
+    draws: int = 300,
 ) -> np.ndarray:
-    """(N, 2) reachable floor points in front of target face ``which[i]``, from where a
-    camera could see it whole (1.4 to 3.6 m off, within 58 degrees of its normal); the
-    robot may stand anywhere it fits, for the few poses that see a face whole can lie
-    close to a wall. ``fallback[i]`` where ``tries`` draws find no such point."""
-    corners = np.array([np.asarray(t) for t in targets])[which]
-    centre = corners.mean(axis=1)
-    normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 3] - corners[:, 0])
-    n = len(which)
-    heading = np.arctan2(normal[:, 1], normal[:, 0])[:, None] + rng.uniform(-1, 1, (n, tries))
-    distance = rng.uniform(1.4, 3.6, (n, tries))
-    xy = centre[:, None, :2] + distance[..., None] * np.stack(
-        [np.cos(heading), np.sin(heading)], axis=-1
-    )
-    cell = np.floor(xy / voxels.resolution).astype(int)
-    inside = ((cell >= 0) & (cell < reach.shape)).all(axis=-1)
-    ok = np.zeros((n, tries), bool)
-    ok[inside] = reach[tuple(cell[inside].T)]
-    first = np.argmax(ok, axis=1)
-    chosen = xy[np.arange(n), first]
-    return np.where(ok.any(axis=1)[:, None], chosen, fallback)
+    """(N, 2) floor points from where target face ``which[i]`` would be seen whole.
+
+    For each face, ``draws`` points are drawn 1.4 to 3.6 m in front of it, within 60
+    degrees of its normal, wherever the robot fits (the few poses that see a face whole
+    may lie close to a wall); those that are reachable, see it whole and have a clear
+    view are kept, and each candidate takes one of them. ``fallback[i]`` where none is.
+    """
+    out = fallback.copy()
+    for k in np.unique(which):
+        corners = np.asarray(targets[k])
+        centre = corners.mean(axis=0)
+        normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])
+        heading = np.arctan2(normal[1], normal[0]) + rng.uniform(-1.05, 1.05, draws)
+        distance = rng.uniform(1.4, 3.6, draws)
+        xy = centre[:2] + distance[:, None] * np.stack([np.cos(heading), np.sin(heading)], 1)
+        cell = np.floor(xy / voxels.resolution).astype(int)
+        inside = ((cell >= 0) & (cell < reach.shape)).all(axis=1)
+        ok = np.zeros(draws, bool)
+        ok[inside] = reach[tuple(cell[inside].T)]
+        good = [
+            (x, y)
+            for x, y in xy[ok]
+            for pose in [Pose2D(x, y, float(np.arctan2(centre[1] - y, centre[0] - x)))]
+            if sees_whole(pose, corners, spec)
+            and clear_view(pose, corners, spec, occupied, voxels.resolution)
+        ]
+        mine = np.flatnonzero(which == k)
+        if good:
+            out[mine] = np.array(good)[rng.integers(len(good), size=len(mine))]
+    return out
 
 
 def inspection_points(
@@ -276,10 +294,12 @@ def inspection_points(
     jitter = rng.uniform(-0.5, 0.5, size=picks.shape) * voxels.resolution
     xy = np.array([cell_centre(c, voxels.resolution) for c in picks]) + jitter
     yaws = rng.uniform(-np.pi, np.pi, size=len(xy))
+    occupied = voxels.states() == OCCUPIED
     if aim is not None:  # half the candidates look at a target face from in front of it
         which = rng.integers(len(targets), size=len(xy))
         centres = np.array([np.asarray(t).mean(axis=0) for t in targets])[which]
-        xy = np.where(aim[:, None], _in_front(rng, targets, which, reach, voxels, xy), xy)
+        ahead = _in_front(rng, targets, which[aim], reach, voxels, xy[aim], spec, occupied)
+        xy[aim] = ahead
         yaws = np.where(aim, np.arctan2(centres[:, 1] - xy[:, 1], centres[:, 0] - xy[:, 0]), yaws)
     candidates = [Pose2D(float(x), float(y), float(t)) for (x, y), t in zip(xy, yaws, strict=True)]
     if first:
@@ -287,7 +307,6 @@ def inspection_points(
     else:
         rays, ranges = cone_rays(spec, settings)
         top = int(np.ceil(settings.structure_height / voxels.resolution))
-        occupied = voxels.states() == OCCUPIED
         structure = occupied[:, :, top:].any(axis=2)
         weights = np.array(
             [

@@ -219,6 +219,10 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
             f"dropped), {problem.scenes} scenes, {len(problem.edges)} edges, "
             f"{len(problem.tokens)} face tokens"
         )
+        if not problem.goal_points():
+            ctx.log(f"round {rounds}: no inspection point can be reached; look around")
+            look_around(ctx)
+            continue
         start = time.perf_counter()
         try:
             tree = build_plan_tree(translation, planner, max_calls=PLAN_CALLS)

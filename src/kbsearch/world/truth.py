@@ -28,6 +28,10 @@ from kbsearch.world.scenario import Scenario, object_footprint, obstacle_footpri
 from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
 
 
+CLEARANCE = 0.05  # m kept between the robot and anything, as the mission's navigation does
+SIGHT_MARGIN = 0.1  # m kept between a line of sight and anything it passes
+
+
 @dataclass(frozen=True)
 class OracleView:
     time_s: float  # drive plus one capture's dwell
@@ -93,7 +97,7 @@ def _reachable_poses(scenario: Scenario, library: ShapeLibrary, spec: RobotSpec,
     occupied = _occupancy(scenario, library, resolution, 2.0)
     blocked = occupied[:, :, 1:].any(axis=2)
     blocked[[0, -1], :] = blocked[:, [0, -1]] = True  # the walls
-    free = ~dilate(blocked, spec.radius / resolution)
+    free = ~dilate(blocked, (spec.radius + CLEARANCE) / resolution)
     start = to_cell(scenario.robot_start.x, scenario.robot_start.y, resolution)
     free[start] = True
     dist = _distances(free, start)
@@ -107,6 +111,12 @@ def _views(scenario: Scenario, library: ShapeLibrary, spec: RobotSpec, resolutio
     """Yield (metres, pose, faces seen whole) of the target from each reachable pose, the
     nearest first; each cell is tried facing the target and each of its faces."""
     occupied, cells, metres = _reachable_poses(scenario, library, spec, resolution)
+    # A view that grazes a container's edge is not one a real map allows: sight lines
+    # keep a voxel clear of everything.
+    occupied = np.stack(
+        [dilate(occupied[:, :, k], SIGHT_MARGIN / resolution) for k in range(occupied.shape[2])],
+        axis=2,
+    )
     target = scenario.target_object()
     faces = library[target.shape].faces
     corners = [pose_from_2d(target.pose).apply(f.corners()) for f in faces]
@@ -145,7 +155,7 @@ def undiscernible_from(
     scenario: Scenario,
     library: ShapeLibrary,
     spec: RobotSpec = DEFAULT_ROBOT,
-    resolution: float = 0.2,
+    resolution: float = 0.1,
 ) -> list[str]:
     """The library's shapes that no reachable view tells the target apart from."""
     target = scenario.target_object().shape
