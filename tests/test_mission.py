@@ -150,12 +150,16 @@ def test_a_failing_part_ends_the_mission_with_a_written_failure(tmp_path):
     assert done.returncode == 1 and "mission failed" in done.stderr
 
 
-def test_a_blocked_move_is_reported_and_marks_the_map(tmp_path):
+def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
+    from types import SimpleNamespace
+
     from kbsearch.belief import Belief
     from kbsearch.loading import open_scenario
     from kbsearch.mapping import OCCUPIED, VoxelMap
     from kbsearch.mission.context import MissionContext
+    from kbsearch.mission.strategies import RobotEnvironment
     from kbsearch.perception import FaceDetector
+    from kbsearch.planning.search import SearchProblem
     from kbsearch.world.sim import SimulatedWorld
     from kbsearch.world.spec import DEFAULT_ROBOT
 
@@ -187,8 +191,52 @@ def test_a_blocked_move_is_reported_and_marks_the_map(tmp_path):
             rng,
         )
         # The box is below the camera's view at this range: only the bumper finds it.
-        assert not ctx.go_to(Pose2D(4.0, 3.5, 0.0))
+        # The move is a planned round's NAVIGATE; its failure ends the round, so that the
+        # problem is built anew (a replan).
+        problem = SearchProblem("blocked", (world.pose(), Pose2D(4.0, 3.5, 0.0)), (), (), 1, ())
+        environment = RobotEnvironment(ctx, problem)
+        assert not environment.act(SimpleNamespace(name="navigate e0 w0 w1"))
+        assert environment.finished() and ctx.record.replans == 1
         assert world.pose().x < 2.2 - 0.15
         ahead = [[world.pose().x + 0.3, 3.5, 0.2]]
         assert voxels.state_at(np.array(ahead))[0] == OCCUPIED
         assert "blocked" in ctx.record.events[-1]
+
+
+@pytest.mark.slow
+def test_the_planned_run_sees_the_telling_faces_before_it_settles(tmp_path):
+    """From the start the robot sees only the target's blue back, which the twins share.
+    It must see, whole or in part, the yellow right face (TwinOrange has orange there)
+    and the red front (TwinBlueFront has blue) before the KB settles on the target; its
+    plans are kept."""
+    from kbsearch.kb import KnowledgeBase
+
+    path = tmp_path / "twins.yaml"
+    scenario = {
+        **ONE_OBJECT,
+        "name": "twins",
+        "robot": [1.5, 3.5, 0.0],
+        "objects": [
+            {"shape": "TargetBox", "pose": [4.5, 3.5, 0.0]},
+            {"shape": "TwinOrange", "pose": [7.5, 1.2, 1.5708]},
+        ],
+    }
+    path.write_text(yaml.safe_dump(scenario))
+    out = tmp_path / "run"
+    result = run_mission(MissionConfig(path, "planned", seed=2, out=out, time_limit=900))
+    assert result["outcome"] == "found", result["error"]
+    assert result["plans"], "no round was planned"
+    kb = KnowledgeBase()
+    kb.load_snapshot(out / "kb.ttl")
+    rows = kb.ask("is_observed_face(F), observed_face_colour(F, C), observed_face_centre(F, P, _)")
+    seen = {(r["C"], round(r["P"][0], 1), round(r["P"][1], 1)) for r in rows}
+    near = lambda colour, x, y: any(  # noqa: E731
+        c == colour and abs(px - x) < 0.15 and abs(py - y) < 0.15 for c, px, py in seen
+    )
+    assert near("yellow", 4.5, 3.35) and near("red", 4.75, 3.5)
+    assert kb.ask_one("latest_plan(P), plan_first_step(P, _)") is not None
+    drawn = run_cli("draw-plan", str(out), "--out", str(tmp_path / "plan.png"), timeout=120)
+    assert drawn.returncode == 0, drawn.stderr
+    assert (tmp_path / "plan.png").read_bytes()[:4] == b"\x89PNG"
+    missing = run_cli("draw-plan", str(tmp_path / "nowhere"))
+    assert missing.returncode == 2 and "no result.json" in missing.stderr

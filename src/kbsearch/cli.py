@@ -210,6 +210,37 @@ def cmd_report(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_draw_plan(args: argparse.Namespace) -> int:
+    """Draw one round's search plan of a mission over the top-down map."""
+    import json
+
+    from kbsearch import viz
+    from kbsearch.loading import open_scenario
+
+    result_file = args.mission / "result.json"
+    if not result_file.is_file():
+        raise KbsearchError(f"{args.mission}: no result.json; give a mission's --out folder")
+    rounds = sorted(
+        (args.mission / "pddl").glob("search-*.plan.json"),
+        key=lambda p: int(p.name.split("-")[1].split(".")[0]),
+    )
+    if not rounds:
+        raise KbsearchError(f"{args.mission}: the mission kept no plans")
+    chosen = (
+        [p for p in rounds if p.name == f"search-{args.round}.plan.json"]
+        if args.round
+        else rounds[-1:]
+    )
+    if not chosen:
+        raise KbsearchError(f"{args.mission}: no plan of round {args.round}")
+    loaded = open_scenario(Path(json.loads(result_file.read_text())["scenario"]))
+    document = json.loads(chosen[0].read_text())
+    out = args.out or chosen[0].with_suffix(".png")
+    viz.save_plan_map(out, loaded.scenario, loaded.library, loaded.palette, document)
+    print(f"wrote {out}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """Return the argument parser of every subcommand."""
     parser = argparse.ArgumentParser(prog="kbsearch", description=__doc__.splitlines()[0])
@@ -291,6 +322,12 @@ def build_parser() -> argparse.ArgumentParser:
     )
     bench.add_argument("--out", type=Path, default=Path("results"), metavar="DIR")
     bench.set_defaults(run=cmd_bench)
+
+    draw = sub.add_parser("draw-plan", help="draw a mission's search plan over the map")
+    draw.add_argument("mission", type=Path, help="a mission's output folder")
+    draw.add_argument("--round", type=int, metavar="N", help="default: the last round")
+    draw.add_argument("--out", type=Path, metavar="FILE.png")
+    draw.set_defaults(run=cmd_draw_plan)
 
     report = sub.add_parser("report", help="tables and figures from a mission sweep")
     report.add_argument("results", type=Path, help="a results file (JSON lines)")

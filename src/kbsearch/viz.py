@@ -324,3 +324,95 @@ def save_growth(path, cells) -> None:
     axes[0].legend()
     fig.tight_layout()
     _save_figure(fig, path)
+
+
+# ---- a search plan over the map ----------------------------------------------------------
+
+BRANCH_COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"]
+
+
+def plan_branches(plan: dict, limit: int = 6) -> list[list[dict]]:
+    """The root-to-leaf paths of a plan tree (its JSON), each a list of nodes; at most
+    ``limit``."""
+    nodes = {n["id"]: n for n in plan["nodes"]}
+    out: list[list[dict]] = []
+
+    def walk(node_id, path):
+        if len(out) >= limit:
+            return
+        node = nodes[node_id]
+        path = path + [node]
+        if node["kind"] in ("goal", "replan") or len(path) > 500:
+            out.append(path)
+        elif node["kind"] == "act":
+            walk(node["next"], path)
+        else:
+            walk(node["if_true"], path)
+            walk(node["if_false"], path)
+
+    walk(plan["root"], [])
+    return out
+
+
+def save_plan_map(path, scenario: Scenario, library: ShapeLibrary, palette, document: dict) -> None:
+    """Draw a round's search plan over the top-down map: the waypoints, the edges (grey
+    when open in every scene, dashed and labelled with the scenes where not), the face
+    tokens, and each branch of the plan in its own colour."""
+    problem, plan = document["problem"], document["plan"]
+    fig, ax = plt.subplots(figsize=(9, 7.4), dpi=110)
+    draw_scenario(ax, scenario, library, palette, labels=False)
+    everywhere = list(range(problem["scenes"]))
+    edges = {e["name"]: e for e in problem["edges"]}
+    waypoints = problem["waypoints"]
+    for e in problem["edges"]:
+        a = waypoints[e["ends"][0]]
+        xy = np.array([a[:2]] + e["path"])
+        if e["open_in"] == everywhere:
+            ax.plot(xy[:, 0], xy[:, 1], color="#bbbbbb", linewidth=1, zorder=2)
+        else:
+            ax.plot(xy[:, 0], xy[:, 1], color="#555555", linewidth=1, linestyle="--", zorder=2)
+            mid = xy[len(xy) // 2]
+            ax.annotate("scenes " + ",".join(map(str, e["open_in"])), mid, fontsize=6)
+    for t in problem["tokens"]:
+        w = waypoints[t["waypoint"]]
+        ax.plot([w[0], t["centre"][0]], [w[1], t["centre"][1]], color="#e377c2", linewidth=0.6)
+        ax.plot(*t["centre"][:2], marker="*", color="#e377c2", markersize=9, zorder=5)
+    for k, branch in enumerate(plan_branches(plan)):
+        colour = BRANCH_COLOURS[k % len(BRANCH_COLOURS)]
+        offset = 0.04 * k
+        for node in branch:
+            words = node["action"].split()
+            if node["kind"] == "act" and words[0] == "navigate":
+                e = edges[words[1]]
+                ends = e["ends"] if words[2] == f"w{e['ends'][0]}" else e["ends"][::-1]
+                xy = np.array([waypoints[e["ends"][0]][:2]] + e["path"]) + offset
+                if ends != e["ends"]:
+                    xy = xy[::-1]
+                ax.plot(xy[:, 0], xy[:, 1], color=colour, linewidth=2, alpha=0.8, zorder=3)
+        leaf = branch[-1]["kind"]
+        ax.plot([], [], color=colour, linewidth=2, label=f"branch {k + 1} ({leaf})")
+    for k, w in enumerate(waypoints):
+        kind = "robot" if k == 0 else "point"
+        ax.plot(w[0], w[1], marker="s" if k == 0 else "o", color="black", zorder=6)
+        ax.annotate(
+            f"w{k}" + (" (robot)" if kind == "robot" else ""),
+            w[:2],
+            fontsize=8,
+            xytext=(4, 4),
+            textcoords="offset points",
+        )
+    expected = document.get("expected_s")
+    fixed = document.get("fixed_order_s")
+    ax.set_title(
+        f"round {document['round']}: {problem['scenes']} scenes, expected travel {expected:.1f} s"
+        if expected is not None
+        else "expected travel -"
+    )
+    ax.set_xlabel(
+        f"best fixed order: {fixed:.1f} s"
+        if fixed is not None
+        else "no fixed order reaches every point"
+    )
+    ax.legend(loc="upper right", fontsize=7)
+    fig.tight_layout()
+    _save_figure(fig, path)

@@ -100,9 +100,7 @@ def store_plan(kb: KnowledgeBase, problem, tree, expected_s: float, fixed_order_
     waypoints = [
         Compound("waypoint", (f"w{k}", float(p.x), float(p.y), float(p.yaw), kind))
         for k, p in enumerate(problem.waypoints)
-        for kind in [
-            "robot" if k == 0 else "waypoint" if k in problem.connecting else "inspection"
-        ]
+        for kind in ["robot" if k == 0 else "waypoint" if k in problem.connecting else "inspection"]
     ]
     edges = {e.name: e for e in problem.edges}
     faces = {t.name: t.face for t in problem.tokens}

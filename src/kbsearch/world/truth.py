@@ -27,7 +27,6 @@ from kbsearch.shapes import ShapeLibrary
 from kbsearch.world.scenario import Scenario, object_footprint, obstacle_footprint
 from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
 
-
 CLEARANCE = 0.05  # m kept between the robot and anything, as the mission's navigation does
 SIGHT_MARGIN = 0.1  # m kept between a line of sight and anything it passes
 
