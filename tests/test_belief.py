@@ -83,7 +83,7 @@ def test_faces_seen_only_in_part_tell_the_twins_apart(belief, library):
     right = part_of(seen(library, "TargetBox", pose, "right"), 0.4)  # yellow, not orange
     belief.add_view([right], camera_looking_at([4, 3, 0.2], [4.5, 1.0]))
     assert scene_shapes(belief) == [("TargetBox",), ("TwinBlueFront",)]
-    front = part_of(seen(library, "TargetBox", pose, "front"), 0.3)  # red, not blue
+    front = part_of(seen(library, "TargetBox", pose, "front"), 0.6)  # red, not blue
     belief.add_view([front], camera_looking_at([4, 3, 0.2], [6.0, 3.5]))
     assert scene_shapes(belief) == [("TargetBox",)]
 

@@ -18,8 +18,10 @@ floor, it lies inside the AoI, it does not fill space the map has seen
 to be free, and no face seen so far contradicts it.
 
 A seen face, complete or not, contradicts a shape at a pose when it lies
-on one of the shape's faces (the same plane and side, its centre within
-the face) but has another colour. This is positive evidence, unlike a
+on one of the shape's faces (the same plane and side, its centre well
+inside the face) but has another colour. Slivers narrower than twice the
+contradiction tolerance say nothing: at a face's edge they are colour
+fringes. This is positive evidence, unlike a
 face predicted but not seen whole, so a face seen only in part may tell
 two twins apart.
 
@@ -43,7 +45,7 @@ object frame in the world, snapped to the floor (yaw only).
 
 :- rdf_meta
     shape_contradicted(r, +, +).
-:- dynamic seen_plane_memo/4.           % Face, Colour, Centre, Normal
+:- dynamic seen_plane_memo/5.           % Face, Colour, Centre, Normal, ShorterSide
 
 %   Defaults; belief_configure/1 changes them.
 default(size_tolerance, 0.05).          % m, observed against shape face sides
@@ -56,7 +58,7 @@ default(same_yaw, 0.26).                % rad (15 degrees)
 default(aoi, [9.0, 7.0]).               % m
 default(aoi_margin, 0.1).               % m
 default(max_scenes, 500).
-default(contradiction_tolerance, 0.05). % m, a seen face off a shape face's plane and edges
+default(contradiction_tolerance, 0.05). % m, off a shape face's plane; in from its edges
 
 %!  belief_configure(+Options) is det.
 %
@@ -124,7 +126,8 @@ shape_contradicted(Shape, Pose, Observed) :-
     Pose = pose(Position, _),
     option_(contradiction_tolerance, Tol),
     member(Seen, Observed),
-    seen_plane(Seen, Colour, Centre, Normal),
+    seen_plane(Seen, Colour, Centre, Normal, Side),
+    Side >= 2*Tol,                      % slivers at a face's edge are colour fringes
     point_distance(Position, Centre, Near),
     Near =< 1.5,
     shape_face(Shape, Face),
@@ -135,16 +138,18 @@ shape_contradicted(Shape, Pose, Observed) :-
     lies_on(Frame, Face, Centre, Normal, Tol),
     !.
 
-seen_plane(Face, Colour, Centre, Normal) :-
-    (   seen_plane_memo(Face, Colour0, Centre0, Normal0)
+seen_plane(Face, Colour, Centre, Normal, Side) :-
+    (   seen_plane_memo(Face, Colour0, Centre0, Normal0, Side0)
     ->  true
     ;   observed_face_colour(Face, Colour0),
         observed_face_centre(Face, Centre0, Normal0),
-        assertz(seen_plane_memo(Face, Colour0, Centre0, Normal0))
+        observed_face_size(Face, W, H),
+        Side0 is min(W, H),
+        assertz(seen_plane_memo(Face, Colour0, Centre0, Normal0, Side0))
     ),
-    Colour = Colour0, Centre = Centre0, Normal = Normal0.
+    Colour = Colour0, Centre = Centre0, Normal = Normal0, Side = Side0.
 
-%   Point, seen from the side of Normal, lies on the face at Frame.
+%   Point, seen from the side of Normal, lies on the face at Frame, well inside it.
 lies_on(pose([TX,TY,TZ], [W,X,Y,Z]), Face, [PX,PY,PZ], Normal, Tol) :-
     pose_rotate(pose([0.0,0.0,0.0], [W,X,Y,Z]), [0.0,0.0,1.0], Out),
     vector_dot(Out, Normal, Dot),
@@ -154,15 +159,15 @@ lies_on(pose([TX,TY,TZ], [W,X,Y,Z]), Face, [PX,PY,PZ], Normal, Tol) :-
     pose_rotate(pose([0.0,0.0,0.0], [W,IX,IY,IZ]), [DX,DY,DZ], [LX,LY,LZ]),
     abs(LZ) =< Tol,
     face_size(Face, FW, FH),
-    abs(LX) =< FW/2 + Tol,
-    abs(LY) =< FH/2 + Tol.
+    abs(LX) =< FW/2 - Tol,
+    abs(LY) =< FH/2 - Tol.
 
 %!  matching_reset is det.
 %
 %   Forget the memo of seen faces' planes (they go with the ABox).
 
 matching_reset :-
-    retractall(seen_plane_memo(_, _, _, _)).
+    retractall(seen_plane_memo(_, _, _, _, _)).
 
 %   Seen corner I goes with model corner (I + Shift) mod 4: shifts 0 and 2
 %   keep width to width, 1 and 3 turn the face a quarter; a square allows all.

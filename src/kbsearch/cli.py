@@ -154,7 +154,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     return 0 if result["outcome"] == "found" else 1
 
 
-BENCHMARKS = ("kb", "world", "perception", "belief", "planner")
+BENCHMARKS = ("kb", "world", "perception", "belief", "planner", "search")
 
 
 def cmd_bench(args: argparse.Namespace) -> int:

@@ -152,6 +152,7 @@ class Mission:
             "target_found_at": list(found) if found else None,
             "scenes_over_time": r.scenes_over_time,
             "plans": r.plans,
+            "fixed_orders": r.fixed_orders,
             "wall_s": wall,
         }
 

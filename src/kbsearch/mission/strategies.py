@@ -18,6 +18,7 @@
 import json
 import time
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -145,7 +146,8 @@ class RobotEnvironment:
         words = action.name.split()
         if words[0] == "navigate":
             goal = self.problem.waypoints[int(words[3][1:])]
-            if not self.ctx.go_to(goal):
+            # A blocked move has marked the map; one new path around it may still get there.
+            if not (self.ctx.go_to(goal) or self.ctx.go_to(goal)):
                 self.ctx.record.replans += 1
                 self.rebuild = True
                 return False
@@ -239,10 +241,27 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
             ctx.log(f"round {rounds}: the planner failed ({reason}); the reactive choice instead")
             _visit_greedily(ctx, points)
             continue
-        _keep_plan(ctx, rounds, problem, tree, translation, path)
-        run = run_tree(tree, translation, RobotEnvironment(ctx, problem))
+        cost = _keep_plan(ctx, rounds, problem, tree, translation, path)
+        environment = RobotEnvironment(ctx, problem)
+        if not tree.count("observe") and cost.fixed_order_s < cost.expected_s:
+            # Nothing to tell apart on the way: the order of the points is all that
+            # matters, and FF's search does not weigh costs. Take the cheapest order.
+            ctx.record.fixed_orders += 1
+            ctx.log(f"round {rounds}: no observation in the plan; the cheaper fixed order")
+            _follow_order(environment, cost.fixed_order)
+            continue
+        run = run_tree(tree, translation, environment)
         if run.reached == "replan":
             ctx.log(f"round {rounds}: the plan's branch ends in a replan ({run.reason})")
+
+
+def _follow_order(environment: RobotEnvironment, order: tuple[int, ...]) -> None:
+    """Visit the waypoints in ``order`` (from the robot's) and sense at each."""
+    for here, there in zip(order, order[1:], strict=False):
+        step = SimpleNamespace(name=f"navigate - w{here} w{there}")
+        if environment.finished() or not environment.act(step):
+            return
+        environment.act(SimpleNamespace(name=f"sense-view-cone w{there}"))
 
 
 def _finite(seconds: float) -> float | None:
@@ -250,8 +269,9 @@ def _finite(seconds: float) -> float | None:
     return seconds if np.isfinite(seconds) else None
 
 
-def _keep_plan(ctx: MissionContext, rounds: int, problem, tree, translation, path: Path) -> None:
-    """Price the round's plan, store it in the KB, write it beside its problem, log it."""
+def _keep_plan(ctx: MissionContext, rounds: int, problem, tree, translation, path: Path):
+    """Price the round's plan, store it in the KB, write it beside its problem, log it;
+    return its :class:`~kbsearch.planning.cost.PlanCost`."""
     start = time.perf_counter()
     cost = plan_cost(tree, translation, problem)
     ctx.record.planning_s += time.perf_counter() - start
@@ -279,3 +299,4 @@ def _keep_plan(ctx: MissionContext, rounds: int, problem, tree, translation, pat
         f"observations; expected travel {cost.expected_s:.1f} s, the best fixed order "
         f"{cost.fixed_order_s:.1f} s"
     )
+    return cost

@@ -1,0 +1,146 @@
+"""Benchmark of planning the search (``kbsearch bench search``).
+
+In the paper's scenario s8 (8 objects), the map is what a sweep of
+captures from the open floor shows. The scenes are made from the true
+world by swapping the target for its twins and turning the symmetric
+objects, until there are as many as asked. With 5 inspection points, the
+figure is the wall time of one round's planning: building the contingent
+problem (paths, FCL edge checks per scene, z-buffer face tokens), compiling
+it and building the whole branching plan with Fast Downward. Each plan is
+priced against the best fixed order.
+"""
+
+import itertools
+import shutil
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from kbsearch.geometry import Pose2D, pose_from_2d
+from kbsearch.inspection import inspection_points
+from kbsearch.loading import open_scenario
+from kbsearch.mapping import OCCUPIED, VoxelMap
+from kbsearch.planning.cost import plan_cost
+from kbsearch.planning.grounding import ground
+from kbsearch.planning.planners import make_planner
+from kbsearch.planning.plantree import build_plan_tree
+from kbsearch.planning.reader import read_domain, read_problem
+from kbsearch.planning.search import build_search_problem, write_problem
+from kbsearch.planning.translation import translate
+from kbsearch.resources import pddl_dir, sim_dir
+from kbsearch.world.sim import SimulatedWorld
+from kbsearch.world.spec import DEFAULT_ROBOT
+
+TWINS = {"TargetBox": ["TargetBox", "TwinOrange", "TwinBlueFront"]}
+
+
+def _scenes(scenario, count: int, rng: np.random.Generator) -> list[list]:
+    """``count`` distinct scenes around the truth: the target's twins, objects turned."""
+    options = []
+    for o in scenario.objects:
+        shapes = TWINS.get(o.shape, [o.shape])
+        turns = [0.0, np.pi]
+        options.append(
+            [(s, Pose2D(o.pose.x, o.pose.y, o.pose.yaw + t)) for s in shapes for t in turns]
+        )
+    every = list(itertools.product(*options))
+    picks = rng.choice(len(every), size=min(count, len(every)), replace=False)
+    return [sorted(every[i]) for i in picks]
+
+
+def _map(loaded, rng) -> VoxelMap:
+    scenario = loaded.scenario
+    voxels = VoxelMap(scenario.aoi)
+    with SimulatedWorld(scenario, loaded.library, loaded.palette, rng) as world:
+        for x in np.arange(0.6, scenario.aoi[0], 1.5):
+            for y in np.arange(0.6, scenario.aoi[1], 1.5):
+                for yaw in np.linspace(0, 2 * np.pi, 4, endpoint=False):
+                    world.teleport(Pose2D(float(x), float(y), float(yaw)))
+                    if not world.in_contact():
+                        voxels.integrate(world.capture())
+        intrinsics = world.intrinsics()
+    return voxels, intrinsics
+
+
+def run(out=None, counts=(5, 20, 50, 200), repeats: int = 3) -> dict:
+    rng = np.random.default_rng(0)
+    loaded = open_scenario(sim_dir() / "scenarios" / "paper" / "s8.yaml")
+    library = loaded.library
+    voxels, intrinsics = _map(loaded, rng)
+    loaded.kb.geometry.use_library(library)
+    collider = loaded.kb.geometry.collider
+    domain = read_domain(pddl_dir() / "object-search" / "domain.pddl")
+    planner = make_planner("fd")
+    grid = voxels.navigation_grid(DEFAULT_ROBOT.radius + 0.04)
+    occluders = voxels.voxel_centres(voxels.states() == OCCUPIED)
+    robot = loaded.scenario.robot_start
+    rows = []
+    scratch = Path(tempfile.mkdtemp(prefix="kbsearch-bench-search-"))
+    for count in counts:
+        for r in range(repeats):
+            scenes = _scenes(loaded.scenario, count, rng)
+            objects = [(library[n], pose_from_2d(p)) for scene in scenes for n, p in scene]
+            points = inspection_points(rng, voxels, robot, objects, spec=DEFAULT_ROBOT)
+            start = time.perf_counter()
+            problem = build_search_problem(
+                f"bench-{count}-{r}",
+                robot,
+                [p.pose for p in points],
+                scenes,
+                library,
+                collider,
+                grid,
+                voxels.resolution,
+                intrinsics,
+                DEFAULT_ROBOT,
+                occluders=occluders,
+            )
+            built = time.perf_counter()
+            path = scratch / f"bench-{count}-{r}.pddl"
+            path.write_text(write_problem(problem))
+            translation = translate(ground(domain, read_problem(path, domain)))
+            compiled = time.perf_counter()
+            tree = build_plan_tree(translation, planner, max_calls=16)
+            planned = time.perf_counter()
+            cost = plan_cost(tree, translation, problem)
+            rows.append(
+                {
+                    "scenes": len(scenes),
+                    "points": len(points),
+                    "tokens": len(problem.tokens),
+                    "edges": len(problem.edges),
+                    "problem_s": built - start,
+                    "compile_s": compiled - built,
+                    "plan_s": planned - compiled,
+                    "total_s": planned - start,
+                    "planner_calls": tree.planner_calls,
+                    "plan_nodes": len(tree.nodes),
+                    "observations": tree.count("observe"),
+                    "expected_s": cost.expected_s if np.isfinite(cost.expected_s) else None,
+                    "fixed_order_s": cost.fixed_order_s
+                    if np.isfinite(cost.fixed_order_s)
+                    else None,
+                }
+            )
+
+    shutil.rmtree(scratch, ignore_errors=True)
+
+    def median(n, key):
+        values = [row[key] for row in rows if row["scenes"] == n]
+        return statistics.median(values) if values else None
+
+    worse = [
+        r
+        for r in rows
+        if r["expected_s"] is not None
+        and r["fixed_order_s"] is not None
+        and r["expected_s"] > r["fixed_order_s"] + 1e-6
+    ]
+    figures = {f"planning_s_{n}_scenes": median(n, "total_s") for n in counts}
+    figures |= {f"problem_s_{n}_scenes": median(n, "problem_s") for n in counts}
+    figures["plans_dearer_than_fixed_order"] = f"{len(worse)} of {len(rows)}"
+    figures["rows"] = rows
+    return figures
