@@ -21,7 +21,7 @@ from kbsearch.navigation import path_length, plan_path
 from kbsearch.resources import pddl_dir
 from kbsearch.robot import Intrinsics
 from kbsearch.shapes import ShapeLibrary
-from kbsearch.visibility import predicted_faces
+from kbsearch.visibility import in_view_cone, predicted_faces
 from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
 
 _log = logging.getLogger(__name__)
@@ -240,15 +240,22 @@ def _tokens(
     for w, at in enumerate(waypoints):
         for key, (colour, centre, _) in uncertain.items():
             camera = _camera_facing(at, centre, spec.camera_height)
+            near = _occluders_near(occluders, camera.position, spec.max_range)
+            # Scenes that agree on the objects in view predict the same faces: one
+            # z-buffer serves them all.
+            predicted: dict[tuple, bool] = {}
             seen_in = set()
             for k, objects in enumerate(posed):
-                shapes = [(library[s], p) for _, s, p in objects]
-                for i, j in predicted_faces(camera, intrinsics, shapes, occluders):
-                    face = shapes[i][0].faces[j]
-                    c = shapes[i][1].apply(face.corners()).mean(axis=0)
-                    if face.colour == colour and np.linalg.norm(c - centre) < 0.15:
-                        seen_in.add(k)
-                        break
+                shapes = [
+                    (library[s], p)
+                    for _, s, p in objects
+                    if in_view_cone(camera, intrinsics, library[s], p, spec.max_range)
+                ]
+                group = tuple(sorted((s.name, *np.round(p.position, 3)) for s, p in shapes))
+                if group not in predicted:
+                    predicted[group] = _predicts(camera, intrinsics, shapes, near, colour, centre)
+                if predicted[group]:
+                    seen_in.add(k)
             if 0 < len(seen_in) < n:
                 found.setdefault((w, frozenset(seen_in)), set()).add(key)
     ranked = sorted(found.items(), key=lambda kv: (abs(len(kv[0][1]) - n / 2), kv[0][0]))
@@ -257,6 +264,23 @@ def _tokens(
         colour, centre, face = uncertain[sorted(keys)[0]]
         tokens.append(Token(f"t{len(tokens)}", w, colour, centre, seen_in, face))
     return tuple(tokens)
+
+
+def _occluders_near(occluders, eye: np.ndarray, reach: float):
+    """The occluding voxel centres within ``reach`` of the camera (the others hide nothing)."""
+    if occluders is None or not len(occluders):
+        return occluders
+    return occluders[np.linalg.norm(occluders - eye, axis=1) <= reach]
+
+
+def _predicts(camera, intrinsics, shapes, occluders, colour: str, centre: np.ndarray) -> bool:
+    """Whether the camera must see a face of ``colour`` at ``centre`` among ``shapes``."""
+    for i, j in predicted_faces(camera, intrinsics, shapes, occluders):
+        face = shapes[i][0].faces[j]
+        c = shapes[i][1].apply(face.corners()).mean(axis=0)
+        if face.colour == colour and np.linalg.norm(c - centre) < 0.15:
+            return True
+    return False
 
 
 def _clean(name: str) -> str:
