@@ -1,5 +1,7 @@
 """The belief state: scene generation (Algorithm 1), merging, pruning, the cap, bad input."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -227,3 +229,25 @@ def test_the_true_world_survives_noisy_observations_and_no_scene_collides(seed):
         "is_scene(S), \\+ (scene_object(S, O), face_used_by(F, O))"
     )
     assert rows == []  # every scene explains every complete face it took in
+
+
+def test_a_belief_wedged_by_a_false_face_is_rebuilt(belief, library):
+    """A part of the target's green side taken for a whole (0.41 m wide) fits only the
+    GreenCube and the LongCrate; the true side, seen whole again and again, then collides
+    with them in every scene. After the third time, the scenes are rebuilt with the best
+    supported face first, and the target is among them."""
+    pose = Pose2D(4.0, 3.0, 0.3)
+    left = seen(library, "TargetBox", pose, "left")
+    false = dataclasses.replace(part_of(left, 0.82), complete=True)
+    camera = camera_looking_at([4, 3, 0.2], [3.5, 5.0])
+    belief.add_view([false], camera)
+    assert "TargetBox" not in {n for scene in belief.scenes() for n, _ in scene}
+    for _ in range(2):
+        assert belief.add_view([left], camera).unexplained == 1
+    assert belief.revisions == 0
+    belief.add_view([left], camera)
+    assert belief.revisions == 1
+    shapes = {n for scene in belief.scenes() for n, _ in scene}
+    assert "TargetBox" in shapes and "LongCrate" not in shapes
+    belief.add_view([left], camera)  # explained now: no second rebuild
+    assert belief.revisions == 1

@@ -7,6 +7,7 @@
             scene_prune_view/3,         % +CameraPose, +ObservedFaces, -Pruned
             belief_exact/0,
             belief_reset/0,
+            belief_replay/2,            % +ObservedFaces, -Unexplained
             unexplained_face/1,         % ?ObservedFace
             target_location/2,          % +TargetShape, -Pose
             scene_point_free/3,         % +Scene, +Point, +Radius
@@ -105,6 +106,26 @@ belief_reset :-
     retractall(collision_memo(_, _, _)),
     retractall(inexact),
     retractall(unexplained(_)).
+
+%!  belief_replay(+ObservedFaces, -Unexplained) is det.
+%
+%   Rebuild the scenes from scratch: forget every scene and object, then
+%   update with ObservedFaces in the order given (the best supported
+%   first). Unexplained is how many of them no scene could take in. Only
+%   faces updated the scenes, not views: visibility pruning is not
+%   replayed, so the rebuilt belief may hold more scenes than before.
+%   This is how a belief wedged by one false face recovers: a face seen
+%   complete many times goes before the one that contradicted it.
+
+belief_replay(Faces, Unexplained) :-
+    must_be(list, Faces),
+    forall(is_scene(S), scene_delete(S)),
+    findall(O, rdf(O, rdf:type, kbs:'ObjectInScene'), Objects),
+    maplist(object_forget, Objects),
+    retractall(unexplained(_)),
+    retractall(inexact),
+    forall(member(F, Faces), scene_update(F, _)),
+    aggregate_all(count, ( member(F, Faces), unexplained(F) ), Unexplained).
 
 %!  scene_update(+ObservedFace, -Outcome) is det.
 %

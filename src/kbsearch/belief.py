@@ -19,6 +19,9 @@ from kbsearch.shapes import ShapeLibrary
 
 _log = logging.getLogger(__name__)
 
+SAME_FACE_M = 0.08  # m: two complete faces this close in centre and size are one face
+REVISE_AFTER = 3  # times one face is unexplained before the scenes are rebuilt
+
 
 @dataclass(frozen=True)
 class ViewUpdate:
@@ -65,6 +68,8 @@ class Belief:
             ],
         )
         self.names = {shape.iri: name for name, shape in library.items()}
+        self._revised: set[str] = set()  # faces whose wedge a rebuild has dealt with
+        self.revisions = 0  # rebuilds of the scenes (see _revise_if_wedged)
 
     def add_view(self, faces: list[ObservedFace], camera: Pose) -> ViewUpdate:
         """Add the faces seen in one view, update the scenes, and prune by visibility."""
@@ -90,6 +95,8 @@ class Belief:
             if asserted or self.scene_count()
             else 0
         )
+        if unexplained:
+            self._revise_if_wedged()
         return ViewUpdate(
             len(asserted),
             ignored,
@@ -97,6 +104,53 @@ class Belief:
             pruned,
             self.scene_count(),
             time.perf_counter() - start,
+        )
+
+    # ---- recovering from a false face ------------------------------------------------
+
+    def _revise_if_wedged(self) -> None:
+        """Rebuild the scenes when one face, seen complete again and again, is unexplained
+        each time: an earlier false face (a part taken for a whole) has put a wrong object
+        there in every scene. The rebuild replays the complete faces, the best supported
+        first, so the false one comes after what contradicts it. A face that stays
+        unexplained after a rebuild (a shape the library lacks) triggers no other."""
+        rows = self.kb.ask(
+            "is_observed_face(F), observed_face_complete(F), observed_face_colour(F, C), "
+            "observed_face_centre(F, P, N), observed_face_size(F, W, H), "
+            "( unexplained_face(F) -> U = true ; U = false )"
+        )
+        if not rows:
+            return
+        centre = np.array([r["P"] for r in rows], float)
+        normal = np.array([r["N"] for r in rows], float)
+        size = np.sort(np.array([[r["W"], r["H"]] for r in rows], float), axis=1)
+        colour = np.array([r["C"] for r in rows])
+        same = (
+            (colour[:, None] == colour[None])
+            & (np.linalg.norm(centre[:, None] - centre[None], axis=2) < SAME_FACE_M)
+            & (normal @ normal.T > 0.95)
+            & (np.abs(size[:, None] - size[None]).max(axis=2) < SAME_FACE_M)
+        )
+        support = same.sum(axis=1)
+        unexplained = np.array([r["U"] == "true" for r in rows])
+        wedged = [
+            i
+            for i in np.flatnonzero(unexplained)
+            if (same[i] & unexplained).sum() >= REVISE_AFTER and rows[i]["F"] not in self._revised
+        ]
+        if not wedged:
+            return
+        order = sorted(range(len(rows)), key=lambda i: (-support[i], i))
+        faces = [rows[i]["F"] for i in order]
+        left = self.kb.tell("belief_replay(%p, U)", faces)["U"]
+        self._revised |= {rows[j]["F"] for i in wedged for j in np.flatnonzero(same[i])}
+        self.revisions += 1
+        _log.info(
+            "a face seen %d times was unexplained each time: the scenes were rebuilt from "
+            "%d faces (%d unexplained now)",
+            int(support[wedged[0]]),
+            len(faces),
+            left,
         )
 
     # ---- questions ------------------------------------------------------------------

@@ -104,8 +104,11 @@ class MissionContext:
         faces = self.detector.detect(frame)
         self.voxels.integrate(frame)
         r.perception_s += time.perf_counter() - start
+        rebuilds = self.belief.revisions
         update = self.belief.add_view(faces, frame.camera)
         r.kb_s += update.seconds
+        if self.belief.revisions > rebuilds:
+            self.log("a face seen again and again was unexplained: the scenes were rebuilt")
         r.captures += 1
         r.observations += update.faces
         r.unexplained += update.unexplained

@@ -144,6 +144,7 @@ class Mission:
             "scenes_max": r.scenes_max,
             "scenes_final": ctx.belief.scene_count(),
             "belief_exact": ctx.belief.exact(),
+            "belief_rebuilds": ctx.belief.revisions,
             "captures": r.captures,
             "observations": r.observations,
             "unexplained_faces": r.unexplained,
