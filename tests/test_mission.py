@@ -167,9 +167,10 @@ def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
     path.write_text(
         yaml.safe_dump(
             {
-                **ONE_OBJECT,
-                "robot": [1.0, 3.5, 0.0],
-                "objects": [{"shape": "TargetBox", "pose": [2.2, 3.5, 1.5708]}],
+                **ONE_OBJECT,  # a corridor 1 m wide, which the box across it closes
+                "aoi": [9.0, 1.0],
+                "robot": [1.0, 0.5, 0.0],
+                "objects": [{"shape": "TargetBox", "pose": [2.2, 0.5, 1.5708]}],
                 "obstacles": [],
             }
         )
@@ -185,7 +186,7 @@ def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
             belief,
             voxels,
             FaceDetector(loaded.palette, rng),
-            Pose2D(2.2, 3.5, 1.5708),
+            Pose2D(2.2, 0.5, 1.5708),
             600,
             True,
             rng,
@@ -193,14 +194,20 @@ def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
         # The box is below the camera's view at this range: only the bumper finds it.
         # The move is a planned round's NAVIGATE; its failure ends the round, so that the
         # problem is built anew (a replan).
-        problem = SearchProblem("blocked", (world.pose(), Pose2D(4.0, 3.5, 0.0)), (), (), 1, ())
+        problem = SearchProblem("blocked", (world.pose(), Pose2D(4.0, 0.5, 0.0)), (), (), 1, ())
         environment = RobotEnvironment(ctx, problem)
         assert not environment.act(SimpleNamespace(name="navigate e0 w0 w1"))
         assert environment.finished() and ctx.record.replans == 1
         assert world.pose().x < 2.2 - 0.15
-        ahead = [[world.pose().x + 0.3, 3.5, 0.2]]
+        ahead = [[world.pose().x + 0.3, 0.5, 0.2]]
         assert voxels.state_at(np.array(ahead))[0] == OCCUPIED
-        assert "blocked" in ctx.record.events[-1]
+        assert any("blocked" in e for e in ctx.record.events)
+        # Walled in by what it felt, the robot forgets it when it looks around.
+        from kbsearch.mission.strategies import look_around
+
+        look_around(ctx)
+        assert voxels.state_at(np.array(ahead))[0] != OCCUPIED or not voxels.felt.any()
+        assert "forgot" in " ".join(ctx.record.events)
 
 
 @pytest.mark.slow

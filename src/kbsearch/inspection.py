@@ -16,7 +16,7 @@ import numpy as np
 
 from kbsearch.geometry import Pose, Pose2D, quaternion_to_matrix
 from kbsearch.mapping import OCCUPIED, UNKNOWN, VoxelMap
-from kbsearch.navigation import cell_centre
+from kbsearch.navigation import cell_centre, with_way_out
 from kbsearch.shapes import Shape
 from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
 
@@ -279,9 +279,10 @@ def inspection_points(
             disambiguating face of each target candidate, and faces seen in part.
         first: draw the points at random over the AoI, as before anything is known.
     """
-    grid = voxels.navigation_grid(spec.radius + 0.05)
     start = (int(robot.x / voxels.resolution), int(robot.y / voxels.resolution))
-    grid[start] = True
+    grid = with_way_out(voxels.navigation_grid(spec.radius + 0.05), start)
+    if grid is None:
+        return []
     reach = reachable_cells(grid, start)
     # Views of the open AoI keep clear of what is occupied: faces are seen whole only
     # from some way off.

@@ -57,6 +57,23 @@ def line_free(grid: np.ndarray, a, b) -> bool:
     return bool(grid[xs, ys].all())
 
 
+def with_way_out(grid: np.ndarray, start) -> np.ndarray | None:
+    """A copy of ``grid`` where the robot's cell ``start`` is free and, when it stands
+    inside an obstacle's margin (it got there, so it fits), joined by a straight line to
+    the nearest free cell; None when there is none near."""
+    free = grid.copy()
+    if not free[start]:
+        out = nearest_free(grid, start)
+        if out is None:
+            return None
+        n = int(max(abs(out[0] - start[0]), abs(out[1] - start[1]))) + 1
+        for t in np.linspace(0.0, 1.0, n + 1):
+            a = int(round(start[0] + t * (out[0] - start[0])))
+            b = int(round(start[1] + t * (out[1] - start[1])))
+            free[a, b] = True
+    return free
+
+
 def plan_path(
     grid: np.ndarray, start: Pose2D, goal: Pose2D, resolution: float = 0.1
 ) -> list[Pose2D] | None:
@@ -69,18 +86,9 @@ def plan_path(
     g = nearest_free(grid, to_cell(goal.x, goal.y, resolution))
     if g is None or not (0 <= s[0] < grid.shape[0] and 0 <= s[1] < grid.shape[1]):
         return None
-    free = grid.copy()
-    if not free[s]:
-        # The robot stands inside an obstacle's margin (it got there, so it fits):
-        # let it step straight out to the nearest free cell.
-        out = nearest_free(grid, s)
-        if out is None:
-            return None
-        n = int(max(abs(out[0] - s[0]), abs(out[1] - s[1]))) + 1
-        for t in np.linspace(0.0, 1.0, n + 1):
-            free[int(round(s[0] + t * (out[0] - s[0]))), int(round(s[1] + t * (out[1] - s[1])))] = (
-                True
-            )
+    free = with_way_out(grid, s)
+    if free is None:
+        return None
     cells = _astar(free, s, g)
     if cells is None:
         return None

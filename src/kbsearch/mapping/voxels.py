@@ -44,6 +44,7 @@ class VoxelMap:
         )
         self.hits = np.zeros(self.shape, np.uint16)
         self.passes = np.zeros(self.shape, np.uint16)
+        self.felt = np.zeros(self.shape, bool)  # what the bumper felt, below the camera's view
         self.pixel_step, self.max_range = pixel_step, max_range
 
     # ---- integration -----------------------------------------------------------------
@@ -91,15 +92,23 @@ class VoxelMap:
         ).astype(np.uint16)
 
     def mark_obstacle(self, x: float, y: float, radius: float = 0.12, top: float = 0.4) -> None:
-        """Mark a low column at (x, y) occupied: what a bumper felt, below the camera's view."""
+        """Mark a low column at (x, y) occupied: what a bumper felt, below the camera's
+        view. It stays occupied, whatever rays pass, until :meth:`forget_felt`."""
         r = self.resolution
         xs = np.arange(x - radius, x + radius + 1e-9, r / 2)
         ys = np.arange(y - radius, y + radius + 1e-9, r / 2)
         zs = np.arange(0.1 + r / 2, top, r / 2)
         grid = np.stack(np.meshgrid(xs, ys, zs, indexing="ij"), axis=-1).reshape(-1, 3)
         grid = grid[np.hypot(grid[:, 0] - x, grid[:, 1] - y) <= radius]
-        for _ in range(4):  # weigh as several frames' hits, so rays do not clear it at once
-            self._add(self.hits, grid)
+        index = (grid / self.resolution).astype(np.int32)
+        index = index[((index >= 0) & (index < np.array(self.shape))).all(axis=1)]
+        self.felt[tuple(index.T)] = True
+
+    def forget_felt(self) -> int:
+        """Forget what the bumper felt (it may wall the robot in); return the voxels freed."""
+        count = int(self.felt.sum())
+        self.felt[:] = False
+        return count
 
     # ---- reading the map -------------------------------------------------------------
 
@@ -107,7 +116,7 @@ class VoxelMap:
         """(nx, ny, nz) of UNKNOWN, FREE and OCCUPIED."""
         state = np.full(self.shape, UNKNOWN, np.uint8)
         state[self.passes > 0] = FREE
-        state[(self.hits > 0) & (3 * self.hits >= self.passes)] = OCCUPIED
+        state[((self.hits > 0) & (3 * self.hits >= self.passes)) | self.felt] = OCCUPIED
         return state
 
     def counts(self) -> MapCounts:

@@ -29,7 +29,7 @@ from kbsearch.inspection import InspectionSettings, inspection_points, reachable
 from kbsearch.kb import queries
 from kbsearch.mapping import OCCUPIED
 from kbsearch.mission.context import MissionContext
-from kbsearch.navigation import cell_centre
+from kbsearch.navigation import cell_centre, with_way_out
 from kbsearch.planning.cost import plan_cost
 from kbsearch.planning.grounding import ground
 from kbsearch.planning.plantree import build_plan_tree, run_tree
@@ -54,7 +54,12 @@ def _visit_greedily(ctx: MissionContext, points) -> None:
 
 
 def look_around(ctx: MissionContext) -> None:
-    """Turn a quarter and look: what to do when nothing can be reached (time goes on)."""
+    """Turn a quarter and look: what to do when nothing can be reached (time goes on).
+    What the bumper felt may be what walls the robot in: it is forgotten (a real obstacle
+    is felt again)."""
+    freed = ctx.voxels.forget_felt()
+    if freed:
+        ctx.log(f"forgot {freed} voxels the bumper felt, which may wall the robot in")
     ctx.turn_to(ctx.robot.pose().yaw + np.pi / 2)
     ctx.sense()
 
@@ -101,10 +106,11 @@ def nearest_frontier(ctx: MissionContext, looked=(), apart: float = 0.6) -> Pose
     """The nearest reachable free cell next to unknown floor, facing the unknown, at least
     ``apart`` metres from every pose in ``looked``."""
     v = ctx.voxels
-    grid = v.navigation_grid(ctx.spec.radius + 0.04)
     here = ctx.robot.pose()
     start = (int(here.x / v.resolution), int(here.y / v.resolution))
-    grid[start] = True
+    grid = with_way_out(v.navigation_grid(ctx.spec.radius + 0.04), start)
+    if grid is None:
+        return None
     reach = reachable_cells(grid, start)
     known = v.known_floor()
     unknown = ~known
