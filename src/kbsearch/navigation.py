@@ -60,17 +60,20 @@ def line_free(grid: np.ndarray, a, b) -> bool:
 def with_way_out(grid: np.ndarray, start) -> np.ndarray | None:
     """A copy of ``grid`` where the robot's cell ``start`` is free and, when it stands
     inside an obstacle's margin (it got there, so it fits), joined by a straight line to
-    the nearest free cell; None when there is none near."""
+    the nearest free cell (4-connected, as A* cuts no corners); None when there is
+    none near."""
     free = grid.copy()
     if not free[start]:
         out = nearest_free(grid, start)
         if out is None:
             return None
         n = int(max(abs(out[0] - start[0]), abs(out[1] - start[1]))) + 1
+        last = start
         for t in np.linspace(0.0, 1.0, n + 1):
             a = int(round(start[0] + t * (out[0] - start[0])))
             b = int(round(start[1] + t * (out[1] - start[1])))
-            free[a, b] = True
+            free[a, b] = free[last[0], b] = True  # 4-connected: A* cuts no corners
+            last = (a, b)
     return free
 
 
