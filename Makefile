@@ -7,7 +7,7 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # offscreen rendering, and Java for the HermiT reasoner that owlready2 runs.
 DEBS   := swi-prolog-nox libegl1 libgl1-mesa-dri libosmesa6
 
-.PHONY: setup system-deps venv test test-prolog bench lint format repl clean
+.PHONY: setup system-deps venv test test-prolog bench evaluation lint format repl clean
 
 setup: system-deps venv
 
@@ -38,6 +38,13 @@ test-prolog:
 
 bench:
 	$(VENV)/bin/kbsearch bench all
+
+# The paper's evaluation, regenerated: the mission sweep (goes on where it stopped), then
+# its tables and figures beside results/missions.jsonl.
+evaluation:
+	$(VENV)/bin/kbsearch bench --suite paper --strategies planned,reactive,frontier \
+	  --trials 5 --jobs 2 --out results --resume
+	$(VENV)/bin/kbsearch report results/missions.jsonl
 
 lint:
 	$(VENV)/bin/ruff check src tests
