@@ -206,7 +206,7 @@ def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
         from kbsearch.mission.strategies import look_around
 
         look_around(ctx)
-        assert voxels.state_at(np.array(ahead))[0] != OCCUPIED or not voxels.felt.any()
+        assert not voxels.felt.any()
         assert "forgot" in " ".join(ctx.record.events)
 
 

@@ -103,9 +103,9 @@ def test_kbsearch_report_on_a_missing_file_is_one_line_and_status_2(tmp_path):
     assert done.stderr.strip().count("\n") == 0 and "no such results file" in done.stderr
 
 
-def test_the_oracle_is_a_lower_bound_on_the_found_missions():
-    """An all-knowing robot beats a real one: s1's oracle is well under a minute, and its
-    view sees the target whole from a reachable pose."""
+def test_the_oracle_view_of_s1_is_quick_and_reachable():
+    """An all-knowing robot needs well under a minute in s1, from a pose it can reach,
+    seeing the target's faces whole."""
     from kbsearch.loading import open_scenario
     from kbsearch.world.truth import oracle_view
 

@@ -392,10 +392,9 @@ def save_plan_map(path, scenario: Scenario, library: ShapeLibrary, palette, docu
         leaf = branch[-1]["kind"]
         ax.plot([], [], color=colour, linewidth=2, label=f"branch {k + 1} ({leaf})")
     for k, w in enumerate(waypoints):
-        kind = "robot" if k == 0 else "point"
         ax.plot(w[0], w[1], marker="s" if k == 0 else "o", color="black", zorder=6)
         ax.annotate(
-            f"w{k}" + (" (robot)" if kind == "robot" else ""),
+            f"w{k}" + (" (robot)" if k == 0 else ""),
             w[:2],
             fontsize=8,
             xytext=(4, 4),
@@ -403,11 +402,8 @@ def save_plan_map(path, scenario: Scenario, library: ShapeLibrary, palette, docu
         )
     expected = document.get("expected_s")
     fixed = document.get("fixed_order_s")
-    ax.set_title(
-        f"round {document['round']}: {problem['scenes']} scenes, expected travel {expected:.1f} s"
-        if expected is not None
-        else "expected travel -"
-    )
+    travel = f"expected travel {expected:.1f} s" if expected is not None else "no expected travel"
+    ax.set_title(f"round {document['round']}: {problem['scenes']} scenes, {travel}")
     ax.set_xlabel(
         f"best fixed order: {fixed:.1f} s"
         if fixed is not None

@@ -97,10 +97,13 @@ def disambiguating_face(
 def store_plan(kb: KnowledgeBase, problem, tree, expected_s: float, fixed_order_s: float) -> str:
     """Assert a search plan (a :class:`~kbsearch.planning.plantree.PlanTree` over a
     :class:`~kbsearch.planning.search.SearchProblem`) as a kbs:Plan; return its IRI."""
+
+    def kind(k: int) -> str:
+        return "robot" if k == 0 else "waypoint" if k in problem.connecting else "inspection"
+
     waypoints = [
-        Compound("waypoint", (f"w{k}", float(p.x), float(p.y), float(p.yaw), kind))
+        Compound("waypoint", (f"w{k}", float(p.x), float(p.y), float(p.yaw), kind(k)))
         for k, p in enumerate(problem.waypoints)
-        for kind in ["robot" if k == 0 else "waypoint" if k in problem.connecting else "inspection"]
     ]
     edges = {e.name: e for e in problem.edges}
     faces = {t.name: t.face for t in problem.tokens}

@@ -18,7 +18,6 @@
 import json
 import time
 from pathlib import Path
-from types import SimpleNamespace
 
 import numpy as np
 
@@ -151,17 +150,21 @@ class RobotEnvironment:
     def act(self, action) -> bool:
         words = action.name.split()
         if words[0] == "navigate":
-            goal = self.problem.waypoints[int(words[3][1:])]
-            # A blocked move has marked the map; one new path around it may still get there.
-            if not (self.ctx.go_to(goal) or self.ctx.go_to(goal)):
-                self.ctx.record.replans += 1
-                self.rebuild = True
-                return False
-            return True
+            return self.go_to(int(words[3][1:]))
         if words[0] == "sense-view-cone":
             self.ctx.sense()
             return True
         raise PlannerError(f"the search plan has an unknown action {action.name!r}")
+
+    def go_to(self, waypoint: int) -> bool:
+        """Drive to a waypoint of the problem; a move that fails ends the round."""
+        goal = self.problem.waypoints[waypoint]
+        # A blocked move has marked the map; one new path around it may still get there.
+        if not (self.ctx.go_to(goal) or self.ctx.go_to(goal)):
+            self.ctx.record.replans += 1
+            self.rebuild = True
+            return False
+        return True
 
     def observe(self, action) -> bool:
         token = self.tokens[action.name.split()[1]]
@@ -262,12 +265,11 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
 
 
 def _follow_order(environment: RobotEnvironment, order: tuple[int, ...]) -> None:
-    """Visit the waypoints in ``order`` (from the robot's) and sense at each."""
-    for here, there in zip(order, order[1:], strict=False):
-        step = SimpleNamespace(name=f"navigate - w{here} w{there}")
-        if environment.finished() or not environment.act(step):
+    """Visit the waypoints in ``order`` after the robot's own, and sense at each."""
+    for waypoint in order[1:]:
+        if environment.finished() or not environment.go_to(waypoint):
             return
-        environment.act(SimpleNamespace(name=f"sense-view-cone w{there}"))
+        environment.ctx.sense()
 
 
 def _finite(seconds: float) -> float | None:
