@@ -1,11 +1,15 @@
 """Benchmark of the belief state (``kbsearch bench belief``).
 
-Objects are placed apart and each is seen by one ambiguous face (a green
-side shared by three shapes), so the scenes triple with each object. The
-figure is the wall time of one more face observation against the number
-of scenes it updates, callbacks included, and how the scene count grows.
+Objects are placed apart and each is seen by one ambiguous face: the green
+side that three shapes share triples the scenes, the yellow side that two
+share doubles them. The order below walks 3, 9, 27, 54, 108, 324, 972 and
+1,944 scenes, so the updates "near 100" and "near 1,000" start from 108
+and 972 scenes. The figure is the wall time of one more face observation
+against the number of scenes it updates, callbacks included, the median
+over a few repeats of the whole walk, and how the scene count grows.
 """
 
+import statistics
 import time
 
 import numpy as np
@@ -14,6 +18,9 @@ from kbsearch.belief import Belief
 from kbsearch.geometry import Pose, Pose2D, matrix_to_quaternion, pose_from_2d
 from kbsearch.kb import KnowledgeBase, queries
 from kbsearch.observations import ObservedFace
+
+SIDES = ("left", "left", "left", "right", "right", "left", "left", "right")
+REPEATS = 3
 
 
 def _camera(point, eye_xy) -> Pose:
@@ -27,22 +34,22 @@ def _camera(point, eye_xy) -> Pose:
     )
 
 
-def _left_face(library, x: float, y: float) -> tuple[ObservedFace, Pose]:
-    face = next(f for f in library["TargetBox"].faces if f.iri.endswith("_left"))
+def _side_face(library, side: str, x: float, y: float) -> tuple[ObservedFace, Pose]:
+    """TargetBox's green left or yellow right side, posed at (x, y), and a camera 2 m in
+    front of it."""
+    face = next(f for f in library["TargetBox"].faces if f.iri.endswith("_" + side))
     corners = pose_from_2d(Pose2D(x, y, 0.0)).apply(face.corners())
-    return ObservedFace.from_corners(face.colour, corners), _camera([x, y, 0.2], [x, y + 2.0])
+    ahead = 2.0 if side == "left" else -2.0
+    return ObservedFace.from_corners(face.colour, corners), _camera([x, y, 0.2], [x, y + ahead])
 
 
-def run(out=None, max_objects: int = 7) -> dict:
-    """Grow the belief object by object; time each face update."""
-    kb = KnowledgeBase()
+def _walk(kb: KnowledgeBase, library) -> list[dict]:
     kb.reset()
-    library = queries.shape_library(kb)
     belief = Belief(kb, library, "TargetBox", (9.0, 7.0), max_scenes=5000)
     rows = []
-    for k in range(max_objects):
-        x, y = 0.8 + 1.1 * (k % 7), 1.2 + 2.5 * (k // 7)
-        face, camera = _left_face(library, x, y)
+    for k, side in enumerate(SIDES):
+        x, y = 0.8 + 1.1 * (k % 7), 2.5 + 3.0 * (k // 7)
+        face, camera = _side_face(library, side, x, y)
         before = belief.scene_count()
         start = time.perf_counter()
         update = belief.add_view([face], camera)
@@ -54,7 +61,19 @@ def run(out=None, max_objects: int = 7) -> dict:
                 "update_s": time.perf_counter() - start,
             }
         )
+    return rows
+
+
+def run(out=None, repeats: int = REPEATS) -> dict:
+    """Grow the belief object by object, `repeats` times; time each face update."""
+    kb = KnowledgeBase()
+    library = queries.shape_library(kb)
+    walks = [_walk(kb, library) for _ in range(repeats)]
     kb.reset()
+    rows = [
+        {**same[0], "update_s": statistics.median(row["update_s"] for row in same)}
+        for same in zip(*walks)
+    ]
 
     def at(n):
         row = min(rows, key=lambda r: abs(r["scenes_before"] - n))
@@ -67,5 +86,6 @@ def run(out=None, max_objects: int = 7) -> dict:
         "scenes_near_100": s100,
         "update_s_near_1000_scenes": t1000,
         "scenes_near_1000": s1000,
+        "repeats": repeats,
         "rows": rows,
     }
