@@ -57,18 +57,18 @@ def test_points_look_away_from_known_objects():
     """A view cone onto an object the KB already holds weighs less than the same view of
     space not yet explained."""
     from kbsearch.geometry import pose_from_2d
-    from kbsearch.inspection import InspectionSettings, cone_rays, weigh
+    from kbsearch.inspection import InspectionSettings, cone_rays, object_boxes, weigh
 
     voxels = VoxelMap((9.0, 7.0))
     library = queries.shape_library(KnowledgeBase())
-    crate = [(library["LongCrate"], pose_from_2d(Pose2D(3.0, 1.0, 0.0)))]
+    crate = object_boxes([(library["LongCrate"], pose_from_2d(Pose2D(3.0, 1.0, 0.0)))])
     settings = InspectionSettings()
     rays, ranges = cone_rays(DEFAULT_ROBOT, settings)
     facing = Pose2D(1.0, 1.0, 0.0)
     args = (voxels, [], rays, ranges, DEFAULT_ROBOT, settings)
-    assert weigh(facing, voxels, crate, *args[1:]) < weigh(facing, voxels, [], *args[1:])
+    assert weigh(facing, voxels, crate, *args[1:]) < weigh(facing, voxels, (), *args[1:])
     away = Pose2D(1.0, 1.0, np.pi / 2)  # the crate is out of this cone: no difference
-    assert weigh(away, voxels, crate, *args[1:]) == weigh(away, voxels, [], *args[1:])
+    assert weigh(away, voxels, crate, *args[1:]) == weigh(away, voxels, (), *args[1:])
 
 
 def _fig4_problem():

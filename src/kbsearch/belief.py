@@ -133,10 +133,13 @@ class Belief:
         )
         support = same.sum(axis=1)
         unexplained = np.array([r["U"] == "true" for r in rows])
+        # A face counts as revised once any sighting of it has been: later sightings of
+        # the same face, still unexplained, trigger no other rebuild.
+        revised = np.array([r["F"] in self._revised for r in rows])
         wedged = [
             i
             for i in np.flatnonzero(unexplained)
-            if (same[i] & unexplained).sum() >= REVISE_AFTER and rows[i]["F"] not in self._revised
+            if (same[i] & unexplained).sum() >= REVISE_AFTER and not (same[i] & revised).any()
         ]
         if not wedged:
             return

@@ -65,19 +65,38 @@ def cone_points(pose: Pose2D, rays, ranges, camera_height: float) -> np.ndarray:
     return eye + directions[:, None, :] * ranges[None, :, None]
 
 
-def _inside_objects(points: np.ndarray, objects: list[tuple[Shape, Pose]]) -> np.ndarray:
-    inside = np.zeros(len(points), bool)
+def object_boxes(objects: list[tuple[Shape, Pose]], grow: float = 0.05) -> tuple:
+    """The boxes of the distinct objects (scenes share most of theirs), grown by ``grow``:
+    (lo, hi) of shape (K, 3) in each object's frame, its rotation (K, 3, 3) and position
+    (K, 3)."""
+    distinct = {}
     for shape, pose in objects:
-        lo, hi = shape.bounds()
-        local = (points - pose.position) @ quaternion_to_matrix(pose.quaternion)
-        inside |= ((local >= lo - 0.05) & (local <= hi + 0.05)).all(axis=1)
-    return inside
+        key = (shape.name, *np.round(pose.position, 3), *np.round(pose.quaternion, 3))
+        distinct.setdefault(key, (shape, pose))
+    if not distinct:
+        return ()
+    bounds = [shape.bounds() for shape, _ in distinct.values()]
+    return (
+        np.array([lo for lo, _ in bounds]) - grow,
+        np.array([hi for _, hi in bounds]) + grow,
+        np.array([quaternion_to_matrix(pose.quaternion) for _, pose in distinct.values()]),
+        np.array([pose.position for _, pose in distinct.values()]),
+    )
+
+
+def _inside_objects(points: np.ndarray, boxes) -> np.ndarray:
+    """(N,) whether each point lies in one of the boxes of :func:`object_boxes`."""
+    if not boxes:
+        return np.zeros(len(points), bool)
+    lo, hi, rotation, position = boxes
+    local = np.einsum("knd,kde->kne", points[None] - position[:, None], rotation)
+    return ((local >= lo[:, None]) & (local <= hi[:, None])).all(axis=2).any(axis=0)
 
 
 def weigh(
     pose: Pose2D,
     voxels: VoxelMap,
-    objects,
+    boxes,
     targets: list[np.ndarray],
     rays,
     ranges,
@@ -89,6 +108,7 @@ def weigh(
     """The weight of one candidate's view cone.
 
     Args:
+        boxes: the :func:`object_boxes` of the objects the KB holds.
         structure: (nx, ny) columns of walls and containers, whose voxels weigh nothing.
         occupied: (nx, ny, nz) occupied voxels, which may hide a target face.
     """
@@ -109,8 +129,8 @@ def weigh(
     else:
         candidate = True
     weight += settings.occupied_weight * float((visible & (states == OCCUPIED) & candidate).sum())
-    if objects:
-        inside = _inside_objects(flat, objects).reshape(shape[:2])
+    if boxes:
+        inside = _inside_objects(flat, boxes).reshape(shape[:2])
         weight += settings.known_object_weight * float((visible & inside).sum())
     for corners in targets:
         if sees_whole(pose, corners, spec) and clear_view(
@@ -309,12 +329,13 @@ def inspection_points(
         rays, ranges = cone_rays(spec, settings)
         top = int(np.ceil(settings.structure_height / voxels.resolution))
         structure = occupied[:, :, top:].any(axis=2)
+        boxes = object_boxes(objects)
         weights = np.array(
             [
                 weigh(
                     p,
                     voxels,
-                    list(objects),
+                    boxes,
                     list(targets),
                     rays,
                     ranges,

@@ -5,6 +5,8 @@ shapes); :func:`kbsearch.kb.queries.shape_library` reads it into these
 values, so there is no second copy.
 """
 
+from dataclasses import dataclass
+from functools import cached_property
 from typing import NamedTuple
 
 import numpy as np
@@ -32,7 +34,8 @@ class ShapeFace(NamedTuple):
         return self.placement.apply(np.array([[0.0, 0.0, 1.0]]))[0] - self.placement.position
 
 
-class Shape(NamedTuple):
+@dataclass(frozen=True, eq=False)
+class Shape:
     """A rigid object type made of coloured rectangular faces."""
 
     name: str
@@ -41,8 +44,14 @@ class Shape(NamedTuple):
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """Return the (min, max) corners of the axis-aligned box around the faces."""
+        return self._bounds
+
+    @cached_property
+    def _bounds(self) -> tuple[np.ndarray, np.ndarray]:
         points = np.vstack([f.corners() for f in self.faces])
-        return points.min(axis=0), points.max(axis=0)
+        lo, hi = points.min(axis=0), points.max(axis=0)
+        lo.flags.writeable = hi.flags.writeable = False
+        return lo, hi
 
     def footprint(self) -> np.ndarray:
         """Return the (4, 2) floor rectangle around the shape, in the object frame."""

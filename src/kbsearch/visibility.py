@@ -66,32 +66,45 @@ def predicted_faces(
         uv, z = _project(occluders, world_to_cam, k)
         _splat(zbuffer, uv / s.scale, z)
     out = []
-    cos_limit = np.cos(np.radians(s.max_angle_deg))
     for i, j, corners, uv, z in sampled:
-        cuv, cz = _project(corners, world_to_cam, k)
-        if (cz < s.min_range).any() or (
-            np.linalg.norm(corners - camera.position, axis=1) > s.max_range
-        ).any():
-            continue
-        if (
-            (cuv < s.margin_px).any()
-            or (cuv[:, 0] > k.width - s.margin_px).any()
-            or (cuv[:, 1] > k.height - s.margin_px).any()
-        ):
-            continue
-        normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])
-        normal /= np.linalg.norm(normal)
-        view = camera.position - corners.mean(axis=0)
-        if np.dot(normal, view) < cos_limit * np.linalg.norm(view):
-            continue
-        across = min(np.linalg.norm(cuv[1] - cuv[0]), np.linalg.norm(cuv[3] - cuv[0]))
-        if across < s.min_across_px:
+        if not _in_sight(corners, world_to_cam, camera.position, k, s):
             continue
         px = np.clip((uv / s.scale).astype(int), [0, 0], [w - 1, h - 1])
         hidden = z > zbuffer[px[:, 1], px[:, 0]] + s.depth_tolerance
         if hidden.mean() <= s.max_hidden:
             out.append((i, j))
     return out
+
+
+def in_sight(
+    camera: Pose,
+    intrinsics: Intrinsics,
+    corners: np.ndarray,
+    settings: VisibilitySettings = VisibilitySettings(),
+) -> bool:
+    """Whether the camera would see a face with these world corners completely if nothing
+    hid it: well inside the image and the range, facing the camera, large enough to detect."""
+    world_to_cam = np.linalg.inv(camera.matrix())
+    return _in_sight(corners, world_to_cam, camera.position, intrinsics, settings)
+
+
+def _in_sight(corners, world_to_cam, eye, k: Intrinsics, s: VisibilitySettings) -> bool:
+    cuv, cz = _project(corners, world_to_cam, k)
+    if (cz < s.min_range).any() or (np.linalg.norm(corners - eye, axis=1) > s.max_range).any():
+        return False
+    if (
+        (cuv < s.margin_px).any()
+        or (cuv[:, 0] > k.width - s.margin_px).any()
+        or (cuv[:, 1] > k.height - s.margin_px).any()
+    ):
+        return False
+    normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])
+    normal /= np.linalg.norm(normal)
+    view = eye - corners.mean(axis=0)
+    if np.dot(normal, view) < np.cos(np.radians(s.max_angle_deg)) * np.linalg.norm(view):
+        return False
+    across = min(np.linalg.norm(cuv[1] - cuv[0]), np.linalg.norm(cuv[3] - cuv[0]))
+    return across >= s.min_across_px
 
 
 def in_view_cone(

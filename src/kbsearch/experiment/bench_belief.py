@@ -72,7 +72,7 @@ def run(out=None, repeats: int = REPEATS) -> dict:
     kb.reset()
     rows = [
         {**same[0], "update_s": statistics.median(row["update_s"] for row in same)}
-        for same in zip(*walks)
+        for same in zip(*walks, strict=True)
     ]
 
     def at(n):

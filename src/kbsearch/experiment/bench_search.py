@@ -6,8 +6,9 @@ world by swapping the target for its twins and turning the symmetric
 objects, until there are as many as asked. With 5 inspection points, the
 figure is the wall time of one round's planning: building the contingent
 problem (paths, FCL edge checks per scene, z-buffer face tokens), compiling
-it and building the whole branching plan with Fast Downward. Each plan is
-priced against the best fixed order.
+it, building the whole branching plan with Fast Downward and shortening
+its tails. Each plan, and the planner's own before its tails were
+shortened, is priced against the best fixed order.
 """
 
 import itertools
@@ -29,6 +30,7 @@ from kbsearch.planning.planners import make_planner
 from kbsearch.planning.plantree import build_plan_tree
 from kbsearch.planning.reader import read_domain, read_problem
 from kbsearch.planning.search import build_search_problem, write_problem
+from kbsearch.planning.tours import shorten_tails
 from kbsearch.planning.translation import translate
 from kbsearch.resources import pddl_dir, sim_dir
 from kbsearch.world.sim import SimulatedWorld
@@ -63,6 +65,10 @@ def _map(loaded, rng) -> VoxelMap:
                         voxels.integrate(world.capture())
         intrinsics = world.intrinsics()
     return voxels, intrinsics
+
+
+def _finite(seconds: float) -> float | None:
+    return float(seconds) if np.isfinite(seconds) else None
 
 
 def run(out=None, counts=(5, 20, 50, 200), repeats: int = 3) -> dict:
@@ -103,12 +109,15 @@ def run(out=None, counts=(5, 20, 50, 200), repeats: int = 3) -> dict:
             path.write_text(write_problem(problem))
             translation = translate(ground(domain, read_problem(path, domain)))
             compiled = time.perf_counter()
-            tree = build_plan_tree(translation, planner, max_calls=16)
+            planner_tree = build_plan_tree(translation, planner, max_calls=16)
+            tree = shorten_tails(planner_tree, problem)
             planned = time.perf_counter()
             cost = plan_cost(tree, translation, problem)
+            planner_cost = plan_cost(planner_tree, translation, problem)
             rows.append(
                 {
                     "scenes": len(scenes),
+                    "planner_scenes": problem.scenes,
                     "points": len(points),
                     "tokens": len(problem.tokens),
                     "edges": len(problem.edges),
@@ -119,10 +128,9 @@ def run(out=None, counts=(5, 20, 50, 200), repeats: int = 3) -> dict:
                     "planner_calls": tree.planner_calls,
                     "plan_nodes": len(tree.nodes),
                     "observations": tree.count("observe"),
-                    "expected_s": cost.expected_s if np.isfinite(cost.expected_s) else None,
-                    "fixed_order_s": cost.fixed_order_s
-                    if np.isfinite(cost.fixed_order_s)
-                    else None,
+                    "expected_s": _finite(cost.expected_s),
+                    "planner_expected_s": _finite(planner_cost.expected_s),
+                    "fixed_order_s": _finite(cost.fixed_order_s),
                 }
             )
 
@@ -132,15 +140,23 @@ def run(out=None, counts=(5, 20, 50, 200), repeats: int = 3) -> dict:
         values = [row[key] for row in rows if row["scenes"] == n]
         return statistics.median(values) if values else None
 
-    worse = [
-        r
-        for r in rows
-        if r["expected_s"] is not None
-        and r["fixed_order_s"] is not None
-        and r["expected_s"] > r["fixed_order_s"] + 1e-6
-    ]
+    def dearer(key):
+        return sum(
+            1
+            for r in rows
+            if r[key] is not None
+            and r["fixed_order_s"] is not None
+            and r[key] > r["fixed_order_s"] + 1e-6
+        )
+
     figures = {f"planning_s_{n}_scenes": median(n, "total_s") for n in counts}
     figures |= {f"problem_s_{n}_scenes": median(n, "problem_s") for n in counts}
-    figures["plans_dearer_than_fixed_order"] = f"{len(worse)} of {len(rows)}"
+    figures["plans_dearer_than_fixed_order"] = f"{dearer('expected_s')} of {len(rows)}"
+    figures["planner_plans_dearer_than_fixed_order"] = (
+        f"{dearer('planner_expected_s')} of {len(rows)}"
+    )
+    figures["plans_with_observations"] = (
+        f"{sum(r['observations'] > 0 for r in rows)} of {len(rows)}"
+    )
     figures["rows"] = rows
     return figures

@@ -45,7 +45,7 @@ class Record:
     observations: int = 0
     unexplained: int = 0
     plans: list[dict] = field(default_factory=list)  # each round's plan: size and cost
-    fixed_orders: int = 0  # rounds that took the cheaper fixed order (no observation)
+    tails_shortened: int = 0  # rounds whose plan took a cheaper tour after its last observation
 
 
 class MissionContext:

@@ -153,7 +153,7 @@ class Mission:
             "target_found_at": list(found) if found else None,
             "scenes_over_time": r.scenes_over_time,
             "plans": r.plans,
-            "fixed_orders": r.fixed_orders,
+            "tails_shortened": r.tails_shortened,
             "wall_s": wall,
         }
 

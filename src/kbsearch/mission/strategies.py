@@ -34,6 +34,7 @@ from kbsearch.planning.grounding import ground
 from kbsearch.planning.plantree import build_plan_tree, run_tree
 from kbsearch.planning.reader import read_domain, read_problem
 from kbsearch.planning.search import build_search_problem, write_problem
+from kbsearch.planning.tours import shorten_tails
 from kbsearch.planning.translation import translate
 from kbsearch.resources import pddl_dir
 
@@ -227,7 +228,8 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
         ctx.record.planning_s += time.perf_counter() - start
         ctx.log(
             f"round {rounds}: {len(points)} inspection points ({len(problem.dropped)} "
-            f"dropped), {problem.scenes} scenes, {len(problem.edges)} edges, "
+            f"dropped), {len(scenes)} scenes ({problem.scenes} to the planner), "
+            f"{len(problem.edges)} edges, "
             f"{len(problem.tokens)} face tokens"
         )
         if not problem.goal_points():
@@ -236,7 +238,8 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
             continue
         start = time.perf_counter()
         try:
-            tree = build_plan_tree(translation, planner, max_calls=PLAN_CALLS)
+            planned_tree = build_plan_tree(translation, planner, max_calls=PLAN_CALLS)
+            tree = shorten_tails(planned_tree, problem)
         except PlannerMissing:
             raise
         except PlannerError as error:
@@ -250,26 +253,11 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
             ctx.log(f"round {rounds}: the planner failed ({reason}); the reactive choice instead")
             _visit_greedily(ctx, points)
             continue
-        cost = _keep_plan(ctx, rounds, problem, tree, translation, path)
+        _keep_plan(ctx, rounds, problem, tree, translation, path, planned_tree)
         environment = RobotEnvironment(ctx, problem)
-        if not tree.count("observe") and cost.fixed_order_s < cost.expected_s:
-            # Nothing to tell apart on the way: the order of the points is all that
-            # matters, and FF's search does not weigh costs. Take the cheapest order.
-            ctx.record.fixed_orders += 1
-            ctx.log(f"round {rounds}: no observation in the plan; the cheaper fixed order")
-            _follow_order(environment, cost.fixed_order)
-            continue
         run = run_tree(tree, translation, environment)
         if run.reached == "replan":
             ctx.log(f"round {rounds}: the plan's branch ends in a replan ({run.reason})")
-
-
-def _follow_order(environment: RobotEnvironment, order: tuple[int, ...]) -> None:
-    """Visit the waypoints in ``order`` after the robot's own, and sense at each."""
-    for waypoint in order[1:]:
-        if environment.finished() or not environment.go_to(waypoint):
-            return
-        environment.ctx.sense()
 
 
 def _finite(seconds: float) -> float | None:
@@ -277,21 +265,28 @@ def _finite(seconds: float) -> float | None:
     return seconds if np.isfinite(seconds) else None
 
 
-def _keep_plan(ctx: MissionContext, rounds: int, problem, tree, translation, path: Path):
-    """Price the round's plan, store it in the KB, write it beside its problem, log it;
-    return its :class:`~kbsearch.planning.cost.PlanCost`."""
+def _keep_plan(
+    ctx: MissionContext, rounds: int, problem, tree, translation, path: Path, planned_tree
+):
+    """Price the round's plan (and the planner's own, before its tails were shortened),
+    store it in the KB, write it beside its problem, log it."""
     start = time.perf_counter()
     cost = plan_cost(tree, translation, problem)
+    planner_cost = plan_cost(planned_tree, translation, problem)
     ctx.record.planning_s += time.perf_counter() - start
+    if cost.expected_s < planner_cost.expected_s - 1e-6:
+        ctx.record.tails_shortened += 1
     start = time.perf_counter()
     queries.store_plan(ctx.belief.kb, problem, tree, cost.expected_s, cost.fixed_order_s)
     ctx.record.kb_s += time.perf_counter() - start
     summary = {
         "round": rounds,
-        "scenes": problem.scenes,
+        "scenes": sum(map(len, problem.classes)) or problem.scenes,
+        "planner_scenes": problem.scenes,
         "steps": len(tree.nodes),
         "observations": tree.count("observe"),
         "expected_s": _finite(cost.expected_s),
+        "planner_expected_s": _finite(planner_cost.expected_s),
         "per_scene_s": [_finite(c) for c in cost.per_scene_s],
         "fixed_order_s": _finite(cost.fixed_order_s),
         "fixed_order": list(cost.fixed_order),
@@ -304,7 +299,7 @@ def _keep_plan(ctx: MissionContext, rounds: int, problem, tree, translation, pat
     write_text_atomically(path.with_suffix(".plan.dot"), tree.to_dot())
     ctx.log(
         f"round {rounds}: a plan of {len(tree.nodes)} steps, {summary['observations']} "
-        f"observations; expected travel {cost.expected_s:.1f} s, the best fixed order "
-        f"{cost.fixed_order_s:.1f} s"
+        f"observations; expected travel {cost.expected_s:.1f} s (the planner's "
+        f"{planner_cost.expected_s:.1f} s before its tails were shortened), the best fixed "
+        f"order {cost.fixed_order_s:.1f} s"
     )
-    return cost

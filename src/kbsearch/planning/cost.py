@@ -2,21 +2,22 @@
 
 The branching plan is run in each scene's world (the scene's open edges
 and visible faces); its travel time there is the sum of its moves' travel
-times. The expectation weighs the scenes uniformly, or by given weights
-(their support). The comparison is the best fixed order: the tour of the
-same inspection points, with no observation, that is cheapest while using
-only edges open in every scene, since without looking the robot cannot
-know which of the others it may take. Where no such tour exists, its cost
+times. The expectation weighs the belief's scenes uniformly (a scene of the
+problem by how many it stands for), or by given weights (their support).
+The comparison is the best fixed order: the tour of the same inspection
+points, with no observation, that is cheapest while using only edges open
+in every scene, since without looking the robot cannot know which of the
+others it may take. Where no such tour exists, its cost
 is infinite: only observing can reach every point.
 """
 
-import itertools
 import math
 from dataclasses import dataclass
 
 from kbsearch.planning import execution, pddl
 from kbsearch.planning.plantree import PlanTree
 from kbsearch.planning.search import SearchProblem
+from kbsearch.planning.tours import shortest_tour
 from kbsearch.planning.translation import Translation
 
 
@@ -60,30 +61,11 @@ def travel_in(tree: PlanTree, translation: Translation, state) -> float:
 
 def fixed_order(problem: SearchProblem) -> tuple[float, tuple[int, ...]]:
     """The cheapest tour from the robot through every inspection point kept, over edges
-    open in every scene (shortest paths between points, every order tried)."""
-    everywhere = frozenset(range(problem.scenes))
-    n = len(problem.waypoints)
-    dist = [[math.inf] * n for _ in range(n)]
-    for i in range(n):
-        dist[i][i] = 0.0
-    for e in problem.edges:
-        if e.open_in == everywhere:
-            a, b = e.ends
-            dist[a][b] = dist[b][a] = min(dist[a][b], e.seconds)
-    for k in range(n):  # Floyd-Warshall: a tour may pass through any waypoint
-        for i in range(n):
-            for j in range(n):
-                dist[i][j] = min(dist[i][j], dist[i][k] + dist[k][j])
-    points = problem.goal_points()
-    best, order = math.inf, ()
-    for perm in itertools.permutations(points):
-        total, here = 0.0, 0
-        for p in perm:
-            total += dist[here][p]
-            here = p
-        if total < best:
-            best, order = total, (0, *perm)
-    return best, order
+    open in every scene: its travel time and its waypoints, the robot's first."""
+    tour = shortest_tour(problem, 0, problem.goal_points(), frozenset(range(problem.scenes)))
+    if tour is None:
+        return math.inf, ()
+    return tour.seconds, (0, *(point for point, _ in tour.legs))
 
 
 def plan_cost(
@@ -92,12 +74,17 @@ def plan_cost(
     problem: SearchProblem,
     weights: list[float] | None = None,
 ) -> PlanCost:
-    """The plan's expected travel time over the scenes, and the best fixed order's."""
+    """The plan's expected travel time over the scenes, and the best fixed order's.
+
+    Args:
+        weights: of the problem's scenes; by default each weighs as many of the
+            belief's scenes as it stands for, so the belief's scenes weigh alike.
+    """
     per_scene = tuple(
         travel_in(tree, translation, scene_state(problem, translation, k))
         for k in range(problem.scenes)
     )
-    w = weights or [1.0] * problem.scenes
+    w = weights or problem.weights()
     expected = sum(wk * c for wk, c in zip(w, per_scene, strict=True)) / sum(w)
     fixed, order = fixed_order(problem)
     return PlanCost(expected, per_scene, fixed, order)

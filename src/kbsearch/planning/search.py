@@ -5,13 +5,14 @@ grid path between two of them, *open* in a scene when the robot's footprint
 swept along it hits no object of that scene (FCL). A *token* stands for a
 face that some scenes have and others lack, as seen from a waypoint: it is
 seen in the scenes that hold the face unoccluded there (a z-buffer over
-that scene's objects). The problem is written in the object-search domain's
-contingent PDDL, with the true scene as the hidden state.
+that scene's objects). Scenes that every edge and token treats alike are
+one scene to the planner. The problem is written in the object-search
+domain's contingent PDDL, with the true scene as the hidden state.
 """
 
 import logging
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -20,13 +21,14 @@ from kbsearch.geometry import Pose, Pose2D, matrix_to_quaternion, pose_from_2d
 from kbsearch.navigation import path_length, plan_path
 from kbsearch.resources import pddl_dir
 from kbsearch.robot import Intrinsics
-from kbsearch.shapes import ShapeLibrary
-from kbsearch.visibility import in_view_cone, predicted_faces
+from kbsearch.shapes import Shape, ShapeLibrary
+from kbsearch.visibility import in_sight, in_view_cone, predicted_faces
 from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
 
 _log = logging.getLogger(__name__)
 
 Scene = list[tuple[str, Pose2D]]  # (shape name, floor pose) of each object
+SAME_FACE_M = 0.15  # faces of one colour whose centres are this near are the same face
 
 
 @dataclass(frozen=True)
@@ -57,6 +59,13 @@ class SearchProblem:
     scenes: int
     dropped: tuple[int, ...]  # inspection points left out: unreachable in some scene
     connecting: tuple[int, ...] = ()  # waypoints that are not inspection points
+    # The belief's scenes that each of the problem's scenes stands for: scenes that no edge
+    # and no token tells apart are one to the planner. Empty: one each.
+    classes: tuple[tuple[int, ...], ...] = ()
+
+    def weights(self) -> list[float]:
+        """How many of the belief's scenes each of the problem's scenes stands for."""
+        return [float(len(c)) for c in self.classes] or [1.0] * self.scenes
 
     def goal_points(self) -> list[int]:
         """The inspection points to sense: every waypoint but the robot's, the dropped
@@ -72,6 +81,7 @@ class SearchProblem:
         return {
             "name": self.name,
             "scenes": self.scenes,
+            "classes": [list(c) for c in self.classes],
             "waypoints": [list(map(float, w)) for w in self.waypoints],
             "dropped": list(self.dropped),
             "connecting": list(self.connecting),
@@ -142,7 +152,7 @@ def build_search_problem(
     """
     waypoints = [robot, *points]
     n_scenes = max(1, len(scenes))
-    posed = [[(library[s].iri, s, pose_from_2d(p)) for s, p in scene] for scene in scenes]
+    objects, members = _distinct_objects(scenes, library)
     everywhere = frozenset(range(n_scenes))
     edges = []
     for i in range(len(waypoints)):
@@ -150,20 +160,14 @@ def build_search_problem(
             path = plan_path(grid, waypoints[i], waypoints[j], resolution)
             if path is None:
                 continue
-            samples = _samples(waypoints[i], path)
-            open_in = (
-                frozenset(
-                    k
-                    for k, objects in enumerate(posed)
-                    if not any(
-                        collider.disc_collides(iri, pose, point, spec.radius)
-                        for iri, _, pose in objects
-                        for point in samples
-                    )
+            if scenes:
+                samples = np.array(_samples(waypoints[i], path))
+                blocks = [_blocks(collider, o, samples, spec.radius) for o in objects]
+                open_in = frozenset(
+                    k for k, held in enumerate(members) if not any(blocks[o] for o in held)
                 )
-                if posed
-                else everywhere
-            )
+            else:
+                open_in = everywhere
             if open_in:
                 edges.append(
                     Edge(
@@ -185,8 +189,70 @@ def build_search_problem(
             waypoints[k].x,
             waypoints[k].y,
         )
-    tokens = _tokens(waypoints, posed, library, intrinsics, spec, max_tokens, occluders)
-    return SearchProblem(name, tuple(waypoints), tuple(edges), tokens, n_scenes, dropped)
+    tokens = _tokens(waypoints, objects, members, intrinsics, spec, max_tokens, occluders)
+    return _merged(SearchProblem(name, tuple(waypoints), tuple(edges), tokens, n_scenes, dropped))
+
+
+def _merged(problem: SearchProblem) -> SearchProblem:
+    """The problem over classes of scenes that every edge and token treats alike: the
+    planner cannot tell them apart, and a oneof over hundreds of scenes makes the compiled
+    problem quadratic in them."""
+    signature: dict[tuple, list[int]] = {}
+    for k in range(problem.scenes):
+        key = tuple(k in e.open_in for e in problem.edges) + tuple(
+            k in t.seen_in for t in problem.tokens
+        )
+        signature.setdefault(key, []).append(k)
+    classes = tuple(tuple(c) for c in signature.values())
+    of = {k: c for c, members in enumerate(classes) for k in members}
+
+    def remap(scenes: frozenset[int]) -> frozenset[int]:
+        return frozenset(of[k] for k in scenes)
+
+    return replace(
+        problem,
+        edges=tuple(replace(e, open_in=remap(e.open_in)) for e in problem.edges),
+        tokens=tuple(replace(t, seen_in=remap(t.seen_in)) for t in problem.tokens),
+        scenes=len(classes),
+        classes=classes,
+    )
+
+
+@dataclass(frozen=True)
+class _Object:
+    """One object that one or more scenes hold: the same shape at the same pose."""
+
+    shape: Shape
+    pose: Pose
+    place: tuple  # shape, position to 0.1 m and yaw to 0.1 rad: "the same object" to a token
+
+
+def _distinct_objects(scenes: list[Scene], library: ShapeLibrary):
+    """The distinct objects of the scenes (scenes share most of theirs), and for each scene
+    the indices of its own: collisions and view cones are then computed once an object."""
+    index: dict[tuple, int] = {}
+    objects, members = [], []
+    for scene in scenes:
+        held = []
+        for name, at in scene:
+            key = (name, round(at.x, 4), round(at.y, 4), round(at.yaw % (2 * np.pi), 4))
+            if key not in index:
+                index[key] = len(objects)
+                place = (name, round(at.x, 1), round(at.y, 1), round(at.yaw % (2 * np.pi), 1) % 6.3)
+                objects.append(_Object(library[name], pose_from_2d(at), place))
+            held.append(index[key])
+        members.append(held)
+    return objects, members
+
+
+def _blocks(collider: ShapeCollider, o: _Object, samples: np.ndarray, radius: float) -> bool:
+    """Whether the robot's footprint, swept through ``samples`` (N, 2), hits the object
+    (FCL, on the samples near enough to touch it)."""
+    lo, hi = o.shape.bounds()
+    half = np.maximum(np.abs(lo), np.abs(hi))[:2]
+    reach = float(np.hypot(*half)) + radius + 0.05
+    near = samples[np.linalg.norm(samples - o.pose.position[:2], axis=1) <= reach]
+    return any(collider.disc_collides(o.shape.iri, o.pose, point, radius) for point in near)
 
 
 def _samples(start: Pose2D, path: list[Pose2D], step: float = 0.1) -> list[np.ndarray]:
@@ -213,47 +279,50 @@ def _reachable(edges: list[Edge], target: int, scene: int) -> bool:
 
 
 def _tokens(
-    waypoints, posed, library, intrinsics, spec, max_tokens, occluders=None
+    waypoints, objects, members, intrinsics, spec, max_tokens, occluders=None
 ) -> tuple[Token, ...]:
-    n = len(posed)
+    n = len(members)
     if n < 2:
         return ()
-    counts: dict[str, int] = {}
-    for objects in posed:
-        for _, shape, pose in objects:
-            key = f"{shape}@{np.round(pose.position[:2], 1)}"
-            counts[key] = counts.get(key, 0) + 1
+    holding: dict[tuple, set] = {}
+    for k, held in enumerate(members):
+        for o in held:
+            holding.setdefault(objects[o].place, set()).add(k)
     # Faces of objects that some scenes hold and others do not.
     uncertain = {}
-    for objects in posed:
-        for _, shape, pose in objects:
-            key = f"{shape}@{np.round(pose.position[:2], 1)}"
-            if counts[key] < n:
-                for face in library[shape].faces:
-                    centre = pose.apply(face.corners()).mean(axis=0)
-                    uncertain[(face.colour, tuple(np.round(centre, 1)))] = (
-                        face.colour,
-                        centre,
-                        face.iri,
-                    )
+    for o in objects:
+        if len(holding[o.place]) < n:
+            for face in o.shape.faces:
+                corners = o.pose.apply(face.corners())
+                key = (face.colour, tuple(np.round(corners.mean(axis=0), 1)))
+                uncertain[key] = (face.colour, corners, face.iri)
+    # Which objects have a face of that colour there (the others cannot show it).
+    showing = {
+        key: {o for o, obj in enumerate(objects) if _has_face(obj, colour, corners.mean(axis=0))}
+        for key, (colour, corners, _) in uncertain.items()
+    }
     found: dict[tuple, set] = {}
     for w, at in enumerate(waypoints):
-        for key, (colour, centre, _) in uncertain.items():
+        for key, (colour, corners, _) in uncertain.items():
+            centre = corners.mean(axis=0)
             camera = _camera_facing(at, centre, spec.camera_height)
+            if not in_sight(camera, intrinsics, corners):
+                continue  # no scene can show it from here
             near = _occluders_near(occluders, camera.position, spec.max_range)
+            in_cone = [
+                in_view_cone(camera, intrinsics, o.shape, o.pose, spec.max_range) for o in objects
+            ]
             # Scenes that agree on the objects in view predict the same faces: one
             # z-buffer serves them all.
             predicted: dict[tuple, bool] = {}
             seen_in = set()
-            for k, objects in enumerate(posed):
-                shapes = [
-                    (library[s], p)
-                    for _, s, p in objects
-                    if in_view_cone(camera, intrinsics, library[s], p, spec.max_range)
-                ]
-                group = tuple(sorted((s.name, *np.round(p.position, 3)) for s, p in shapes))
+            for k, held in enumerate(members):
+                group = tuple(sorted(o for o in held if in_cone[o]))
                 if group not in predicted:
-                    predicted[group] = _predicts(camera, intrinsics, shapes, near, colour, centre)
+                    shapes = [(objects[o].shape, objects[o].pose) for o in group]
+                    predicted[group] = bool(showing[key] & set(group)) and _predicts(
+                        camera, intrinsics, shapes, near, colour, centre
+                    )
                 if predicted[group]:
                     seen_in.add(k)
             if 0 < len(seen_in) < n:
@@ -261,9 +330,17 @@ def _tokens(
     ranked = sorted(found.items(), key=lambda kv: (abs(len(kv[0][1]) - n / 2), kv[0][0]))
     tokens = []
     for (w, seen_in), keys in ranked[:max_tokens]:
-        colour, centre, face = uncertain[sorted(keys)[0]]
-        tokens.append(Token(f"t{len(tokens)}", w, colour, centre, seen_in, face))
+        colour, corners, face = uncertain[sorted(keys)[0]]
+        tokens.append(Token(f"t{len(tokens)}", w, colour, corners.mean(axis=0), seen_in, face))
     return tuple(tokens)
+
+
+def _has_face(o: _Object, colour: str, centre: np.ndarray) -> bool:
+    return any(
+        face.colour == colour
+        and np.linalg.norm(o.pose.apply(face.corners()).mean(axis=0) - centre) < SAME_FACE_M
+        for face in o.shape.faces
+    )
 
 
 def _occluders_near(occluders, eye: np.ndarray, reach: float):
@@ -278,7 +355,7 @@ def _predicts(camera, intrinsics, shapes, occluders, colour: str, centre: np.nda
     for i, j in predicted_faces(camera, intrinsics, shapes, occluders):
         face = shapes[i][0].faces[j]
         c = shapes[i][1].apply(face.corners()).mean(axis=0)
-        if face.colour == colour and np.linalg.norm(c - centre) < 0.15:
+        if face.colour == colour and np.linalg.norm(c - centre) < SAME_FACE_M:
             return True
     return False
 
@@ -294,6 +371,11 @@ def write_problem(problem: SearchProblem) -> str:
     everywhere = frozenset(range(problem.scenes))
     lines = [
         f"; the search problem {problem.name}, written by kbsearch",
+        *(
+            f"; scene s{k} stands for the belief's scenes {' '.join(map(str, c))}"
+            for k, c in enumerate(problem.classes)
+            if len(c) > 1
+        ),
         f"(define (problem {_clean(problem.name)})",
         "  (:domain object-search)",
         "  (:objects " + " ".join(w) + " - waypoint",

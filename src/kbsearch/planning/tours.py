@@ -1,0 +1,144 @@
+"""Tours of the inspection points, and search plans whose tails take the cheapest one.
+
+FF's search weighs no costs, so the order in which a plan visits the points
+after its last observation is seldom the cheapest. There the scenes still
+possible are known, and so are the edges open in all of them: the cheapest
+tour through the points left is found by trying every order over shortest
+paths (a round has five points, so 120 orders at most). The tail of the plan
+is replaced by that tour when it is cheaper; what comes before the last
+observation is kept as the planner made it.
+"""
+
+import itertools
+import math
+from dataclasses import dataclass
+
+from kbsearch.planning.plantree import PlanNode, PlanTree
+from kbsearch.planning.search import SearchProblem
+
+EXACT_ORDERS_UP_TO = 7  # points; past this, the tour is the nearest point next
+
+
+@dataclass(frozen=True)
+class Tour:
+    seconds: float
+    legs: tuple[tuple[int, tuple[tuple[str, int, int], ...]], ...]  # (point, its moves)
+
+    def steps(self) -> list[str]:
+        """The tour as ground actions of the object-search domain."""
+        out = []
+        for point, moves in self.legs:
+            out += [f"navigate {e} w{a} w{b}" for e, a, b in moves]
+            out.append(f"sense-view-cone w{point}")
+        return out
+
+
+def shortest_tour(
+    problem: SearchProblem, start: int, points, scenes: frozenset[int]
+) -> Tour | None:
+    """The cheapest tour from waypoint ``start`` through ``points``, over the edges open in
+    every one of ``scenes``; None when some point cannot be reached that way."""
+    n = len(problem.waypoints)
+    dist = [[math.inf] * n for _ in range(n)]
+    hop: list[list[tuple[str, int] | None]] = [[None] * n for _ in range(n)]
+    for i in range(n):
+        dist[i][i] = 0.0
+    for e in problem.edges:
+        if scenes <= e.open_in:
+            a, b = e.ends
+            if e.seconds < dist[a][b]:
+                dist[a][b] = dist[b][a] = e.seconds
+                hop[a][b], hop[b][a] = (e.name, b), (e.name, a)
+    for k in range(n):  # Floyd-Warshall, keeping the first move of each shortest path
+        for i in range(n):
+            for j in range(n):
+                if dist[i][k] + dist[k][j] < dist[i][j]:
+                    dist[i][j] = dist[i][k] + dist[k][j]
+                    hop[i][j] = hop[i][k]
+    points = list(points)
+    if any(math.isinf(dist[start][p]) for p in points):
+        return None
+    if len(points) <= EXACT_ORDERS_UP_TO:
+        orders = itertools.permutations(points)
+    else:
+        orders = [_nearest_first(dist, start, points)]
+    if not points:
+        return Tour(0.0, ())
+    seconds, stops = min(
+        (sum(dist[a][b] for a, b in zip((start, *o), o, strict=False)), o) for o in orders
+    )
+    legs, here = [], start
+    for p in stops:
+        moves = []
+        while here != p:
+            edge, there = hop[here][p]
+            moves.append((edge, here, there))
+            here = there
+        legs.append((p, tuple(moves)))
+    return Tour(seconds, tuple(legs))
+
+
+def _nearest_first(dist, start: int, points: list[int]) -> tuple[int, ...]:
+    order, here, left = [], start, set(points)
+    while left:
+        here = min(left, key=lambda p: (dist[here][p], p))
+        order.append(here)
+        left.remove(here)
+    return tuple(order)
+
+
+def shorten_tails(tree: PlanTree, problem: SearchProblem) -> PlanTree:
+    """The plan with each tail after its last observation replaced by the cheapest tour
+    through the points that tail senses, where that is cheaper. Shared sub-plans are
+    unfolded, since each branch knows its own scenes."""
+    seconds = {e.name: e.seconds for e in problem.edges}
+    tokens = {t.name: t for t in problem.tokens}
+    goal_points = set(problem.goal_points())
+    nodes: dict[int, PlanNode] = {}
+
+    def new(kind: str, **fields) -> int:
+        node = PlanNode(len(nodes), kind, **fields)
+        nodes[node.id] = node
+        return node.id
+
+    def tail(node_id: int) -> list[PlanNode] | None:
+        """The act nodes from here to a goal leaf, if no observation comes between."""
+        chain, node = [], tree.nodes[node_id]
+        while node.kind == "act":
+            chain.append(node)
+            node = tree.nodes[node.next]
+        return chain if node.kind == "goal" else None
+
+    def emit(tour: Tour) -> int:
+        next_id = new("goal")
+        for name in reversed(tour.steps()):
+            next_id = new("act", action=name, next=next_id)
+        return next_id
+
+    def walk(node_id: int, at: int, sensed: frozenset[int], scenes: frozenset[int]) -> int:
+        node = tree.nodes[node_id]
+        if node.kind == "goal":
+            return new("goal")
+        if node.kind == "replan":
+            return new("replan", reason=node.reason)
+        if node.kind == "observe":
+            token = tokens[node.action.split()[1]]
+            yes = walk(node.if_true, at, sensed, scenes & token.seen_in)
+            no = walk(node.if_false, at, sensed, scenes - token.seen_in)
+            return new("observe", action=node.action, atom=node.atom, if_true=yes, if_false=no)
+        chain = tail(node_id)
+        if chain is not None:
+            moves = [n.action.split() for n in chain]
+            cost = sum(seconds[m[1]] for m in moves if m[0] == "navigate")
+            tour = shortest_tour(problem, at, sorted(goal_points - sensed), scenes)
+            if tour is not None and tour.seconds < cost - 1e-6:
+                return emit(tour)
+        words = node.action.split()
+        if words[0] == "navigate":
+            at = int(words[3][1:])
+        elif words[0] == "sense-view-cone":
+            sensed |= {int(words[1][1:])}
+        return new("act", action=node.action, next=walk(node.next, at, sensed, scenes))
+
+    root = walk(tree.root, 0, frozenset(), frozenset(range(problem.scenes)))
+    return PlanTree(root, nodes, tree.planner_calls, tree.planner_s)

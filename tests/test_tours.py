@@ -1,0 +1,119 @@
+"""Tours of the inspection points, and plans whose tails take the cheapest one."""
+
+import numpy as np
+
+from kbsearch.geometry import Pose2D
+from kbsearch.planning.cost import plan_cost, scene_state
+from kbsearch.planning.grounding import ground
+from kbsearch.planning.plantree import PlanNode, PlanTree, validate
+from kbsearch.planning.reader import read_domain, read_problem
+from kbsearch.planning.search import Edge, SearchProblem, Token, write_problem
+from kbsearch.planning.tours import shorten_tails, shortest_tour
+from kbsearch.planning.translation import translate
+
+
+def _line_problem(scenes: int = 1, tokens=()) -> SearchProblem:
+    """Four waypoints on a line, 1 s apart, each pair joined directly."""
+    waypoints = tuple(Pose2D(float(x), 0.0, 0.0) for x in range(4))
+    everywhere = frozenset(range(scenes))
+    edges, n = [], 0
+    for i in range(4):
+        for j in range(i + 1, 4):
+            edges.append(Edge(f"e{n}", (i, j), (waypoints[j],), float(j - i), everywhere))
+            n += 1
+    return SearchProblem("line", waypoints, tuple(edges), tuple(tokens), scenes, ())
+
+
+def _translation(problem, tmp_path):
+    path = tmp_path / f"{problem.name}.pddl"
+    path.write_text(write_problem(problem))
+    domain = read_domain(problem.domain_file())
+    return translate(ground(domain, read_problem(path, domain)))
+
+
+def _chain(actions: list[str]) -> PlanTree:
+    nodes = {0: PlanNode(0, "goal")}
+    next_id = 0
+    for name in reversed(actions):
+        node = PlanNode(len(nodes), "act", action=name, next=next_id)
+        nodes[node.id] = node
+        next_id = node.id
+    return PlanTree(next_id, nodes)
+
+
+def _edge(problem, a, b) -> str:
+    return next(e.name for e in problem.edges if set(e.ends) == {a, b})
+
+
+def test_the_shortest_tour_visits_the_points_in_order_along_the_line():
+    problem = _line_problem()
+    tour = shortest_tour(problem, 0, [3, 1, 2], frozenset({0}))
+    assert tour.seconds == 3.0
+    assert [point for point, _ in tour.legs] == [1, 2, 3]
+    closed = SearchProblem("closed", problem.waypoints, (), (), 1, ())
+    assert shortest_tour(closed, 0, [1], frozenset({0})) is None
+
+
+def test_a_zigzag_tail_is_replaced_by_the_cheapest_tour(tmp_path):
+    problem = _line_problem()
+    translation = _translation(problem, tmp_path)
+    zigzag = _chain(
+        [
+            f"navigate {_edge(problem, 0, 3)} w0 w3",
+            "sense-view-cone w3",
+            f"navigate {_edge(problem, 3, 1)} w3 w1",
+            "sense-view-cone w1",
+            f"navigate {_edge(problem, 1, 2)} w1 w2",
+            "sense-view-cone w2",
+        ]
+    )
+    assert plan_cost(zigzag, translation, problem).expected_s == 6.0
+    shorter = shorten_tails(zigzag, problem)
+    cost = plan_cost(shorter, translation, problem)
+    assert cost.expected_s == 3.0 == cost.fixed_order_s
+    assert validate(shorter, translation, [scene_state(problem, translation, 0)]).valid
+
+
+def test_each_branch_after_an_observation_tours_the_edges_of_its_own_scenes(tmp_path):
+    """A short cut from w0 to w3 is open in scene 1 only; a token seen only in scene 1
+    tells the scenes apart. After the observation, scene 1's branch takes the short cut,
+    scene 0's goes along the line."""
+    token = Token("t0", 0, "red", np.zeros(3), frozenset({1}))
+    line = _line_problem(scenes=2, tokens=[token])
+    direct = _edge(line, 0, 3)
+    edges = tuple(
+        Edge(e.name, e.ends, e.path, 0.5, frozenset({1})) if e.name == direct else e
+        for e in line.edges
+    )
+    problem = SearchProblem("branch", line.waypoints, edges, (token,), 2, ())
+    translation = _translation(problem, tmp_path)
+    # The same roundabout tail on both branches: w1, then w3, then w2.
+    tail = [
+        f"navigate {_edge(problem, 0, 1)} w0 w1",
+        "sense-view-cone w1",
+        f"navigate {_edge(problem, 1, 3)} w1 w3",
+        "sense-view-cone w3",
+        f"navigate {_edge(problem, 3, 2)} w3 w2",
+        "sense-view-cone w2",
+    ]
+    yes, no = _chain(tail), _chain(tail)
+    nodes = dict(yes.nodes)
+    offset = len(nodes)
+    for node in no.nodes.values():
+        nodes[node.id + offset] = PlanNode(
+            node.id + offset,
+            node.kind,
+            node.action,
+            next=None if node.next is None else node.next + offset,
+        )
+    root = PlanNode(
+        len(nodes), "observe", "observe-face t0 w0", "seen t0", None, yes.root, no.root + offset
+    )
+    nodes[root.id] = root
+    tree = PlanTree(root.id, nodes)
+    states = [scene_state(problem, translation, k) for k in range(2)]
+    assert validate(tree, translation, states).valid
+    assert plan_cost(tree, translation, problem).per_scene_s == (4.0, 4.0)
+    shorter = shorten_tails(tree, problem)
+    assert validate(shorter, translation, states).valid
+    assert plan_cost(shorter, translation, problem).per_scene_s == (3.0, 2.5)
