@@ -139,3 +139,18 @@ def test_a_telling_face_against_a_container_makes_the_target_undiscernible():
     assert "TwinBlueFront" in undiscernible_from(blocked, loaded.library)
     raw["objects"][0]["pose"][2] = np.pi  # the front to the open floor
     assert undiscernible_from(check_scenario(raw, loaded.library), loaded.library) == []
+
+
+def test_the_plans_are_counted_against_the_fixed_order():
+    def plan(expected, planner, fixed, observations=0):
+        return {
+            "expected_s": expected,
+            "planner_expected_s": planner,
+            "fixed_order_s": fixed,
+            "observations": observations,
+        }
+
+    row = _row("s1", "planned", 2, "found", 100.0)
+    row["plans"] = [plan(40.0, 55.0, 40.0), plan(30.0, 30.0, 35.0, 1), plan(50.0, 60.0, 45.0, 2)]
+    text = markdown([row])
+    assert "| 3 | 2 | 1 | 1 | 2 |" in text  # rounds, observing, dearer, cheaper, planner's

@@ -173,6 +173,7 @@ def markdown(rows: list[dict], oracle: dict[str, float | None] | None = None) ->
     if oracle:
         lines += ["", "| scenario | oracle time (s) |", "|---|---|"]
         lines += [f"| {name} | {_fmt(t)} |" for name, t in sorted(oracle.items())]
+    lines += _plan_quality(rows)
     if "planned" in strategies:
         rng = np.random.default_rng(0)
         lines += [
@@ -191,6 +192,29 @@ def markdown(rows: list[dict], oracle: dict[str, float | None] | None = None) ->
                 f"| {_fmt(p.weighted_ratio, 2)} |"
             )
     return "\n".join(lines) + "\n"
+
+
+def _plan_quality(rows: list[dict]) -> list[str]:
+    """The planned rounds' plans against the best fixed order of the same points."""
+    plans = [p for r in rows for p in r.get("plans") or []]
+    priced = [p for p in plans if p.get("expected_s") is not None and p.get("fixed_order_s")]
+    if not priced:
+        return []
+
+    def dearer(key):
+        return sum(
+            1 for p in priced if p.get(key) is not None and p[key] > p["fixed_order_s"] + 1e-6
+        )
+
+    cheaper = sum(1 for p in priced if p["expected_s"] < p["fixed_order_s"] - 1e-6)
+    return [
+        "",
+        "| planned rounds | with observations | dearer than the fixed order "
+        "| cheaper | the planner's own plan dearer |",
+        "|---|---|---|---|---|",
+        f"| {len(plans)} | {sum(p['observations'] > 0 for p in plans)} "
+        f"| {dearer('expected_s')} | {cheaper} | {dearer('planner_expected_s')} |",
+    ]
 
 
 def oracle_times(rows: list[dict]) -> dict[str, float | None]:

@@ -174,7 +174,7 @@ def build_search_problem(
                         f"e{len(edges)}",
                         (i, j),
                         tuple(path),
-                        _travel_seconds(waypoints[i], path, spec),
+                        round(_travel_seconds(waypoints[i], path, spec), 2),  # as the PDDL has it
                         open_in,
                     )
                 )
