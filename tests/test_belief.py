@@ -251,3 +251,15 @@ def test_a_belief_wedged_by_a_false_face_is_rebuilt(belief, library):
     assert "TargetBox" in shapes and "LongCrate" not in shapes
     belief.add_view([left], camera)  # explained now: no second rebuild
     assert belief.revisions == 1
+
+
+def test_a_face_no_rebuild_explains_is_rebuilt_for_only_once(belief, library):
+    """A side floating 1 m above the floor fits no shape standing on it: unexplained each
+    time it is seen. Its third sighting rebuilds the scenes once; later sightings, new
+    observed faces of the same face, do not rebuild again."""
+    floating = seen(library, "TargetBox", Pose2D(4.0, 3.0, 0.3), "left")
+    floating = dataclasses.replace(floating, corners=floating.corners + [0.0, 0.0, 1.0])
+    camera = camera_looking_at([4, 3, 1.2], [3.5, 5.0])
+    for _ in range(6):
+        assert belief.add_view([floating], camera).unexplained == 1
+    assert belief.revisions == 1
