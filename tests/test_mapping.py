@@ -1,5 +1,7 @@
 """The voxel map: free space up to a wall, unknown behind it, and the navigation grid."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -58,3 +60,23 @@ def test_integration_is_idempotent_per_voxel_and_frame(world):
     voxels.integrate(frame)
     np.testing.assert_array_equal(voxels.states(), once)
     world.teleport(Pose2D(1.0, 3.5, 0.0))
+
+
+def test_a_box_too_near_for_depth_is_not_seen_free(world):
+    """A frame whose depth is all missing (a box nearer than the camera's least range)
+    frees the space for navigation, but does not show the KB a box there to be free; a
+    box in space rays with depth ran through does."""
+    from kbsearch.geometry import pose_from_2d, quaternion_to_matrix
+
+    voxels = VoxelMap(world.scenario.aoi)
+    world.teleport(Pose2D(1.0, 3.5, 0.0))
+    frame = world.capture()
+    blind = dataclasses.replace(frame, depth=np.full_like(frame.depth, np.nan))
+    voxels.integrate(blind)
+    box = [(np.array([0.0, 0.0, 0.2]), np.array([0.25, 0.15, 0.2]))]
+    near = pose_from_2d(Pose2D(2.0, 3.5, 0.0))
+    turn = quaternion_to_matrix(near.quaternion)
+    assert voxels.state_at(np.array([[2.0, 3.5, 0.3]]))[0] == FREE
+    assert voxels.free_share(box, turn, near.position) == 0.0
+    voxels.integrate(frame)  # the container at 3.7 m returns depth: rays run through
+    assert voxels.free_share(box, turn, near.position) > 0.5  # the KB's limit is 0.25

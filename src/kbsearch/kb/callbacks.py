@@ -15,8 +15,8 @@ import numpy as np
 from pyswip.easy import Atom
 
 from kbsearch.collision import ShapeCollider, shape_columns
-from kbsearch.geometry import Pose, rigid_fit
-from kbsearch.mapping import FREE, OCCUPIED
+from kbsearch.geometry import Pose, quaternion_to_matrix, rigid_fit
+from kbsearch.mapping import OCCUPIED
 from kbsearch.robot import Intrinsics
 from kbsearch.shapes import Shape
 from kbsearch.visibility import in_view_cone, predicted_faces
@@ -79,14 +79,9 @@ def make_callbacks(context: GeometryContext) -> dict:
             fraction_out.unify(0.0)
             return True
         pose = _pose(position, quaternion)
-        grid = (np.arange(4) + 0.5) / 4
-        points = []
-        for centre, half in shape_columns(context.shapes[_text(shape)]):
-            offsets = np.stack(np.meshgrid(grid, grid, grid), axis=-1).reshape(-1, 3) * 2 - 1
-            points.append(centre + offsets * half * 0.8)
-
-        states = voxels.state_at(pose.apply(np.vstack(points)))
-        fraction_out.unify(float(np.mean(states == FREE)))
+        columns = shape_columns(context.shapes[_text(shape)])
+        rotation = quaternion_to_matrix(pose.quaternion)
+        fraction_out.unify(voxels.free_share(columns, rotation, pose.position))
         return True
 
     def py_visible_faces(position, quaternion, objects, faces_out):

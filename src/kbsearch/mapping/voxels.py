@@ -4,9 +4,10 @@ The grid covers the AoI from the floor to 2 m, 0.1 m voxels by default.
 Each frame is integrated by casting rays from the camera (vectorised, no
 Python loop over pixels): voxels along a ray up to its end are free, the
 voxel at its end is occupied, and nothing beyond the camera's range is
-touched. A ray with no depth is taken as free to the range limit. A voxel
-is occupied once hit more often than a third of the times a ray has passed
-through it.
+touched. A ray with no depth is taken as free to the range limit, but it is
+counted apart: it may have met something nearer than the camera's least
+range, so it does not show the space free to the KB. A voxel is occupied
+once hit more often than a third of the times a ray has passed through it.
 """
 
 from dataclasses import dataclass
@@ -43,7 +44,8 @@ class VoxelMap:
             int(np.ceil(top / resolution)),
         )
         self.hits = np.zeros(self.shape, np.uint16)
-        self.passes = np.zeros(self.shape, np.uint16)
+        self.passes = np.zeros(self.shape, np.uint16)  # by rays that returned a depth
+        self.blind = np.zeros(self.shape, np.uint16)  # by rays that returned none
         self.felt = np.zeros(self.shape, bool)  # what the bumper felt, below the camera's view
         self.pixel_step, self.max_range = pixel_step, max_range
 
@@ -74,7 +76,8 @@ class VoxelMap:
                 + (directions * length[:, None]).astype(np.float32)[:, None, :] * t[None, :, None]
             )
             before = (travel[:, None] * t[None, :]) < (travel[:, None] - self.resolution)
-            self._add(self.passes, samples[before])
+            self._add(self.passes, samples[before & hit[:, None]])
+            self._add(self.blind, samples[before & ~hit[:, None]])
         self._add(self.hits, ends[hit])
 
     def _add(self, counts: np.ndarray, points: np.ndarray) -> None:
@@ -115,9 +118,12 @@ class VoxelMap:
     def states(self) -> np.ndarray:
         """(nx, ny, nz) of UNKNOWN, FREE and OCCUPIED."""
         state = np.full(self.shape, UNKNOWN, np.uint8)
-        state[self.passes > 0] = FREE
-        state[((self.hits > 0) & (3 * self.hits >= self.passes)) | self.felt] = OCCUPIED
+        state[(self.passes > 0) | (self.blind > 0)] = FREE
+        state[self._occupied()] = OCCUPIED
         return state
+
+    def _occupied(self) -> np.ndarray:
+        return ((self.hits > 0) & (3 * self.hits >= self.passes + self.blind)) | self.felt
 
     def counts(self) -> MapCounts:
         s = self.states()
@@ -133,6 +139,40 @@ class VoxelMap:
         """(N,) bool: whether each (N, 3) point lies inside the mapped box."""
         index = np.floor(np.asarray(points) / self.resolution).astype(np.int64)
         return ((index >= 0) & (index < self.shape)).all(axis=1)
+
+    def free_share(self, boxes, rotation: np.ndarray, position: np.ndarray) -> float:
+        """The share of the voxels wholly inside the posed boxes that the map holds free.
+
+        Args:
+            boxes: (centre, half-extents) of boxes in a body frame; the body is posed by
+                ``rotation`` (3, 3), a turn about z, and ``position`` (3,).
+
+        Only rays that returned a depth beyond a voxel show it free here: a ray with no
+        depth may have met something nearer than the camera's least range. A voxel that
+        straddles a box's side is left out: rays that end on the side pass through its
+        outer part, so it may be free though the box is there. 0.0 when no voxel lies
+        wholly inside.
+        """
+        seen_free = (self.passes > 0) & ~self._occupied()
+        r = self.resolution
+        margin = np.array([r / np.sqrt(2), r / np.sqrt(2), r / 2])  # a voxel turned about z
+        states = []
+        for centre, half in boxes:
+            inner = np.asarray(half) - margin
+            if (inner < 0).any():
+                continue
+            reach = np.abs(rotation) @ np.asarray(half)
+            middle = position + rotation @ np.asarray(centre)
+            lo = np.floor((middle - reach) / r).astype(int)
+            hi = np.floor((middle + reach) / r).astype(int)
+            axes = [np.arange(a, b + 1) for a, b in zip(lo, hi, strict=True)]
+            index = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+            local = ((index + 0.5) * r - middle) @ rotation
+            index = index[(np.abs(local) <= inner).all(axis=1)]
+            index = index[((index >= 0) & (index < self.shape)).all(axis=1)]
+            states.append(seen_free[tuple(index.T)])
+        states = np.concatenate(states) if states else np.array([], bool)
+        return float(np.mean(states)) if len(states) else 0.0
 
     def state_at(self, points: np.ndarray) -> np.ndarray:
         """The state of the voxel of each (N, 3) point; UNKNOWN outside the map."""
@@ -158,7 +198,7 @@ class VoxelMap:
 
     def known_floor(self) -> np.ndarray:
         """(nx, ny) bool: columns whose lowest voxel layer above the floor has been seen."""
-        return self.passes[:, :, 1] > 0
+        return (self.passes[:, :, 1] > 0) | (self.blind[:, :, 1] > 0)
 
 
 def dilate(mask: np.ndarray, radius_cells: float) -> np.ndarray:
