@@ -45,11 +45,13 @@ def _edge(problem, a, b) -> str:
     return next(e.name for e in problem.edges if set(e.ends) == {a, b})
 
 
-def test_the_shortest_tour_visits_the_points_in_order_along_the_line():
+def test_the_shortest_tour_goes_along_the_line_after_the_telling_points():
     problem = _line_problem()
     tour = shortest_tour(problem, 0, [3, 1, 2], frozenset({0}))
     assert tour.seconds == 3.0
     assert [point for point, _ in tour.legs] == [1, 2, 3]
+    telling = shortest_tour(problem, 0, [3, 1, 2], frozenset({0}), first=(3,))
+    assert [point for point, _ in telling.legs] == [3, 2, 1] and telling.seconds == 5.0
     closed = SearchProblem("closed", problem.waypoints, (), (), 1, ())
     assert shortest_tour(closed, 0, [1], frozenset({0})) is None
 

@@ -41,6 +41,7 @@ class InspectionSettings:
 class InspectionPoint:
     pose: Pose2D
     weight: float
+    telling: bool = False  # it sees a target face whole: look there first
 
 
 def cone_rays(spec: RobotSpec, settings: InspectionSettings) -> tuple[np.ndarray, np.ndarray]:
@@ -351,7 +352,12 @@ def inspection_points(
     for i in np.argsort(-weights):
         p = candidates[i]
         if all(np.hypot(p.x - q.pose.x, p.y - q.pose.y) >= settings.min_separation for q in chosen):
-            chosen.append(InspectionPoint(p, float(weights[i])))
+            telling = not first and any(
+                sees_whole(p, corners, spec)
+                and clear_view(p, corners, spec, occupied, voxels.resolution)
+                for corners in targets
+            )
+            chosen.append(InspectionPoint(p, float(weights[i]), telling))
         if len(chosen) == settings.count:
             break
     return chosen

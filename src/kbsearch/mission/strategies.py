@@ -221,6 +221,7 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
             geometry.intrinsics,
             ctx.spec,
             occluders=ctx.voxels.voxel_centres(ctx.voxels.states() == OCCUPIED),
+            first=tuple(i for i, p in enumerate(points) if p.telling),
         )
         path = pddl / f"search-{rounds}.pddl"
         write_text_atomically(path, write_problem(problem))

@@ -61,8 +61,10 @@ def travel_in(tree: PlanTree, translation: Translation, state) -> float:
 
 def fixed_order(problem: SearchProblem) -> tuple[float, tuple[int, ...]]:
     """The cheapest tour from the robot through every inspection point kept, over edges
-    open in every scene: its travel time and its waypoints, the robot's first."""
-    tour = shortest_tour(problem, 0, problem.goal_points(), frozenset(range(problem.scenes)))
+    open in every scene, the problem's ``first`` points first: its travel time and its
+    waypoints, the robot's first."""
+    everywhere = frozenset(range(problem.scenes))
+    tour = shortest_tour(problem, 0, problem.goal_points(), everywhere, problem.first)
     if tour is None:
         return math.inf, ()
     return tour.seconds, (0, *(point for point, _ in tour.legs))

@@ -62,6 +62,7 @@ class SearchProblem:
     # The belief's scenes that each of the problem's scenes stands for: scenes that no edge
     # and no token tells apart are one to the planner. Empty: one each.
     classes: tuple[tuple[int, ...], ...] = ()
+    first: tuple[int, ...] = ()  # inspection points that see a target face: visited first
 
     def weights(self) -> list[float]:
         """How many of the belief's scenes each of the problem's scenes stands for."""
@@ -85,6 +86,7 @@ class SearchProblem:
             "waypoints": [list(map(float, w)) for w in self.waypoints],
             "dropped": list(self.dropped),
             "connecting": list(self.connecting),
+            "first": list(self.first),
             "edges": [
                 {
                     "name": e.name,
@@ -143,12 +145,14 @@ def build_search_problem(
     spec: RobotSpec = DEFAULT_ROBOT,
     max_tokens: int = 24,
     occluders: np.ndarray | None = None,
+    first: tuple[int, ...] = (),
 ) -> SearchProblem:
     """Build the contingent problem over ``scenes`` for visiting ``points``.
 
     Args:
         occluders: (N, 3) centres of the map's occupied voxels, which hide faces
             from a waypoint whatever the scene.
+        first: indices into ``points`` of those to visit before the others.
     """
     waypoints = [robot, *points]
     n_scenes = max(1, len(scenes))
@@ -190,7 +194,8 @@ def build_search_problem(
             waypoints[k].y,
         )
     tokens = _tokens(waypoints, objects, members, intrinsics, spec, max_tokens, occluders)
-    return _merged(SearchProblem(name, tuple(waypoints), tuple(edges), tokens, n_scenes, dropped))
+    problem = SearchProblem(name, tuple(waypoints), tuple(edges), tokens, n_scenes, dropped)
+    return _merged(replace(problem, first=tuple(i + 1 for i in first if i + 1 in keep)))
 
 
 def _merged(problem: SearchProblem) -> SearchProblem:

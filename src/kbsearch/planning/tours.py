@@ -4,8 +4,10 @@ FF's search weighs no costs, so the order in which a plan visits the points
 after its last observation is seldom the cheapest. There the scenes still
 possible are known, and so are the edges open in all of them: the cheapest
 tour through the points left is found by trying every order over shortest
-paths (a round has five points, so 120 orders at most). The tail of the plan
-is replaced by that tour when it is cheaper; what comes before the last
+paths (a round has five points, so 120 orders at most). Points that see a
+target face whole go first: the mission ends as soon as the target is
+located, so what may settle it is worth more than a shorter tour. The tail
+of the plan is replaced by that tour; what comes before the last
 observation is kept as the planner made it.
 """
 
@@ -34,10 +36,11 @@ class Tour:
 
 
 def shortest_tour(
-    problem: SearchProblem, start: int, points, scenes: frozenset[int]
+    problem: SearchProblem, start: int, points, scenes: frozenset[int], first=()
 ) -> Tour | None:
     """The cheapest tour from waypoint ``start`` through ``points``, over the edges open in
-    every one of ``scenes``; None when some point cannot be reached that way."""
+    every one of ``scenes``, that visits the points in ``first`` before the others; None
+    when some point cannot be reached that way."""
     n = len(problem.waypoints)
     dist = [[math.inf] * n for _ in range(n)]
     hop: list[list[tuple[str, int] | None]] = [[None] * n for _ in range(n)]
@@ -58,10 +61,15 @@ def shortest_tour(
     points = list(points)
     if any(math.isinf(dist[start][p]) for p in points):
         return None
+    early = [p for p in points if p in first]
+    late = [p for p in points if p not in first]
     if len(points) <= EXACT_ORDERS_UP_TO:
-        orders = itertools.permutations(points)
+        orders = (
+            a + b for a in itertools.permutations(early) for b in itertools.permutations(late)
+        )
     else:
-        orders = [_nearest_first(dist, start, points)]
+        head = _nearest_first(dist, start, early)
+        orders = [head + _nearest_first(dist, head[-1] if head else start, late)]
     if not points:
         return Tour(0.0, ())
     seconds, stops = min(
@@ -89,9 +97,8 @@ def _nearest_first(dist, start: int, points: list[int]) -> tuple[int, ...]:
 
 def shorten_tails(tree: PlanTree, problem: SearchProblem) -> PlanTree:
     """The plan with each tail after its last observation replaced by the cheapest tour
-    through the points that tail senses, where that is cheaper. Shared sub-plans are
+    through the points left, the problem's ``first`` points first. Shared sub-plans are
     unfolded, since each branch knows its own scenes."""
-    seconds = {e.name: e.seconds for e in problem.edges}
     tokens = {t.name: t for t in problem.tokens}
     goal_points = set(problem.goal_points())
     nodes: dict[int, PlanNode] = {}
@@ -101,13 +108,12 @@ def shorten_tails(tree: PlanTree, problem: SearchProblem) -> PlanTree:
         nodes[node.id] = node
         return node.id
 
-    def tail(node_id: int) -> list[PlanNode] | None:
-        """The act nodes from here to a goal leaf, if no observation comes between."""
-        chain, node = [], tree.nodes[node_id]
+    def tail(node_id: int) -> bool:
+        """Whether only act nodes lie between here and a goal leaf."""
+        node = tree.nodes[node_id]
         while node.kind == "act":
-            chain.append(node)
             node = tree.nodes[node.next]
-        return chain if node.kind == "goal" else None
+        return node.kind == "goal"
 
     def emit(tour: Tour) -> int:
         next_id = new("goal")
@@ -126,12 +132,9 @@ def shorten_tails(tree: PlanTree, problem: SearchProblem) -> PlanTree:
             yes = walk(node.if_true, at, sensed, scenes & token.seen_in)
             no = walk(node.if_false, at, sensed, scenes - token.seen_in)
             return new("observe", action=node.action, atom=node.atom, if_true=yes, if_false=no)
-        chain = tail(node_id)
-        if chain is not None:
-            moves = [n.action.split() for n in chain]
-            cost = sum(seconds[m[1]] for m in moves if m[0] == "navigate")
-            tour = shortest_tour(problem, at, sorted(goal_points - sensed), scenes)
-            if tour is not None and tour.seconds < cost - 1e-6:
+        if tail(node_id):
+            tour = shortest_tour(problem, at, sorted(goal_points - sensed), scenes, problem.first)
+            if tour is not None:
                 return emit(tour)
         words = node.action.split()
         if words[0] == "navigate":
