@@ -53,6 +53,31 @@ def test_an_unreachable_point_is_dropped_with_a_log_line(caplog):
     assert "(sensed w1)" in text and "(sensed w2)" not in text
 
 
+def test_waypoints_beside_an_object_that_closes_the_way_keep_the_point():
+    """In scene 0 a LongCrate stands across the straight way from the robot to the point;
+    in scene 1 nothing does. Waypoints added beside the crate open a way round it, so the
+    point is kept, and every scene reaches it."""
+    kb = KnowledgeBase()
+    library = queries.shape_library(kb)
+    scenes = [[("LongCrate", Pose2D(3.0, 2.0, np.pi / 2))], [("GreenCube", Pose2D(6.0, 6.0, 0))]]
+    args = (
+        [Pose2D(5.0, 2.0, 0.0)],
+        scenes,
+        library,
+        ShapeCollider({s.iri: s for s in library.values()}),
+        np.ones((90, 70), bool),
+        0.1,
+        K,
+    )
+    alone = build_search_problem("alone", Pose2D(1.0, 2.0, 0.0), *args, max_connecting=0)
+    assert alone.dropped == (1,) and not alone.connecting
+    problem = build_search_problem("round", Pose2D(1.0, 2.0, 0.0), *args)
+    assert problem.dropped == () and problem.connecting
+    assert problem.goal_points() == [1]
+    direct = next(e for e in problem.edges if e.ends == (0, 1))
+    assert len(direct.open_in) == 1  # open only where the crate is not
+
+
 def test_points_look_away_from_known_objects():
     """A view cone onto an object the KB already holds weighs less than the same view of
     space not yet explained."""

@@ -105,9 +105,9 @@ def test_an_interrupted_mission_still_writes_its_result(tmp_path):
             "-m",
             "kbsearch",
             "run",
-            str(ROOT / "sim/scenarios/paper/s3.yaml"),
+            str(ROOT / "sim/scenarios/paper/s5.yaml"),  # frontier never finds it: a long run
             "--strategy",
-            "reactive",
+            "frontier",
             "--no-pictures",
             "--out",
             str(out),

@@ -53,6 +53,13 @@ def _visit_greedily(ctx: MissionContext, points) -> None:
         look_around(ctx)
 
 
+def _nothing_known(ctx: MissionContext) -> bool:
+    """Whether the map is still empty: the first inspection points are then drawn at
+    random, as in the paper. A mission starts with a capture, so it seldom is."""
+    counts = ctx.voxels.counts()
+    return counts.free == 0 and counts.occupied == 0
+
+
 def look_around(ctx: MissionContext) -> None:
     """Turn a quarter and look: what to do when nothing can be reached (time goes on).
     What the bumper felt may be what walls the robot in: it is forgotten (a real obstacle
@@ -66,7 +73,7 @@ def look_around(ctx: MissionContext) -> None:
 
 def reactive(ctx: MissionContext, **_) -> None:
     """Visit the points with the largest view of unknown and occupied space, greedily."""
-    first = True
+    first = _nothing_known(ctx)
     while True:
         ctx.check_time()
         start = time.perf_counter()
@@ -188,7 +195,7 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
         pddl: the folder that keeps each round's generated problem.
     """
     domain = read_domain(pddl_dir() / "object-search" / "domain.pddl")
-    first, rounds = True, 0
+    first, rounds = _nothing_known(ctx), 0
     while True:
         ctx.check_time()
         rounds += 1

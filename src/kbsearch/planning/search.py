@@ -146,6 +146,7 @@ def build_search_problem(
     max_tokens: int = 24,
     occluders: np.ndarray | None = None,
     first: tuple[int, ...] = (),
+    max_connecting: int = 4,
 ) -> SearchProblem:
     """Build the contingent problem over ``scenes`` for visiting ``points``.
 
@@ -153,39 +154,47 @@ def build_search_problem(
         occluders: (N, 3) centres of the map's occupied voxels, which hide faces
             from a waypoint whatever the scene.
         first: indices into ``points`` of those to visit before the others.
+        max_connecting: waypoints added beside objects that close an edge in some
+            scene, so that another way may be open there.
     """
     waypoints = [robot, *points]
     n_scenes = max(1, len(scenes))
     objects, members = _distinct_objects(scenes, library)
-    everywhere = frozenset(range(n_scenes))
+
+    def edge(i: int, j: int) -> tuple[tuple[Pose2D, ...], frozenset[int], set[int]] | None:
+        """The grid path from waypoint i to j, the scenes it is open in, and the objects
+        that close it."""
+        path = plan_path(grid, waypoints[i], waypoints[j], resolution)
+        if path is None:
+            return None
+        if not scenes:
+            return tuple(path), frozenset(range(n_scenes)), set()
+        samples = np.array(_samples(waypoints[i], path))
+        closing = {o for o, obj in enumerate(objects) if _blocks(collider, obj, samples, spec)}
+        open_in = frozenset(k for k, held in enumerate(members) if not closing & set(held))
+        return tuple(path), open_in, closing
+
+    found = {
+        (i, j): edge(i, j) for i in range(len(waypoints)) for j in range(i + 1, len(waypoints))
+    }
+    # Where an object of some scene closes a way, waypoints around it may open another.
+    closing = set().union(*(e[2] for e in found.values() if e is not None))
+    connecting = _around(
+        [objects[o] for o in sorted(closing)], waypoints, grid, resolution, spec, max_connecting
+    )
+    if connecting:
+        old = len(waypoints)
+        waypoints += connecting
+        found |= {(i, j): edge(i, j) for j in range(old, len(waypoints)) for i in range(j)}
     edges = []
-    for i in range(len(waypoints)):
-        for j in range(i + 1, len(waypoints)):
-            path = plan_path(grid, waypoints[i], waypoints[j], resolution)
-            if path is None:
-                continue
-            if scenes:
-                samples = np.array(_samples(waypoints[i], path))
-                blocks = [_blocks(collider, o, samples, spec.radius) for o in objects]
-                open_in = frozenset(
-                    k for k, held in enumerate(members) if not any(blocks[o] for o in held)
-                )
-            else:
-                open_in = everywhere
-            if open_in:
-                edges.append(
-                    Edge(
-                        f"e{len(edges)}",
-                        (i, j),
-                        tuple(path),
-                        round(_travel_seconds(waypoints[i], path, spec), 2),  # as the PDDL has it
-                        open_in,
-                    )
-                )
-    keep = [
-        k for k in range(1, len(waypoints)) if all(_reachable(edges, k, s) for s in range(n_scenes))
-    ]
-    dropped = tuple(k for k in range(1, len(waypoints)) if k not in keep)
+    for (i, j), e in sorted(found.items()):
+        if e is not None and e[1]:
+            path, open_in, _ = e
+            seconds = round(_travel_seconds(waypoints[i], list(path), spec), 2)  # as in the PDDL
+            edges.append(Edge(f"e{len(edges)}", (i, j), path, seconds, open_in))
+    goals = range(1, len(points) + 1)
+    keep = [k for k in goals if all(_reachable(edges, k, s) for s in range(n_scenes))]
+    dropped = tuple(k for k in goals if k not in keep)
     for k in dropped:
         _log.info(
             "inspection point %d at (%.2f, %.2f) is unreachable in some scene: dropped",
@@ -194,8 +203,40 @@ def build_search_problem(
             waypoints[k].y,
         )
     tokens = _tokens(waypoints, objects, members, intrinsics, spec, max_tokens, occluders)
-    problem = SearchProblem(name, tuple(waypoints), tuple(edges), tokens, n_scenes, dropped)
-    return _merged(replace(problem, first=tuple(i + 1 for i in first if i + 1 in keep)))
+    problem = SearchProblem(
+        name,
+        tuple(waypoints),
+        tuple(edges),
+        tokens,
+        n_scenes,
+        dropped,
+        connecting=tuple(range(len(points) + 1, len(waypoints))),
+        first=tuple(i + 1 for i in first if i + 1 in keep),
+    )
+    return _merged(problem)
+
+
+def _around(objects, waypoints, grid, resolution: float, spec: RobotSpec, most: int):
+    """Up to ``most`` floor points beside the objects, where the robot fits and no
+    waypoint is near: a way round an object that closes an edge in some scene."""
+    out: list[Pose2D] = []
+    for o in objects:
+        lo, hi = o.shape.bounds()
+        reach = float(np.hypot(*np.maximum(np.abs(lo), np.abs(hi))[:2])) + spec.radius + 0.2
+        x, y = o.pose.position[:2]
+        for angle in np.arange(4) * np.pi / 2 + np.pi / 4:
+            if len(out) >= most:
+                return out
+            p = Pose2D(float(x + reach * np.cos(angle)), float(y + reach * np.sin(angle)), 0.0)
+            cell = (int(p.x / resolution), int(p.y / resolution))
+            inside = 0 <= cell[0] < grid.shape[0] and 0 <= cell[1] < grid.shape[1]
+            if (
+                inside
+                and grid[cell]
+                and all(np.hypot(p.x - w.x, p.y - w.y) > 0.6 for w in [*waypoints, *out])
+            ):
+                out.append(p)
+    return out
 
 
 def _merged(problem: SearchProblem) -> SearchProblem:
@@ -243,21 +284,26 @@ def _distinct_objects(scenes: list[Scene], library: ShapeLibrary):
             key = (name, round(at.x, 4), round(at.y, 4), round(at.yaw % (2 * np.pi), 4))
             if key not in index:
                 index[key] = len(objects)
-                place = (name, round(at.x, 1), round(at.y, 1), round(at.yaw % (2 * np.pi), 1) % 6.3)
-                objects.append(_Object(library[name], pose_from_2d(at), place))
+                objects.append(_Object(library[name], pose_from_2d(at), _place(name, at)))
             held.append(index[key])
         members.append(held)
     return objects, members
 
 
-def _blocks(collider: ShapeCollider, o: _Object, samples: np.ndarray, radius: float) -> bool:
+def _place(name: str, at: Pose2D) -> tuple:
+    """The shape, its position to 0.1 m and its yaw to 0.1 rad (a full turn is 0)."""
+    tenths = round(float(at.yaw % (2 * np.pi)) * 10) % round(20 * np.pi)
+    return (name, round(at.x, 1), round(at.y, 1), tenths)
+
+
+def _blocks(collider: ShapeCollider, o: _Object, samples: np.ndarray, spec: RobotSpec) -> bool:
     """Whether the robot's footprint, swept through ``samples`` (N, 2), hits the object
     (FCL, on the samples near enough to touch it)."""
     lo, hi = o.shape.bounds()
     half = np.maximum(np.abs(lo), np.abs(hi))[:2]
-    reach = float(np.hypot(*half)) + radius + 0.05
+    reach = float(np.hypot(*half)) + spec.radius + 0.05
     near = samples[np.linalg.norm(samples - o.pose.position[:2], axis=1) <= reach]
-    return any(collider.disc_collides(o.shape.iri, o.pose, point, radius) for point in near)
+    return any(collider.disc_collides(o.shape.iri, o.pose, point, spec.radius) for point in near)
 
 
 def _samples(start: Pose2D, path: list[Pose2D], step: float = 0.1) -> list[np.ndarray]:
