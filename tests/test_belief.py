@@ -109,9 +109,10 @@ def test_the_same_face_twice_merges_and_does_not_double(belief, library):
             [seen(library, "GreenCube", pose, "front", rng, 0.005)],
             camera_looking_at([4, 3, 0.2], [6.0, 3.0]),
         )
-    # Upright, a green 0.4 m square is the cube's front or its back, or the crate's front:
-    # three scenes, after the first view and after the third.
-    assert belief.scene_count() == len(belief.scenes()) == 3
+    # Upright, a green 0.4 m square is the cube's front or its back (one world: the cube
+    # turned half round looks the same), or the crate's front: two scenes, after the first
+    # view and after the third.
+    assert belief.scene_count() == len(belief.scenes()) == 2
     assert belief.unexplained_faces() == 0
 
 

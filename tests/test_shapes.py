@@ -74,3 +74,13 @@ def test_no_disambiguating_face_without_distractors(kb):
     box = queries.shape_named(kb, "TargetBox")
     target = queries.create_object(kb, box, pose_from_2d(Pose2D(3.0, 2.0, 0.0)))
     assert queries.disambiguating_face(kb, [target], []) is None
+
+
+def test_only_the_green_cube_looks_the_same_turned_half_round(kb):
+    turns = {
+        name: [
+            round(r["T"], 3) for r in kb.ask(f"rdf_global_id(shape:'{name}', S), shape_turn(S, T)")
+        ]
+        for name in ("GreenCube", "TargetBox", "TwinBlueFront", "LongCrate")
+    }
+    assert turns == {"GreenCube": [3.142], "TargetBox": [], "TwinBlueFront": [], "LongCrate": []}

@@ -3,6 +3,8 @@
             shape_contradicted/3,       % +Shape, +Pose, +ObservedFaces
             matching_reset/0,
             same_pose/2,                % +PoseA, +PoseB
+            same_placement/3,           % +Shape, +PoseA, +PoseB
+            shape_turn/2,               % +Shape, -Turn
             belief_configure/1,         % +Options
             belief_option/1             % ?Option
           ]).
@@ -199,6 +201,61 @@ inside_aoi(Shape, Pose) :-
     forall(( shape_face(Shape, Face), face_corners(Face, Corners), member(C, Corners) ),
            ( pose_apply(Pose, C, [X, Y, _]),
              X >= -M, X =< W + M, Y >= -M, Y =< H + M )).
+
+%!  same_placement(+Shape, +PoseA, +PoseB) is semidet.
+%
+%   Shape at PoseA is the same world as Shape at PoseB: the same pose, or
+%   the same pose turned by one of the shape's symmetries (a GreenCube
+%   turned half round looks the same).
+
+same_placement(_, A, B) :-
+    same_pose(A, B),
+    !.
+same_placement(Shape, A, pose(P, [W, _, _, Z])) :-
+    shape_turn(Shape, Turn),
+    Yaw is 2*atan2(Z, W) + Turn,
+    same_pose(A, pose(P, [cos(Yaw/2), 0.0, 0.0, sin(Yaw/2)])),
+    !.
+
+%!  shape_turn(+Shape, -Turn) is nondet.
+%
+%   Turning Shape by Turn (pi/2, pi or 3pi/2) about its vertical axis
+%   puts a face of the same colour and size where each of its faces was.
+
+:- table shape_turn/2.
+
+shape_turn(Shape, Turn) :-
+    member(Quarter, [1, 2, 3]),
+    Turn is Quarter*pi/2,
+    forall(shape_face(Shape, Face),
+           ( face_frame(Face, Centre, Normal),
+             turned(Turn, Centre, C1),
+             turned(Turn, Normal, N1),
+             face_colour(Face, Colour),
+             face_size(Face, W, H),
+             shape_face(Shape, Other),
+             face_colour(Other, Colour),
+             face_size(Other, OW, OH),
+             abs(W-OW) + abs(H-OH) < 0.01,
+             face_frame(Other, C2, N2),
+             point_distance(C1, C2, D), D < 0.01,
+             vector_dot(N1, N2, Dot), Dot > 0.99
+           )).
+
+%   The centre (the middle of a diagonal) and the outward unit normal of
+%   Face, in its shape's object frame.
+face_frame(Face, [CX, CY, CZ], [NX, NY, NZ]) :-
+    face_corners(Face, [[AX, AY, AZ], [BX, BY, BZ], [EX, EY, EZ], [DX, DY, DZ]]),
+    CX is (AX+EX)/2, CY is (AY+EY)/2, CZ is (AZ+EZ)/2,
+    UX is BX-AX, UY is BY-AY, UZ is BZ-AZ,
+    VX is DX-AX, VY is DY-AY, VZ is DZ-AZ,
+    X is UY*VZ-UZ*VY, Y is UZ*VX-UX*VZ, Z is UX*VY-UY*VX,
+    L is sqrt(X*X + Y*Y + Z*Z),
+    NX is X/L, NY is Y/L, NZ is Z/L.
+
+turned(Turn, [X, Y, Z], [TX, TY, Z]) :-
+    TX is X*cos(Turn) - Y*sin(Turn),
+    TY is X*sin(Turn) + Y*cos(Turn).
 
 %!  same_pose(+PoseA, +PoseB) is semidet.
 %

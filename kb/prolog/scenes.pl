@@ -21,8 +21,9 @@ ObjectInScene individuals, which scenes share. Each complete observed face
 updates the scenes: every existing scene is combined with every candidate
 for the face; a candidate that collides with nothing in the scene extends
 it, one that coincides with an object of the same shape at about the same
-pose merges with it (the face is then used by that object), and any other
-collision drops the pair. When no scene survives, the old scenes are kept
+pose, or that pose turned by a symmetry of the shape, merges with it (the
+face is then used by that object), and any other collision drops the pair.
+Candidates that are the same world for that reason are one candidate. When no scene survives, the old scenes are kept
 and the face is recorded as unexplained: the belief is never emptied.
 
 After each view, a scene is deleted when a face seen in the view, complete
@@ -38,7 +39,7 @@ dropped and the belief is marked as no longer exact.
 :- use_module(library(lists), [member/2, append/3]).
 :- use_module(library(pairs), [group_pairs_by_key/2]).
 :- use_module(library(ordsets), [ord_intersection/3]).
-:- use_module(library(apply), [maplist/2, maplist/3, partition/4]).
+:- use_module(library(apply), [maplist/2, maplist/3, partition/4, exclude/3]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(ontology, [kb_new_individual/2, kb_abox_graph/1]).
 :- use_module(poses, [point_distance/3]).
@@ -47,7 +48,7 @@ dropped and the belief is marked as no longer exact.
                         object_face_centre/4]).
 :- use_module(observations, [observed_face_use/2, observed_face_colour/2,
                              observed_face_centre/3, observed_face_complete/1]).
-:- use_module(matching, [face_candidate/2, same_pose/2, belief_option/1,
+:- use_module(matching, [face_candidate/2, same_pose/2, same_placement/3, belief_option/1,
                          shape_contradicted/3, matching_reset/0]).
 :- use_module(callbacks, [shapes_collide/4, disc_collides/4, objects_in_view/3,
                           predicted_visible_faces/3]).
@@ -138,13 +139,25 @@ scene_update(Face, Outcome) :-
     (   \+ observed_face_complete(Face)
     ->  Outcome = ignored(incomplete)
     ;   findall(C, face_candidate(Face, C), Candidates0),
-        sort(Candidates0, Candidates),
+        sort(Candidates0, Candidates1),
+        distinct_candidates(Candidates1, Candidates),
         (   Candidates == []
         ->  assertz(unexplained(Face)),
             Outcome = unexplained
         ;   update(Face, Candidates, Outcome)
         )
     ).
+
+%   Of candidates that are the same world (a symmetric shape turned by one
+%   of its symmetries), keep the first.
+distinct_candidates([], []).
+distinct_candidates([C|Cs], [C|Distinct]) :-
+    C = candidate(Shape, _, Pose, _),
+    exclude(same_world(Shape, Pose), Cs, Rest),
+    distinct_candidates(Rest, Distinct).
+
+same_world(Shape, Pose, candidate(Shape, _, Other, _)) :-
+    same_placement(Shape, Pose, Other).
 
 update(Face, Candidates, Outcome) :-
     maplist(candidate_object, Candidates, New),
@@ -196,7 +209,7 @@ relation(A, B, Relation) :-
     ->  true
     ;   object_shape(A, SA), object_pose(A, PA),
         object_shape(B, SB), object_pose(B, PB),
-        (   SA == SB, same_pose(PA, PB)
+        (   SA == SB, same_placement(SA, PA, PB)
         ->  R0 = same
         ;   shapes_collide(SA, PA, SB, PB)
         ->  R0 = collide
