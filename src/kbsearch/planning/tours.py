@@ -61,6 +61,8 @@ def shortest_tour(
     points = list(points)
     if any(math.isinf(dist[start][p]) for p in points):
         return None
+    if not points:
+        return Tour(0.0, ())
     early = [p for p in points if p in first]
     late = [p for p in points if p not in first]
     if len(points) <= EXACT_ORDERS_UP_TO:
@@ -70,8 +72,6 @@ def shortest_tour(
     else:
         head = _nearest_first(dist, start, early)
         orders = [head + _nearest_first(dist, head[-1] if head else start, late)]
-    if not points:
-        return Tour(0.0, ())
     seconds, stops = min(
         (sum(dist[a][b] for a, b in zip((start, *o), o, strict=False)), o) for o in orders
     )
