@@ -10,7 +10,9 @@
 4. Fit a rectangle in the plane: a vertical face has a vertical edge, a
    horizontal one takes the minimum-area rectangle.
 5. Mark the face complete only when all four edges were seen: inside the
-   image, within range, and not against something nearer.
+   image, within range, and not against something nearer. Strips thinner
+   than 12 cm are not complete: where two colours meet, the blend makes a
+   thin strip of a third hue.
 
 All geometry is in the world frame (metres); pixels follow OpenCV.
 """
@@ -40,6 +42,9 @@ class DetectorSettings:
     max_invalid_share: float = 0.03  # of a region's pixels without depth: cut by the range
     floor_height: float = 0.03  # m: points this low are floor, which occludes nothing
     max_view_angle_deg: float = 72.0  # beyond this from the normal, edges are unreliable
+    max_range: float = 4.5  # m of depth: the camera's; farther pixels have none
+    range_margin: float = 0.15  # m: a corner this near the range limit may be cut by it
+    min_complete_side: float = 0.12  # m: thinner strips are colour fringes at an edge
 
 
 def _hex_hue(hex_rgb: str) -> float:
@@ -231,6 +236,7 @@ class FaceDetector:
         facing = np.dot(normal, eye - middle) / max(np.linalg.norm(eye - middle), 1e-9)
         complete = bool(
             invalid_share <= self.settings.max_invalid_share
+            and min(a, b) * 2 >= self.settings.min_complete_side
             and facing >= np.cos(np.radians(self.settings.max_view_angle_deg))
             and self.edges_seen(frame, depth, corners, mask)
         )
@@ -252,6 +258,8 @@ class FaceDetector:
         cam = corners @ world_to_cam[:3, :3].T + world_to_cam[:3, 3]
         if (cam[:, 2] <= 0.05).any():
             return False
+        if (cam[:, 2] > self.settings.max_range - self.settings.range_margin).any():
+            return False  # an edge may lie beyond the range, where no depth is
         uv = cam[:, :2] / cam[:, 2:] * [k.fx, k.fy] + [k.cx, k.cy]
         b = self.settings.border
         if (uv < b).any() or (uv[:, 0] > k.width - b).any() or (uv[:, 1] > k.height - b).any():
