@@ -92,6 +92,18 @@ def test_a_face_cut_by_the_image_border_is_incomplete(detector):
     assert not face.complete
 
 
+def test_a_thin_strip_and_a_face_at_the_range_limit_are_incomplete(detector):
+    """A strip 8 cm wide (what a blend of two colours makes at their edge) and a face
+    whose corners lie 4.4 m away, at the edge of the camera's 4.5 m, are reported but not
+    complete; the same face at 3 m is."""
+    strip = synthetic([(2.0, -0.04, 0.04, 0.1, 0.5, hex_rgb("orange"))])
+    assert [f.complete for f in detector.detect(strip)] == [False]
+    far = synthetic([(4.4, -0.3, 0.3, 0.1, 0.6, hex_rgb("red"))], wall_x=6.0)
+    assert [f.complete for f in detector.detect(far)] == [False]
+    near = synthetic([(3.0, -0.3, 0.3, 0.1, 0.6, hex_rgb("red"))], wall_x=6.0)
+    assert [f.complete for f in detector.detect(near)] == [True]
+
+
 def test_two_faces_of_one_colour_side_by_side(detector):
     frame = synthetic(
         [(2.0, -0.6, -0.1, 0.1, 0.5, hex_rgb("cyan")), (3.0, 0.1, 0.6, 0.1, 0.5, hex_rgb("cyan"))]
