@@ -14,10 +14,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kbsearch.geometry import Pose, Pose2D, quaternion_to_matrix
+from kbsearch.geometry import Pose, Pose2D
 from kbsearch.mapping import OCCUPIED, UNKNOWN, VoxelMap
 from kbsearch.navigation import cell_centre, with_way_out
-from kbsearch.shapes import Shape
+from kbsearch.shapes import Shape, inside_boxes, posed_boxes
 from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
 
 
@@ -66,32 +66,9 @@ def cone_points(pose: Pose2D, rays, ranges, camera_height: float) -> np.ndarray:
     return eye + directions[:, None, :] * ranges[None, :, None]
 
 
-def object_boxes(objects: list[tuple[Shape, Pose]], grow: float = 0.05) -> tuple:
-    """The boxes of the distinct objects (scenes share most of theirs), grown by ``grow``:
-    (lo, hi) of shape (K, 3) in each object's frame, its rotation (K, 3, 3) and position
-    (K, 3)."""
-    distinct = {}
-    for shape, pose in objects:
-        key = (shape.name, *np.round(pose.position, 3), *np.round(pose.quaternion, 3))
-        distinct.setdefault(key, (shape, pose))
-    if not distinct:
-        return ()
-    bounds = [shape.bounds() for shape, _ in distinct.values()]
-    return (
-        np.array([lo for lo, _ in bounds]) - grow,
-        np.array([hi for _, hi in bounds]) + grow,
-        np.array([quaternion_to_matrix(pose.quaternion) for _, pose in distinct.values()]),
-        np.array([pose.position for _, pose in distinct.values()]),
-    )
-
-
-def _inside_objects(points: np.ndarray, boxes) -> np.ndarray:
-    """(N,) whether each point lies in one of the boxes of :func:`object_boxes`."""
-    if not boxes:
-        return np.zeros(len(points), bool)
-    lo, hi, rotation, position = boxes
-    local = np.einsum("knd,kde->kne", points[None] - position[:, None], rotation)
-    return ((local >= lo[:, None]) & (local <= hi[:, None])).all(axis=2).any(axis=0)
+def object_boxes(objects: list[tuple[Shape, Pose]]) -> tuple:
+    """The boxes of the objects the KB holds, grown by 5 cm, for :func:`weigh`."""
+    return posed_boxes(objects, grow=0.05)
 
 
 def weigh(
@@ -131,14 +108,17 @@ def weigh(
         candidate = True
     weight += settings.occupied_weight * float((visible & (states == OCCUPIED) & candidate).sum())
     if boxes:
-        inside = _inside_objects(flat, boxes).reshape(shape[:2])
+        inside = inside_boxes(flat, boxes).reshape(shape[:2])
         weight += settings.known_object_weight * float((visible & inside).sum())
     for corners in targets:
-        if sees_whole(pose, corners, spec) and clear_view(
-            pose, corners, spec, occupied, voxels.resolution
-        ):
+        if _sees_target(pose, corners, spec, occupied, voxels.resolution):
             weight += settings.disambiguating_weight * 100.0
     return weight
+
+
+def _sees_target(pose: Pose2D, corners, spec: RobotSpec, occupied, resolution: float) -> bool:
+    """Whether a camera at ``pose`` sees the target face whole, with nothing between."""
+    return sees_whole(pose, corners, spec) and clear_view(pose, corners, spec, occupied, resolution)
 
 
 def clear_view(
@@ -273,8 +253,7 @@ def _in_front(
             (x, y)
             for x, y in xy[ok]
             for pose in [Pose2D(x, y, float(np.arctan2(centre[1] - y, centre[0] - x)))]
-            if sees_whole(pose, corners, spec)
-            and clear_view(pose, corners, spec, occupied, voxels.resolution)
+            if _sees_target(pose, corners, spec, occupied, voxels.resolution)
         ]
         mine = np.flatnonzero(which == k)
         if good:
@@ -353,9 +332,7 @@ def inspection_points(
         p = candidates[i]
         if all(np.hypot(p.x - q.pose.x, p.y - q.pose.y) >= settings.min_separation for q in chosen):
             telling = not first and any(
-                sees_whole(p, corners, spec)
-                and clear_view(p, corners, spec, occupied, voxels.resolution)
-                for corners in targets
+                _sees_target(p, corners, spec, occupied, voxels.resolution) for corners in targets
             )
             chosen.append(InspectionPoint(p, float(weights[i]), telling))
         if len(chosen) == settings.count:

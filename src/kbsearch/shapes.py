@@ -11,7 +11,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from kbsearch.geometry import Pose
+from kbsearch.geometry import Pose, quaternion_to_matrix
 
 
 class ShapeFace(NamedTuple):
@@ -72,3 +72,31 @@ class Shape:
 
 
 ShapeLibrary = dict[str, Shape]  # by name
+
+
+def posed_boxes(objects: list[tuple[Shape, Pose]], grow: float = 0.0) -> tuple:
+    """The bounding boxes of the distinct posed shapes (scenes share most of theirs), grown
+    by ``grow``: (lo, hi) of shape (K, 3) in each object's frame, its rotation (K, 3, 3)
+    and position (K, 3); () when there are none."""
+    distinct = {}
+    for shape, pose in objects:
+        key = (shape.name, *np.round(pose.position, 3), *np.round(pose.quaternion, 3))
+        distinct.setdefault(key, (shape, pose))
+    if not distinct:
+        return ()
+    bounds = [shape.bounds() for shape, _ in distinct.values()]
+    return (
+        np.array([lo for lo, _ in bounds]) - grow,
+        np.array([hi for _, hi in bounds]) + grow,
+        np.array([quaternion_to_matrix(pose.quaternion) for _, pose in distinct.values()]),
+        np.array([pose.position for _, pose in distinct.values()]),
+    )
+
+
+def inside_boxes(points: np.ndarray, boxes) -> np.ndarray:
+    """(N,) whether each (N, 3) point lies in one of the :func:`posed_boxes`."""
+    if not boxes:
+        return np.zeros(len(points), bool)
+    lo, hi, rotation, position = boxes
+    local = np.einsum("knd,kde->kne", points[None] - position[:, None], rotation)
+    return ((local >= lo[:, None]) & (local <= hi[:, None])).all(axis=2).any(axis=0)

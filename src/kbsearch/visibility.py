@@ -12,9 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kbsearch.geometry import Pose, quaternion_to_matrix
+from kbsearch.geometry import Pose
 from kbsearch.robot import Intrinsics
-from kbsearch.shapes import Shape
+from kbsearch.shapes import Shape, inside_boxes, posed_boxes
 
 
 @dataclass(frozen=True)
@@ -62,7 +62,8 @@ def predicted_faces(
             sampled.append((i, j, c, uv, z))
             _splat(zbuffer, uv / s.scale, z)
     if occluders is not None and len(occluders):
-        occluders = _away_from(occluders, objects, s.own_voxels)
+        # An object's own occupied voxels must not hide its faces.
+        occluders = occluders[~inside_boxes(occluders, posed_boxes(objects, s.own_voxels))]
         uv, z = _project(occluders, world_to_cam, k)
         _splat(zbuffer, uv / s.scale, z)
     out = []
@@ -124,17 +125,6 @@ def in_view_cone(
     slack_w = np.arcsin(min(1.0, radius / max(np.hypot(x, z), 1e-6)))
     slack_h = np.arcsin(min(1.0, radius / max(np.hypot(y, z), 1e-6)))
     return abs(np.arctan2(x, z)) <= half_w + slack_w and abs(np.arctan2(y, z)) <= half_h + slack_h
-
-
-def _away_from(points: np.ndarray, objects: list[tuple[Shape, Pose]], grow: float) -> np.ndarray:
-    """The points that lie outside every object's box grown by ``grow``: an object's own
-    occupied voxels must not hide its faces."""
-    keep = np.ones(len(points), bool)
-    for shape, pose in objects:
-        lo, hi = shape.bounds()
-        local = (points - pose.position) @ quaternion_to_matrix(pose.quaternion)
-        keep &= ~((local >= lo - grow) & (local <= hi + grow)).all(axis=1)
-    return points[keep]
 
 
 def _splat(zbuffer: np.ndarray, uv: np.ndarray, z: np.ndarray) -> None:

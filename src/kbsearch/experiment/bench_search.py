@@ -20,11 +20,12 @@ from pathlib import Path
 
 import numpy as np
 
+from kbsearch.experiment.report import against_fixed_order
 from kbsearch.geometry import Pose2D, pose_from_2d
 from kbsearch.inspection import inspection_points
 from kbsearch.loading import open_scenario
 from kbsearch.mapping import OCCUPIED, VoxelMap
-from kbsearch.planning.cost import plan_cost
+from kbsearch.planning.cost import plan_cost, seconds_or_none
 from kbsearch.planning.grounding import ground
 from kbsearch.planning.planners import make_planner
 from kbsearch.planning.plantree import build_plan_tree
@@ -65,10 +66,6 @@ def _map(loaded, rng) -> VoxelMap:
                         voxels.integrate(world.capture())
         intrinsics = world.intrinsics()
     return voxels, intrinsics
-
-
-def _finite(seconds: float) -> float | None:
-    return float(seconds) if np.isfinite(seconds) else None
 
 
 def run(out=None, counts=(5, 20, 50, 200), repeats: int = 3) -> dict:
@@ -128,9 +125,9 @@ def run(out=None, counts=(5, 20, 50, 200), repeats: int = 3) -> dict:
                     "planner_calls": tree.planner_calls,
                     "plan_nodes": len(tree.nodes),
                     "observations": tree.count("observe"),
-                    "expected_s": _finite(cost.expected_s),
-                    "planner_expected_s": _finite(planner_cost.expected_s),
-                    "fixed_order_s": _finite(cost.fixed_order_s),
+                    "expected_s": seconds_or_none(cost.expected_s),
+                    "planner_expected_s": seconds_or_none(planner_cost.expected_s),
+                    "fixed_order_s": seconds_or_none(cost.fixed_order_s),
                 }
             )
 
@@ -140,23 +137,11 @@ def run(out=None, counts=(5, 20, 50, 200), repeats: int = 3) -> dict:
         values = [row[key] for row in rows if row["scenes"] == n]
         return statistics.median(values) if values else None
 
-    def dearer(key):
-        return sum(
-            1
-            for r in rows
-            if r[key] is not None
-            and r["fixed_order_s"] is not None
-            and r[key] > r["fixed_order_s"] + 1e-6
-        )
-
     figures = {f"planning_s_{n}_scenes": median(n, "total_s") for n in counts}
     figures |= {f"problem_s_{n}_scenes": median(n, "problem_s") for n in counts}
-    figures["plans_dearer_than_fixed_order"] = f"{dearer('expected_s')} of {len(rows)}"
-    figures["planner_plans_dearer_than_fixed_order"] = (
-        f"{dearer('planner_expected_s')} of {len(rows)}"
-    )
-    figures["plans_with_observations"] = (
-        f"{sum(r['observations'] > 0 for r in rows)} of {len(rows)}"
-    )
+    counts = against_fixed_order(rows)
+    figures["plans_dearer_than_fixed_order"] = f"{counts['dearer']} of {len(rows)}"
+    figures["planner_plans_dearer_than_fixed_order"] = f"{counts['planner_dearer']} of {len(rows)}"
+    figures["plans_with_observations"] = f"{counts['with_observations']} of {len(rows)}"
     figures["rows"] = rows
     return figures

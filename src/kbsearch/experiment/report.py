@@ -194,26 +194,41 @@ def markdown(rows: list[dict], oracle: dict[str, float | None] | None = None) ->
     return "\n".join(lines) + "\n"
 
 
-def _plan_quality(rows: list[dict]) -> list[str]:
-    """The planned rounds' plans against the best fixed order of the same points."""
-    plans = [p for r in rows for p in r.get("plans") or []]
-    priced = [p for p in plans if p.get("expected_s") is not None and p.get("fixed_order_s")]
-    if not priced:
-        return []
+def against_fixed_order(plans: list[dict]) -> dict[str, int]:
+    """Counts of plans (each with ``expected_s``, ``planner_expected_s``, ``fixed_order_s``
+    and ``observations``, as missions and ``bench search`` record them) against the best
+    fixed order of the same points."""
+    priced = [
+        p for p in plans if p.get("expected_s") is not None and p.get("fixed_order_s") is not None
+    ]
 
     def dearer(key):
         return sum(
             1 for p in priced if p.get(key) is not None and p[key] > p["fixed_order_s"] + 1e-6
         )
 
-    cheaper = sum(1 for p in priced if p["expected_s"] < p["fixed_order_s"] - 1e-6)
+    return {
+        "plans": len(plans),
+        "priced": len(priced),
+        "with_observations": sum(p["observations"] > 0 for p in plans),
+        "dearer": dearer("expected_s"),
+        "cheaper": sum(1 for p in priced if p["expected_s"] < p["fixed_order_s"] - 1e-6),
+        "planner_dearer": dearer("planner_expected_s"),
+    }
+
+
+def _plan_quality(rows: list[dict]) -> list[str]:
+    """The planned rounds' plans against the best fixed order of the same points."""
+    c = against_fixed_order([p for r in rows for p in r.get("plans") or []])
+    if not c["priced"]:
+        return []
     return [
         "",
         "| planned rounds | with observations | dearer than the fixed order "
         "| cheaper | the planner's own plan dearer |",
         "|---|---|---|---|---|",
-        f"| {len(plans)} | {sum(p['observations'] > 0 for p in plans)} "
-        f"| {dearer('expected_s')} | {cheaper} | {dearer('planner_expected_s')} |",
+        f"| {c['plans']} | {c['with_observations']} | {c['dearer']} | {c['cheaper']} "
+        f"| {c['planner_dearer']} |",
     ]
 
 

@@ -29,7 +29,7 @@ from kbsearch.kb import queries
 from kbsearch.mapping import OCCUPIED
 from kbsearch.mission.context import MissionContext
 from kbsearch.navigation import cell_centre, with_way_out
-from kbsearch.planning.cost import plan_cost
+from kbsearch.planning.cost import plan_cost, seconds_or_none
 from kbsearch.planning.grounding import ground
 from kbsearch.planning.plantree import build_plan_tree, run_tree
 from kbsearch.planning.reader import read_domain, read_problem
@@ -268,11 +268,6 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
             ctx.log(f"round {rounds}: the plan's branch ends in a replan ({run.reason})")
 
 
-def _finite(seconds: float) -> float | None:
-    """Seconds for a JSON file: None where no plan or order reaches the goal."""
-    return seconds if np.isfinite(seconds) else None
-
-
 def _keep_plan(
     ctx: MissionContext, rounds: int, problem, tree, translation, path: Path, planned_tree
 ):
@@ -293,10 +288,10 @@ def _keep_plan(
         "planner_scenes": problem.scenes,
         "steps": len(tree.nodes),
         "observations": tree.count("observe"),
-        "expected_s": _finite(cost.expected_s),
-        "planner_expected_s": _finite(planner_cost.expected_s),
-        "per_scene_s": [_finite(c) for c in cost.per_scene_s],
-        "fixed_order_s": _finite(cost.fixed_order_s),
+        "expected_s": seconds_or_none(cost.expected_s),
+        "planner_expected_s": seconds_or_none(planner_cost.expected_s),
+        "per_scene_s": [seconds_or_none(c) for c in cost.per_scene_s],
+        "fixed_order_s": seconds_or_none(cost.fixed_order_s),
         "fixed_order": list(cost.fixed_order),
     }
     ctx.record.plans.append(summary)

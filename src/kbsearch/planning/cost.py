@@ -29,6 +29,11 @@ class PlanCost:
     fixed_order: tuple[int, ...]  # its waypoints, from the robot's
 
 
+def seconds_or_none(seconds: float) -> float | None:
+    """Seconds for a JSON file: None where no plan or order reaches the goal (inf)."""
+    return float(seconds) if math.isfinite(seconds) else None
+
+
 def scene_state(problem: SearchProblem, translation: Translation, scene: int):
     """The full initial state of the search problem's world when scene ``scene`` is true."""
     true = {pddl.Atom("scene", (f"s{scene}",))} if problem.scenes > 1 else set()

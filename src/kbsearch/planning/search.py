@@ -221,8 +221,7 @@ def _around(objects, waypoints, grid, resolution: float, spec: RobotSpec, most: 
     waypoint is near: a way round an object that closes an edge in some scene."""
     out: list[Pose2D] = []
     for o in objects:
-        lo, hi = o.shape.bounds()
-        reach = float(np.hypot(*np.maximum(np.abs(lo), np.abs(hi))[:2])) + spec.radius + 0.2
+        reach = _radius(o.shape) + spec.radius + 0.2
         x, y = o.pose.position[:2]
         for angle in np.arange(4) * np.pi / 2 + np.pi / 4:
             if len(out) >= most:
@@ -296,12 +295,16 @@ def _place(name: str, at: Pose2D) -> tuple:
     return (name, round(at.x, 1), round(at.y, 1), tenths)
 
 
+def _radius(shape: Shape) -> float:
+    """The radius of the floor disc about the shape's origin that holds its footprint."""
+    lo, hi = shape.bounds()
+    return float(np.hypot(*np.maximum(np.abs(lo), np.abs(hi))[:2]))
+
+
 def _blocks(collider: ShapeCollider, o: _Object, samples: np.ndarray, spec: RobotSpec) -> bool:
     """Whether the robot's footprint, swept through ``samples`` (N, 2), hits the object
     (FCL, on the samples near enough to touch it)."""
-    lo, hi = o.shape.bounds()
-    half = np.maximum(np.abs(lo), np.abs(hi))[:2]
-    reach = float(np.hypot(*half)) + spec.radius + 0.05
+    reach = _radius(o.shape) + spec.radius + 0.05
     near = samples[np.linalg.norm(samples - o.pose.position[:2], axis=1) <= reach]
     return any(collider.disc_collides(o.shape.iri, o.pose, point, spec.radius) for point in near)
 
@@ -386,12 +389,16 @@ def _tokens(
     return tuple(tokens)
 
 
-def _has_face(o: _Object, colour: str, centre: np.ndarray) -> bool:
-    return any(
+def _face_at(face, pose: Pose, colour: str, centre: np.ndarray) -> bool:
+    """Whether ``face`` posed at ``pose`` is a face of ``colour`` centred at ``centre``."""
+    return (
         face.colour == colour
-        and np.linalg.norm(o.pose.apply(face.corners()).mean(axis=0) - centre) < SAME_FACE_M
-        for face in o.shape.faces
+        and np.linalg.norm(pose.apply(face.corners()).mean(axis=0) - centre) < SAME_FACE_M
     )
+
+
+def _has_face(o: _Object, colour: str, centre: np.ndarray) -> bool:
+    return any(_face_at(face, o.pose, colour, centre) for face in o.shape.faces)
 
 
 def _occluders_near(occluders, eye: np.ndarray, reach: float):
@@ -403,12 +410,10 @@ def _occluders_near(occluders, eye: np.ndarray, reach: float):
 
 def _predicts(camera, intrinsics, shapes, occluders, colour: str, centre: np.ndarray) -> bool:
     """Whether the camera must see a face of ``colour`` at ``centre`` among ``shapes``."""
-    for i, j in predicted_faces(camera, intrinsics, shapes, occluders):
-        face = shapes[i][0].faces[j]
-        c = shapes[i][1].apply(face.corners()).mean(axis=0)
-        if face.colour == colour and np.linalg.norm(c - centre) < SAME_FACE_M:
-            return True
-    return False
+    return any(
+        _face_at(shapes[i][0].faces[j], shapes[i][1], colour, centre)
+        for i, j in predicted_faces(camera, intrinsics, shapes, occluders)
+    )
 
 
 def _clean(name: str) -> str:
