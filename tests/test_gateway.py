@@ -72,6 +72,16 @@ def test_callback_cannot_query_the_kb(kb):
     assert kb.holds("true")  # the gateway is usable afterwards
 
 
+def test_ctrl_c_in_a_callback_is_a_keyboard_interrupt_after_the_query(kb):
+    def interrupted(out):
+        raise KeyboardInterrupt
+
+    kb.register("test_interrupted", 1, interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        kb.ask("kb_callbacks:test_interrupted(X)")
+    assert kb.holds("true")
+
+
 def test_queries_from_threads_are_serialised(kb):
     failures = []
 

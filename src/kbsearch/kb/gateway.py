@@ -84,6 +84,8 @@ class KnowledgeBase:
                 KnowledgeBase._querying_thread = None
             if KnowledgeBase._callback_errors:
                 name, error = KnowledgeBase._callback_errors[0]
+                if isinstance(error, KeyboardInterrupt):
+                    raise error  # Ctrl-C during a callback: the user's, not a KB error
                 raise CallbackError(name, goal, error)
         solutions = []
         for bindings in raw:
@@ -182,7 +184,8 @@ class KnowledgeBase:
         def guarded(*args):
             try:
                 return bool(function(*args))
-            except Exception as error:  # noqa: BLE001 - re-raised after the query
+            except (Exception, KeyboardInterrupt) as error:  # noqa: BLE001 - raised after
+                # the query; ctypes would swallow it here, and the goal would just fail.
                 KnowledgeBase._callback_errors.append((name, error))
                 return False
 
