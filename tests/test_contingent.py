@@ -6,13 +6,14 @@ import os
 import pytest
 
 from conftest import run_cli
-from kbsearch.errors import PlannerMissing, PlannerUnsolvable
+from kbsearch.errors import PlannerMissing, PlannerOutOfMemory, PlannerTimeout, PlannerUnsolvable
 from kbsearch.planning import execution, pddl
 from kbsearch.planning.grounding import ground
 from kbsearch.planning.online import run_online
 from kbsearch.planning.planners import FF, FastDownward, parse_ff_output
 from kbsearch.planning.plantree import build_plan_tree, validate
 from kbsearch.planning.reader import read_domain, read_problem
+from kbsearch.planning.sas import SasTask
 from kbsearch.planning.translation import (
     initial_knowledge,
     translate,
@@ -234,3 +235,56 @@ def test_cli_json_summary():
         "time_s",
         "planner_s",
     }
+
+
+def test_fast_downward_reads_the_task_in_its_own_format_as_it_reads_pddl(tmp_path):
+    t = translate(tiny(tmp_path))
+    knowledge = initial_knowledge(t) | {(pddl.Atom("open"), True)}
+    planner = FastDownward()
+    via_pddl = planner.solve(write_domain(t), write_problem(t, knowledge)).actions
+    via_sas = planner.solve_sas(SasTask(t).text(knowledge)).actions
+    assert via_pddl == via_sas == ("act_go_a_b",)
+    shut = initial_knowledge(t) | {(pddl.Atom("open"), False)}
+    assert planner.solve_sas(SasTask(t).text(shut)).actions == ("act_crawl_a_b",)
+
+
+def test_an_add_wins_over_a_delete_in_the_sas_task(tmp_path):
+    # The same action adds and deletes (at b): PDDL says it holds after.
+    domain = TINY_DOMAIN.replace(
+        "(and (not (at ?a)) (at ?b)))", "(and (not (at ?a)) (not (at ?b)) (at ?b)))"
+    )
+    t = translate(tiny(tmp_path, domain))
+    knowledge = initial_knowledge(t) | {(pddl.Atom("open"), True)}
+    assert FastDownward().solve_sas(SasTask(t).text(knowledge)).actions == ("act_go_a_b",)
+
+
+def toggles_task(n: int) -> str:
+    """A SAS task with 2**n states and no plan that h_FF cannot see through: ``y`` is
+    made while x0 is false, x0 destroys it, and the goal needs both."""
+    lines = ["begin_version", "3", "end_version", "begin_metric", "0", "end_metric"]
+    lines.append(str(n + 2))
+    for i in range(n + 2):
+        lines += ["begin_variable", f"var{i}", "-1", "2", f"Atom v{i}()", f"NegatedAtom v{i}()"]
+        lines.append("end_variable")
+    y, goal = n, n + 1
+    lines += ["0", "begin_state", *(["1"] * (n + 2)), "end_state"]
+    lines += ["begin_goal", "1", f"{goal} 0", "end_goal", str(2 * n + 2)]
+    for i in range(n):
+        kill = f"\n0 {y} -1 1" if i == 0 else ""
+        lines += ["begin_operator", f"on{i}", "0", "2" if i == 0 else "1", f"0 {i} 1 0{kill}"]
+        lines += ["1", "end_operator"]
+        lines += ["begin_operator", f"off{i}", "0", "1", f"0 {i} 0 1", "1", "end_operator"]
+    lines += ["begin_operator", "make", "1", "0 1", "1", f"0 {y} -1 0", "1", "end_operator"]
+    lines += ["begin_operator", "win", "2", "0 0", f"{y} 0", "1", f"0 {goal} -1 0", "1"]
+    lines += ["end_operator", "0"]
+    return "\n".join(lines) + "\n"
+
+
+def test_search_out_of_memory_is_its_own_error():
+    with pytest.raises(PlannerOutOfMemory):
+        FastDownward(memory_limit_mb=200).solve_sas(toggles_task(40))
+
+
+def test_search_out_of_time_is_its_own_error():
+    with pytest.raises(PlannerTimeout):
+        FastDownward(time_limit=1, memory_limit_mb=4096).solve_sas(toggles_task(40))

@@ -10,6 +10,7 @@ import time
 from dataclasses import dataclass, field
 
 from kbsearch.errors import PlannerError, PlannerMissing
+from kbsearch.planning.sas import SasTask
 from kbsearch.planning.translation import (
     Knowledge,
     Translation,
@@ -38,17 +39,25 @@ class OnlineRun:
 
 
 class Replanner:
-    """Plans from a knowledge state, reusing the compiled domain text."""
+    """Plans from a knowledge state, reusing the compiled task's text.
+
+    A planner that reads Fast Downward's own format (``solve_sas``) gets it;
+    any other gets PDDL.
+    """
 
     def __init__(self, translation: Translation, planner):
         self.translation, self.planner = translation, planner
-        self.domain = write_domain(translation)
+        self.sas = SasTask(translation) if hasattr(planner, "solve_sas") else None
+        self.domain = None if self.sas else write_domain(translation)
         self.actions = translation.by_name()
         self.calls, self.seconds = 0, 0.0
 
     def plan(self, knowledge: Knowledge):
         self.calls += 1
-        result = self.planner.solve(self.domain, write_problem(self.translation, knowledge))
+        if self.sas is not None:
+            result = self.planner.solve_sas(self.sas.text(knowledge))
+        else:
+            result = self.planner.solve(self.domain, write_problem(self.translation, knowledge))
         self.seconds += result.seconds
         return without_detours(knowledge, [self.actions[name] for name in result.actions])
 

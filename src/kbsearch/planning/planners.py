@@ -11,7 +11,9 @@ the task unsolvable raises a distinct :class:`kbsearch.errors.PlannerError`.
 
 import importlib.util
 import re
+import resource
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -34,6 +36,7 @@ FF_SEARCH = (
     "iterated([ehc(hff, preferred=[hff]), lazy_greedy([hff], preferred=[hff])],"
     " continue_on_solve=false)"
 )
+SEARCH = ["--evaluator", "hff=ff()", "--search", FF_SEARCH]
 
 
 @dataclass(frozen=True)
@@ -62,36 +65,54 @@ class FastDownward:
         return driver
 
     def solve(self, domain: str, problem: str) -> PlanResult:
-        """Plan for PDDL texts; return the plan's action names."""
-        driver = self.driver()
+        """Plan for PDDL texts, through Fast Downward's translator; return the action names."""
+        options = [
+            "--overall-time-limit",
+            f"{max(1, int(self.time_limit))}s",
+            "--overall-memory-limit",
+            f"{self.memory_limit_mb}M",
+            "domain.pddl",
+            "problem.pddl",
+            # Mutex synthesis took 0.9 of 1.0 s per call on doors5 and
+            # h_FF does not use mutexes: the compiled tasks are ground.
+            "--translate-options",
+            "--invariant-generation-max-candidates",
+            "0",
+            "--search-options",
+        ]
+        files = {"domain.pddl": domain, "problem.pddl": problem}
+        return self._run([sys.executable, str(self.driver()), *options, *SEARCH], files)
+
+    def solve_sas(self, task: str) -> PlanResult:
+        """Plan for a task in Fast Downward's own format (:mod:`kbsearch.planning.sas`),
+        running its search alone: no Python start-up, no translator."""
+        search = self.driver().parent / "builds" / "release" / "bin" / "downward"
+        if not search.is_file():
+            raise PlannerMissing(f"Fast Downward's search is missing: {search}")
+        return self._run([str(search), *SEARCH], {}, task, self._limits)
+
+    def _limits(self) -> None:
+        """Limit the search process's memory and CPU time (run in the child)."""
+        memory = self.memory_limit_mb * 1024 * 1024
+        seconds = max(1, int(self.time_limit))
+        resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
+        resource.setrlimit(resource.RLIMIT_CPU, (seconds, seconds + 1))
+
+    def _run(self, command, files: dict[str, str], stdin=None, limits=None) -> PlanResult:
         with tempfile.TemporaryDirectory(prefix="kbsearch-fd-") as tmp:
             work = Path(tmp)
-            (work / "domain.pddl").write_text(domain)
-            (work / "problem.pddl").write_text(problem)
-            command = [
-                sys.executable,
-                str(driver),
-                "--overall-time-limit",
-                f"{max(1, int(self.time_limit))}s",
-                "--overall-memory-limit",
-                f"{self.memory_limit_mb}M",
-                "domain.pddl",
-                "problem.pddl",
-                # Mutex synthesis took 0.9 of 1.0 s per call on doors5 and
-                # h_FF does not use mutexes: the compiled tasks are ground.
-                "--translate-options",
-                "--invariant-generation-max-candidates",
-                "0",
-                "--search-options",
-                "--evaluator",
-                "hff=ff()",
-                "--search",
-                FF_SEARCH,
-            ]
+            for name, text in files.items():
+                (work / name).write_text(text)
             start = time.perf_counter()
             try:
                 done = subprocess.run(
-                    command, cwd=work, capture_output=True, text=True, timeout=self.time_limit + 30
+                    command,
+                    cwd=work,
+                    capture_output=True,
+                    text=True,
+                    input=stdin,
+                    timeout=self.time_limit + 30,
+                    preexec_fn=limits,
                 )
             except subprocess.TimeoutExpired:
                 raise PlannerTimeout(f"Fast Downward took over {self.time_limit:g} s") from None
@@ -105,7 +126,7 @@ class FastDownward:
                 raise PlannerOutOfMemory(
                     f"Fast Downward ran out of memory ({self.memory_limit_mb} MB)"
                 )
-            if code == 23:
+            if code in (23, -signal.SIGXCPU, -signal.SIGKILL):
                 raise PlannerTimeout(f"Fast Downward took over {self.time_limit:g} s")
             plans = sorted(work.glob("sas_plan*"))
             if code != 0 or not plans:
