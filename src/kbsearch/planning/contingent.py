@@ -17,10 +17,11 @@ from kbsearch.errors import PddlError
 from kbsearch.files import write_text_atomically
 from kbsearch.planning import execution
 from kbsearch.planning.grounding import ground
-from kbsearch.planning.online import run_online
+from kbsearch.planning.online import Replanner, run_online
 from kbsearch.planning.plantree import build_plan_tree, validate
 from kbsearch.planning.reader import read_domain, read_problem
-from kbsearch.planning.translation import initial_knowledge, translate, write_domain, write_problem
+from kbsearch.planning.tags import needs_worlds, translate_worlds
+from kbsearch.planning.translation import translate, write_domain, write_problem
 
 _log = logging.getLogger(__name__)
 
@@ -41,6 +42,11 @@ class Summary:
 
     def as_dict(self) -> dict:
         return dict(self.__dict__)
+
+
+def compile_problem(problem):
+    """Return the K(P) translation, or one copy per world where effects hang on hidden atoms."""
+    return translate_worlds(problem) if needs_worlds(problem) else translate(problem)
 
 
 def hidden_states(problem, limit: int, rng: np.random.Generator):
@@ -75,22 +81,24 @@ def solve_files(
     start = time.perf_counter()
     domain = read_domain(domain_file)
     ground_problem = ground(domain, read_problem(problem_file, domain, hidden_file))
-    translation = translate(ground_problem)
+    translation = compile_problem(ground_problem)
     states = hidden_states(ground_problem, max_hidden, rng)
     log = [
         f"{len(ground_problem.actions)} ground actions, {len(translation.actions)} compiled "
         f"actions, {len(translation.fluents)} knowledge fluents, {len(states)} hidden states"
+        + (f", {len(translation.worlds)} worlds" if hasattr(translation, "worlds") else "")
     ]
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
         write_text_atomically(out / "compiled-domain.pddl", write_domain(translation))
         write_text_atomically(
             out / "compiled-problem.pddl",
-            write_problem(translation, initial_knowledge(translation)),
+            write_problem(translation, translation.initial()),
         )
     if mode == "online":
+        replanner = Replanner(translation, planner)
         runs = [
-            run_online(translation, execution.HiddenState(ground_problem, hidden), planner)
+            run_online(translation, execution.HiddenState(ground_problem, hidden), replanner)
             for hidden in states
         ]
         for number, run in enumerate(runs):

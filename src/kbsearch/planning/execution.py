@@ -42,24 +42,78 @@ def initial_state(problem: GroundProblem, hidden: frozenset[pddl.Atom]) -> State
 
 
 def sample_initial_states(
-    problem: GroundProblem, rng: np.random.Generator, count: int, tries: int = 200
+    problem: GroundProblem, rng: np.random.Generator, count: int
 ) -> list[State]:
-    """Draw up to ``count`` initial states allowed by the belief, by rejection sampling."""
+    """Draw ``count`` initial states allowed by the belief (none if it allows none).
+
+    Each is a model of the belief's clauses found by a search that takes the
+    atoms in a random order and tries a random value first, with unit
+    propagation: every allowed state can come out, though not uniformly.
+    Rejection sampling starved on wumpus07's 280 clauses.
+    """
     atoms = sorted(problem.uncertain, key=str)
-    exactly_one = [c for c in problem.clauses if len(c) > 2 and all(v for _, v in c)]
     samples: list[State] = []
     for _ in range(count):
-        for _ in range(tries):
-            true = {a for a in atoms if rng.random() < 0.5}
-            for clause in exactly_one:  # draw oneof groups directly: rejection would starve
-                members = [a for a, _ in clause]
-                true -= set(members)
-                true.add(members[int(rng.integers(len(members)))])
-            state = frozenset(problem.known | true)
-            if all(any(_true(state, lit) for lit in c) for c in problem.clauses):
-                samples.append(state)
-                break
+        order = [atoms[i] for i in rng.permutation(len(atoms))]
+        first = {atom: bool(rng.random() < 0.5) for atom in atoms}
+        model = _model(problem.clauses, order, first, {})
+        if model is None:
+            break
+        samples.append(frozenset(problem.known | {a for a, v in model.items() if v}))
     return samples
+
+
+def all_initial_states(problem: GroundProblem, limit: int) -> list[State] | None:
+    """Return every initial state the belief allows, or None when there are over ``limit``."""
+    atoms = sorted(problem.uncertain, key=str)
+    found: list[State] = []
+
+    def extend(values: dict) -> bool:  # False once over the limit
+        values = _unit_propagate(problem.clauses, values)
+        if values is None:
+            return True
+        atom = next((a for a in atoms if a not in values), None)
+        if atom is None:
+            found.append(frozenset(problem.known | {a for a, v in values.items() if v}))
+            return len(found) <= limit
+        return extend({**values, atom: True}) and extend({**values, atom: False})
+
+    return found if extend({}) else None
+
+
+def _model(clauses, order, first, values: dict) -> dict | None:
+    """Extend ``values`` to a model of ``clauses`` by DPLL; None if there is none."""
+    values = _unit_propagate(clauses, dict(values))
+    if values is None:
+        return None
+    atom = next((a for a in order if a not in values), None)
+    if atom is None:
+        return values
+    for value in (first[atom], not first[atom]):
+        model = _model(clauses, order, first, {**values, atom: value})
+        if model is not None:
+            return model
+    return None
+
+
+def _unit_propagate(clauses, values: dict) -> dict | None:
+    changed = True
+    while changed:
+        changed = False
+        for clause in clauses:
+            open_ = []
+            for atom, positive in clause:
+                if atom not in values:
+                    open_.append((atom, positive))
+                elif values[atom] == positive:
+                    break
+            else:
+                if not open_:
+                    return None
+                if len(open_) == 1:
+                    values[open_[0][0]] = open_[0][1]
+                    changed = True
+    return values
 
 
 def applicable(state: State, action: GroundAction) -> bool:

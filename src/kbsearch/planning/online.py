@@ -11,17 +11,7 @@ from dataclasses import dataclass, field
 
 from kbsearch.errors import PlannerError, PlannerMissing
 from kbsearch.planning.sas import SasTask
-from kbsearch.planning.translation import (
-    Knowledge,
-    Translation,
-    goal_known,
-    holds,
-    initial_knowledge,
-    progress,
-    propagate,
-    write_domain,
-    write_problem,
-)
+from kbsearch.planning.translation import Knowledge, holds, progress, write_domain, write_problem
 
 
 @dataclass
@@ -42,17 +32,25 @@ class Replanner:
     """Plans from a knowledge state, reusing the compiled task's text.
 
     A planner that reads Fast Downward's own format (``solve_sas``) gets it;
-    any other gets PDDL.
+    any other gets PDDL. Plans are kept by the knowledge state they start
+    from, so runs on several hidden states share the planner calls they
+    have in common (the first call of every run, at least).
     """
 
-    def __init__(self, translation: Translation, planner):
+    def __init__(self, translation, planner):
         self.translation, self.planner = translation, planner
         self.sas = SasTask(translation) if hasattr(planner, "solve_sas") else None
         self.domain = None if self.sas else write_domain(translation)
         self.actions = translation.by_name()
         self.calls, self.seconds = 0, 0.0
+        self.plans: dict[Knowledge, list] = {}
 
     def plan(self, knowledge: Knowledge):
+        if knowledge not in self.plans:
+            self.plans[knowledge] = self._plan(knowledge)
+        return self.plans[knowledge]
+
+    def _plan(self, knowledge: Knowledge):
         self.calls += 1
         if self.sas is not None:
             result = self.planner.solve_sas(self.sas.text(knowledge))
@@ -83,7 +81,7 @@ def without_detours(knowledge: Knowledge, plan: list) -> list:
 
 
 def run_online(
-    translation: Translation,
+    translation,
     environment,
     planner,
     max_planner_calls: int = 200,
@@ -93,27 +91,35 @@ def run_online(
     """Run the K-replanner in ``environment`` until the goal is known to hold.
 
     Args:
+        planner: a back end of :mod:`kbsearch.planning.planners`, or a
+            :class:`Replanner` that earlier runs have used.
+        translation: a :class:`kbsearch.planning.translation.Translation` or a
+            :class:`kbsearch.planning.tags.TagTranslation`.
         environment: a :class:`kbsearch.planning.execution.Environment`.
         on_plan: called with each new plan (a list of compiled actions).
     """
     start = time.perf_counter()
-    replanner = Replanner(translation, planner)
-    knowledge = initial_knowledge(translation)
+    t = translation
+    replanner = planner if isinstance(planner, Replanner) else Replanner(t, planner)
+    calls, seconds, plans = replanner.calls, replanner.seconds, 0
+    knowledge = t.initial()
     run = OnlineRun(solved=False)
 
     def finish(solved: bool, reason: str = "") -> OnlineRun:
         run.solved, run.reason = solved, reason
-        run.planner_calls, run.planner_s = replanner.calls, replanner.seconds
+        run.planner_calls = replanner.calls - calls
+        run.planner_s = replanner.seconds - seconds
         run.time_s = time.perf_counter() - start
         return run
 
-    while not goal_known(translation, knowledge):
+    while not t.goal_known(knowledge):
         if environment.finished():
             return finish(True)
-        if replanner.calls >= max_planner_calls or time.perf_counter() - start > time_limit:
+        if plans >= max_planner_calls or time.perf_counter() - start > time_limit:
             return finish(False, "planner call or time budget spent")
-        if replanner.calls:
+        if plans:
             run.replans += 1
+        plans += 1
         try:
             plan = replanner.plan(knowledge)
         except PlannerMissing:
@@ -126,7 +132,7 @@ def run_online(
             if not holds(knowledge, step.precondition):
                 break  # the plan no longer fits what is known: replan
             if step.kind == "infer":
-                knowledge = progress(knowledge, step)
+                knowledge = t.after(knowledge, step)
                 continue
             action = step.source
             if step.kind == "act":
@@ -134,15 +140,15 @@ def run_online(
                     run.trace.append(f"{action.name} -> failed")
                     run.steps += 1
                     break
-                knowledge = propagate(translation, progress(knowledge, step))
+                knowledge = t.after(knowledge, step)
                 run.trace.append(action.name)
+                as_planned = True
             else:
-                seen = (action.observe, environment.observe(action))
-                knowledge = propagate(translation, knowledge | {seen})
-                run.trace.append(f"{action.name} -> {'yes' if seen[1] else 'no'}")
+                seen = environment.observe(action)
+                as_planned = seen == t.expects(knowledge, step)
+                knowledge = t.sensed(knowledge, step, seen)
+                run.trace.append(f"{action.name} -> {'yes' if seen else 'no'}")
             run.steps += 1
-            if environment.finished() or goal_known(translation, knowledge):
-                break
-            if step.kind == "assume" and seen != step.assumed:
+            if environment.finished() or t.goal_known(knowledge) or not as_planned:
                 break
     return finish(True)

@@ -14,15 +14,7 @@ from dataclasses import asdict, dataclass, field
 from kbsearch.errors import PlannerError, PlannerMissing
 from kbsearch.planning import execution
 from kbsearch.planning.online import Replanner
-from kbsearch.planning.translation import (
-    Knowledge,
-    Translation,
-    goal_known,
-    holds,
-    initial_knowledge,
-    progress,
-    propagate,
-)
+from kbsearch.planning.translation import Knowledge, Translation, holds
 
 
 @dataclass
@@ -94,7 +86,7 @@ class _Builder:
         return node
 
     def solve(self, knowledge: Knowledge) -> int:
-        if goal_known(self.t, knowledge):
+        if self.t.goal_known(knowledge):
             return self.goal
         if knowledge in self.solved:
             return self.solved[knowledge]
@@ -130,25 +122,26 @@ class _Builder:
             if not holds(knowledge, step.precondition):
                 return link(self.solve(knowledge))
             if step.kind == "infer":
-                knowledge = progress(knowledge, step)
+                knowledge = self.t.after(knowledge, step)
             elif step.kind == "act":
                 node = self.new("act", action=step.source.name)
                 link(node.id)
                 last = node.id
-                knowledge = propagate(self.t, progress(knowledge, step))
+                knowledge = self.t.after(knowledge, step)
             else:
                 atom = step.source.observe
                 node = self.new("observe", action=step.source.name, atom=str(atom))
                 link(node.id)
-                assumed = propagate(self.t, knowledge | {step.assumed})
-                other = propagate(self.t, knowledge | {(atom, not step.assumed[1])})
+                expected = self.t.expects(knowledge, step)
+                assumed = self.t.sensed(knowledge, step, expected)
+                other = self.t.sensed(knowledge, step, not expected)
                 rest = self.follow(assumed, plan[i + 1 :])
                 alternative = self.solve(other)
                 node.if_true, node.if_false = (
-                    (rest, alternative) if step.assumed[1] else (alternative, rest)
+                    (rest, alternative) if expected else (alternative, rest)
                 )
                 return first
-            if goal_known(self.t, knowledge):
+            if self.t.goal_known(knowledge):
                 break
         return link(self.solve(knowledge))
 
@@ -158,7 +151,7 @@ def build_plan_tree(
 ) -> PlanTree:
     """Build the branching plan from the initial belief."""
     builder = _Builder(translation, planner, max_calls, max_nodes)
-    root = builder.solve(initial_knowledge(translation))
+    root = builder.solve(translation.initial())
     return PlanTree(root, builder.nodes, builder.replanner.calls, builder.replanner.seconds)
 
 

@@ -10,13 +10,13 @@ Only the initial state differs between the calls on one translation, so
 the variables, the goal and the operators are written once.
 """
 
-from kbsearch.planning.translation import Knowledge, Translation, fluent_name
+from kbsearch.planning.translation import Knowledge, fluent_name
 
 
 class SasTask:
     """The SAS text of a translation, for any knowledge state."""
 
-    def __init__(self, translation: Translation):
+    def __init__(self, translation):
         self.fluents = translation.fluents
         index = {f: i for i, f in enumerate(self.fluents)}
 
@@ -31,7 +31,7 @@ class SasTask:
             head += [f"Atom {name}()", f"NegatedAtom {name}()", "end_variable"]
         head.append("0")  # mutex groups
         self.head = "\n".join(head) + "\n"
-        goal = sorted({fact(g, True) for g in translation.problem.goal})
+        goal = sorted({fact(g, True) for g in translation.goal})
         body = ["begin_goal", str(len(goal)), *goal, "end_goal", str(len(translation.actions))]
         for a in translation.actions:
             prevail = sorted({fact(f, want) for f, want in a.precondition})

@@ -41,6 +41,12 @@ class KAction:
 
 @dataclass(frozen=True)
 class Translation:
+    """The K(P) translation, and how a knowledge state moves on as its plan is carried out.
+
+    :class:`kbsearch.planning.tags.TagTranslation` offers the same methods, so
+    the online and offline planners take either.
+    """
+
     problem: GroundProblem
     actions: tuple[KAction, ...]
     fluents: tuple[KFluent, ...]
@@ -49,15 +55,42 @@ class Translation:
     def by_name(self) -> dict[str, KAction]:
         return {a.name: a for a in self.actions}
 
+    @property
+    def goal(self) -> tuple[KFluent, ...]:
+        return self.problem.goal
+
+    def initial(self) -> Knowledge:
+        return initial_knowledge(self)
+
+    def after(self, knowledge: Knowledge, step: KAction) -> Knowledge:
+        """The knowledge after an ``act`` or ``infer`` step."""
+        knowledge = progress(knowledge, step)
+        return propagate(self, knowledge) if step.kind == "act" else knowledge
+
+    def expects(self, knowledge: Knowledge, step: KAction) -> bool:
+        """The outcome a sensing step's plan goes on with."""
+        return step.assumed[1]
+
+    def sensed(self, knowledge: Knowledge, step: KAction, value: bool) -> Knowledge:
+        """The knowledge after a sensing step saw ``value``."""
+        return propagate(self, knowledge | {(step.source.observe, value)})
+
+    def goal_known(self, knowledge: Knowledge) -> bool:
+        return goal_known(self, knowledge)
+
 
 def negate(literal: Literal) -> Literal:
     return (literal[0], not literal[1])
 
 
+def cost_scale(problem: GroundProblem) -> int:
+    """Compiled costs are whole numbers: 1 when the problem's are, else 100 (cents)."""
+    return 1 if all(float(a.cost).is_integer() for a in problem.actions) else 100
+
+
 def translate(problem: GroundProblem) -> Translation:
     """Return the K(P) translation of a ground contingent problem."""
-    costs = [a.cost for a in problem.actions]
-    scale = 1 if all(float(c).is_integer() for c in costs) else 100
+    scale = cost_scale(problem)
     names = _Names()
     actions: list[KAction] = []
     for action in problem.actions:
@@ -146,8 +179,8 @@ def progress(knowledge: Knowledge, action: KAction) -> Knowledge:
     return frozenset((knowledge - deletes) | adds)
 
 
-def goal_known(t: Translation, knowledge: Knowledge) -> bool:
-    return all(lit in knowledge for lit in t.problem.goal)
+def goal_known(t, knowledge: Knowledge) -> bool:
+    return all(lit in knowledge for lit in t.goal)
 
 
 # ---- PDDL ----------------------------------------------------------------------------
@@ -158,7 +191,7 @@ def fluent_name(fluent: KFluent) -> str:
     return _clean(("k-" if value else "kn-") + "_".join((atom.predicate, *atom.args)))
 
 
-def write_domain(t: Translation) -> str:
+def write_domain(t) -> str:
     """Return the compiled domain as classical PDDL (STRIPS, negative preconditions,
     conditional effects and action costs; no quantifiers, so no derived predicates)."""
     lines = [
@@ -189,10 +222,10 @@ def write_domain(t: Translation) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_problem(t: Translation, knowledge: Knowledge) -> str:
+def write_problem(t, knowledge: Knowledge) -> str:
     """Return the compiled problem that starts from ``knowledge``."""
     init = sorted(fluent_name(f) for f in knowledge if f in set(t.fluents))
-    goal = " ".join(f"({fluent_name(g)})" for g in t.problem.goal)
+    goal = " ".join(f"({fluent_name(g)})" for g in t.goal)
     return (
         "\n".join(
             [
