@@ -20,10 +20,14 @@ from kbsearch.planning.grounding import ground
 from kbsearch.planning.online import Replanner, run_online
 from kbsearch.planning.plantree import build_plan_tree, validate
 from kbsearch.planning.reader import read_domain, read_problem
-from kbsearch.planning.tags import needs_worlds, translate_worlds
+from kbsearch.planning.tags import WorldsTranslation, needs_worlds
 from kbsearch.planning.translation import translate, write_domain, write_problem
 
 _log = logging.getLogger(__name__)
+
+EVERY_STATE = 1000  # offline plans are validated in every initial state up to this many
+OFFLINE_CALLS = 20000  # planner calls for one offline plan; past them, branches are left to replan
+OFFLINE_NODES = 100000
 
 
 @dataclass(frozen=True)
@@ -46,7 +50,7 @@ class Summary:
 
 def compile_problem(problem):
     """Return the K(P) translation, or one copy per world where effects hang on hidden atoms."""
-    return translate_worlds(problem) if needs_worlds(problem) else translate(problem)
+    return WorldsTranslation(problem) if needs_worlds(problem) else translate(problem)
 
 
 def hidden_states(problem, limit: int, rng: np.random.Generator):
@@ -83,18 +87,16 @@ def solve_files(
     ground_problem = ground(domain, read_problem(problem_file, domain, hidden_file))
     translation = compile_problem(ground_problem)
     states = hidden_states(ground_problem, max_hidden, rng)
+    task, task_start = translation.classical(translation.initial())
     log = [
-        f"{len(ground_problem.actions)} ground actions, {len(translation.actions)} compiled "
-        f"actions, {len(translation.fluents)} knowledge fluents, {len(states)} hidden states"
+        f"{len(ground_problem.actions)} ground actions, {len(task.actions)} compiled "
+        f"actions, {len(task.fluents)} knowledge fluents, {len(states)} hidden states"
         + (f", {len(translation.worlds)} worlds" if hasattr(translation, "worlds") else "")
     ]
-    if out is not None:
+    if out is not None:  # the first task (for worlds, the first sample's)
         out.mkdir(parents=True, exist_ok=True)
-        write_text_atomically(out / "compiled-domain.pddl", write_domain(translation))
-        write_text_atomically(
-            out / "compiled-problem.pddl",
-            write_problem(translation, translation.initial()),
-        )
+        write_text_atomically(out / "compiled-domain.pddl", write_domain(task))
+        write_text_atomically(out / "compiled-problem.pddl", write_problem(task, task_start))
     if mode == "online":
         replanner = Replanner(translation, planner)
         runs = [
@@ -136,9 +138,11 @@ def solve_files(
             sum(r.planner_s for r in runs),
         )
     else:
-        tree = build_plan_tree(translation, planner)
-        full = [execution.initial_state(ground_problem, h) for h in ground_problem.hidden]
-        full += execution.sample_initial_states(ground_problem, rng, validation_samples)
+        tree = build_plan_tree(translation, planner, OFFLINE_CALLS, OFFLINE_NODES)
+        full = execution.all_initial_states(ground_problem, EVERY_STATE)
+        if full is None:  # too many to try each: the listed ones and a sample
+            full = [execution.initial_state(ground_problem, h) for h in ground_problem.hidden]
+            full += execution.sample_initial_states(ground_problem, rng, validation_samples)
         result = validate(tree, translation, full)
         log.append(
             f"plan: {len(tree.nodes)} nodes, {tree.count('observe')} observations, "

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 from kbsearch.errors import PlannerError, PlannerMissing
 from kbsearch.planning.sas import SasTask
-from kbsearch.planning.translation import Knowledge, holds, progress, write_domain, write_problem
+from kbsearch.planning.translation import Knowledge, progress, write_domain, write_problem
 
 
 @dataclass
@@ -32,32 +32,35 @@ class Replanner:
     """Plans from a knowledge state, reusing the compiled task's text.
 
     A planner that reads Fast Downward's own format (``solve_sas``) gets it;
-    any other gets PDDL. Plans are kept by the knowledge state they start
+    any other gets PDDL. Plans are kept by the task and state they start
     from, so runs on several hidden states share the planner calls they
     have in common (the first call of every run, at least).
     """
 
     def __init__(self, translation, planner):
         self.translation, self.planner = translation, planner
-        self.sas = SasTask(translation) if hasattr(planner, "solve_sas") else None
-        self.domain = None if self.sas else write_domain(translation)
-        self.actions = translation.by_name()
         self.calls, self.seconds = 0, 0.0
-        self.plans: dict[Knowledge, list] = {}
+        self.texts: dict[int, tuple] = {}  # id(task) -> (task, its SAS or domain text)
+        self.plans: dict[tuple[int, Knowledge], list] = {}
 
-    def plan(self, knowledge: Knowledge):
-        if knowledge not in self.plans:
-            self.plans[knowledge] = self._plan(knowledge)
-        return self.plans[knowledge]
+    def plan(self, knowledge) -> list:
+        task, start = self.translation.classical(knowledge)
+        if id(task) not in self.texts:
+            text = SasTask(task) if hasattr(self.planner, "solve_sas") else write_domain(task)
+            self.texts[id(task)] = (task, text, task.by_name())
+        if (id(task), start) not in self.plans:
+            self.plans[id(task), start] = self._plan(task, start)
+        return self.plans[id(task), start]
 
-    def _plan(self, knowledge: Knowledge):
+    def _plan(self, task, start: Knowledge) -> list:
         self.calls += 1
-        if self.sas is not None:
-            result = self.planner.solve_sas(self.sas.text(knowledge))
+        _, text, actions = self.texts[id(task)]
+        if isinstance(text, SasTask):
+            result = self.planner.solve_sas(text.text(start))
         else:
-            result = self.planner.solve(self.domain, write_problem(self.translation, knowledge))
+            result = self.planner.solve(text, write_problem(task, start))
         self.seconds += result.seconds
-        return without_detours(knowledge, [self.actions[name] for name in result.actions])
+        return without_detours(start, [actions[name] for name in result.actions])
 
 
 def without_detours(knowledge: Knowledge, plan: list) -> list:
@@ -129,7 +132,7 @@ def run_online(
         if on_plan is not None:
             on_plan(plan)
         for step in plan:
-            if not holds(knowledge, step.precondition):
+            if not t.applicable(knowledge, step):
                 break  # the plan no longer fits what is known: replan
             if step.kind == "infer":
                 knowledge = t.after(knowledge, step)

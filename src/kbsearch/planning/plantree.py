@@ -14,7 +14,7 @@ from dataclasses import asdict, dataclass, field
 from kbsearch.errors import PlannerError, PlannerMissing
 from kbsearch.planning import execution
 from kbsearch.planning.online import Replanner
-from kbsearch.planning.translation import Knowledge, Translation, holds
+from kbsearch.planning.translation import Knowledge, Translation
 
 
 @dataclass
@@ -77,7 +77,7 @@ class _Builder:
         self.max_calls, self.max_nodes = max_calls, max_nodes
         self.nodes: dict[int, PlanNode] = {}
         self.solved: dict[Knowledge, int] = {}
-        self.open: set[Knowledge] = set()
+        self.open: set[tuple] = set()  # (knowledge, task) of the plans being followed
         self.goal = self.new("goal").id
 
     def new(self, kind: str, **fields) -> PlanNode:
@@ -90,7 +90,8 @@ class _Builder:
             return self.goal
         if knowledge in self.solved:
             return self.solved[knowledge]
-        if knowledge in self.open:
+        task = id(self.t.classical(knowledge)[0])  # a failed plan may change the task
+        if (knowledge, task) in self.open:
             return self.new("replan", reason="the plan returns to a state it started from").id
         if self.replanner.calls >= self.max_calls or len(self.nodes) >= self.max_nodes:
             return self.new("replan", reason="planner call or node budget spent").id
@@ -100,9 +101,9 @@ class _Builder:
             raise
         except PlannerError as error:
             return self.new("replan", reason=str(error)).id
-        self.open.add(knowledge)
+        self.open.add((knowledge, task))
         root = self.follow(knowledge, plan)
-        self.open.discard(knowledge)
+        self.open.discard((knowledge, task))
         self.solved[knowledge] = root
         return root
 
@@ -119,7 +120,7 @@ class _Builder:
             return first
 
         for i, step in enumerate(plan):
-            if not holds(knowledge, step.precondition):
+            if not self.t.applicable(knowledge, step):
                 return link(self.solve(knowledge))
             if step.kind == "infer":
                 knowledge = self.t.after(knowledge, step)

@@ -1,33 +1,34 @@
-"""A translation for contingent problems whose hidden atoms change: one copy per world.
+"""Planning over the worlds of the belief, for problems whose hidden atoms change.
 
 The K(P) translation knows a literal or does not. It loses what ties atoms
 together, so it cannot plan for localize, where a move's effect depends on
-where the robot is and the walls it senses depend on it too. Here, as in
-Palacios and Geffner's K_{S0} with the belief's states as tags, each world
-that the belief still allows gets its own copy of every atom, and an action
-is applicable when its precondition holds in every live copy. Copy 0 is the
-world the plan assumes, as in SDR (Shani and Brafman): a sensing action
-kills every copy that disagrees with it, and a killed copy meets every
-precondition and goal for ever. When a real observation contradicts copy 0,
-the first surviving copy becomes the assumed world and the executive
-replans. The belief must be small enough to list: localize13 has 103 worlds.
+where the robot is and the walls it senses depend on it too. Here the
+belief is kept as the list of states it allows (localize13 has 103), and
+each planner call compiles a classical task with one copy of the atoms per
+world of a sample of them, as in K_{S0} with states as tags (Palacios and
+Geffner) and SDR (Shani and Brafman):
+
+- an action is applicable when its precondition holds in every live copy;
+- copy 0 is the world the plan assumes: a sensing action kills every copy
+  that disagrees with it, and a killed copy meets every precondition and
+  goal from then on;
+- the sample is the assumed world and up to :data:`SAMPLE` others, first
+  any in which a plan from this belief failed, then any in which the goal
+  does not hold. A plan is checked against the whole belief as it is
+  carried out, and the executive replans where it breaks.
 """
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from kbsearch.errors import PlannerError
 from kbsearch.planning import execution, pddl
+from kbsearch.planning.execution import State
 from kbsearch.planning.grounding import GroundProblem, Literal
-from kbsearch.planning.translation import (
-    KAction,
-    Knowledge,
-    _Names,
-    cost_scale,
-    negate,
-    progress,
-)
+from kbsearch.planning.translation import KAction, Knowledge, _Names, cost_scale, negate
 
-MAX_WORLDS = 512
+MAX_WORLDS = 512  # a belief with more states is not listed
+SAMPLE = 8  # worlds besides the assumed one in each compiled task
 
 
 def needs_worlds(problem: GroundProblem) -> bool:
@@ -40,115 +41,135 @@ def needs_worlds(problem: GroundProblem) -> bool:
     )
 
 
-def _tagged(literal: Literal, world: int) -> Literal:
-    atom, value = literal
-    return (pddl.Atom(atom.predicate, (*atom.args, f"world{world}")), value)
-
-
-def _dead(world: int) -> Literal:
-    return (pddl.Atom("dead-world", (f"world{world}",)), True)
+class Belief(NamedTuple):
+    assumed: State  # the world the plan goes on in
+    states: frozenset[State]  # every state the observations still allow
 
 
 @dataclass(frozen=True)
-class TagTranslation:
-    """The compiled problem over one copy of the atoms per world; see the module's text."""
+class CopiesTask:
+    """A classical task with one copy of every atom per world; see the module's text."""
 
     problem: GroundProblem
     actions: tuple[KAction, ...]
     fluents: tuple[Literal, ...]
     goal: tuple[Literal, ...]
-    cost_scale: int
-    atoms: tuple[pddl.Atom, ...]
-    worlds: tuple[frozenset[pddl.Atom], ...]  # the initial states; copy i + 1 is world i
-    needed: tuple[Literal, ...]  # the literals a dead copy is given: preconditions, goal
+    start: Knowledge
 
     def by_name(self) -> dict[str, KAction]:
         return {a.name: a for a in self.actions}
 
-    def initial(self) -> Knowledge:
-        copies = (self.worlds[0], *self.worlds)
-        return frozenset(
-            _tagged((atom, atom in state), i)
-            for i, state in enumerate(copies)
-            for atom in self.atoms
+
+class WorldsTranslation:
+    """The belief as a list of states, and the copies tasks its planner calls get."""
+
+    def __init__(self, problem: GroundProblem):
+        worlds = execution.all_initial_states(problem, MAX_WORLDS)
+        if worlds is None:
+            raise PlannerError(
+                f"{problem.name}: its effects depend on hidden atoms, and its belief has over "
+                f"{MAX_WORLDS} states to list"
+            )
+        if not worlds:
+            raise PlannerError(f"{problem.name}: the initial belief allows no state")
+        self.problem, self.worlds = problem, worlds
+        atoms = {lit[0] for a in problem.actions for lit in a.precondition}
+        atoms |= {
+            lit[0] for a in problem.actions for e in a.effects for lit in (*e.condition, e.literal)
+        }
+        atoms |= {a.observe for a in problem.actions if a.observe is not None}
+        atoms |= {lit[0] for lit in problem.goal} | problem.known | problem.uncertain
+        self.atoms = tuple(sorted(atoms, key=str))
+        preconditions = {lit for a in problem.actions for lit in a.precondition}
+        self.needed = tuple(sorted({*problem.goal, *preconditions}, key=str))
+        self.tasks: dict[tuple[State, ...], CopiesTask] = {}
+        self.failed: dict[Belief, list[State]] = {}  # where a plan from a belief broke
+
+    # ---- the belief -------------------------------------------------------------------
+
+    def initial(self) -> Belief:
+        states = frozenset(self.worlds)
+        return Belief(min(states, key=_order), states)
+
+    def applicable(self, belief: Belief, step: KAction) -> bool:
+        broken = [s for s in belief.states if not execution.applicable(s, step.source)]
+        if broken:
+            self.failed.setdefault(belief, []).append(min(broken, key=_order))
+        return not broken
+
+    def after(self, belief: Belief, step: KAction) -> Belief:
+        action = step.source
+        return Belief(
+            execution.apply(belief.assumed, action),
+            frozenset(execution.apply(s, action) for s in belief.states),
         )
 
-    def after(self, knowledge: Knowledge, step: KAction) -> Knowledge:
-        return progress(knowledge, step)
+    def expects(self, belief: Belief, step: KAction) -> bool:
+        return step.source.observe in belief.assumed
 
-    def expects(self, knowledge: Knowledge, step: KAction) -> bool:
-        return _tagged((step.source.observe, True), 0) in knowledge
+    def sensed(self, belief: Belief, step: KAction, value: bool) -> Belief:
+        atom = step.source.observe
+        states = frozenset(s for s in belief.states if (atom in s) == value)
+        if not states:
+            raise PlannerError(f"no state of the belief allows {'' if value else 'not '}{atom}")
+        assumed = belief.assumed if belief.assumed in states else min(states, key=_order)
+        return Belief(assumed, states)
 
-    def sensed(self, knowledge: Knowledge, step: KAction, value: bool) -> Knowledge:
-        """Kill the copies that disagree with what was seen; if copy 0 is one, the
-        first surviving copy becomes the assumed world."""
-        seen = (step.source.observe, value)
-        known = set(knowledge)
-        live = [i for i in range(1, len(self.worlds) + 1) if _dead(i) not in known]
-        for i in live:
-            if _tagged(seen, i) not in known:
-                known.add(_dead(i))
-                known |= {_tagged(lit, i) for lit in self.needed}
-        if _tagged(seen, 0) not in known:
-            survivor = next((i for i in live if _dead(i) not in known), None)
-            if survivor is None:
-                raise PlannerError(f"no world of the belief allows {seen[0]}")
-            known -= {_tagged((atom, v), 0) for atom in self.atoms for v in (True, False)}
-            known |= {
-                _tagged((atom, v), 0)
-                for atom in self.atoms
-                for v in (True, False)
-                if _tagged((atom, v), survivor) in known
-            }
-        return frozenset(known)
+    def goal_known(self, belief: Belief) -> bool:
+        return all(execution.goal_holds(self.problem, s) for s in belief.states)
 
-    def goal_known(self, knowledge: Knowledge) -> bool:
-        return all(g in knowledge for g in self.goal)
+    # ---- the classical task ----------------------------------------------------------
+
+    def classical(self, belief: Belief) -> tuple[CopiesTask, Knowledge]:
+        """The copies task for the sample of ``belief``, and its initial state."""
+        ordered = sorted(belief.states, key=_order)
+        unmet = [s for s in ordered if not execution.goal_holds(self.problem, s)]
+        step = max(1, len(ordered) // SAMPLE)
+        sample = [belief.assumed]
+        for state in (*self.failed.get(belief, ()), *unmet[::step], *unmet, *ordered[::step]):
+            if len(sample) > SAMPLE:
+                break
+            if state not in sample:
+                sample.append(state)
+        key = tuple(sample)
+        if key not in self.tasks:
+            self.tasks[key] = _copies_task(self, key)
+        task = self.tasks[key]
+        return task, task.start
 
 
-def translate_worlds(problem: GroundProblem) -> TagTranslation:
-    """Return the translation with one copy per initial state of the belief.
+def _order(state: State) -> tuple[str, ...]:
+    return tuple(sorted(map(str, state)))
 
-    Raises:
-        PlannerError: the belief allows no state, or more than :data:`MAX_WORLDS`.
-    """
-    worlds = execution.all_initial_states(problem, MAX_WORLDS)
-    if worlds is None:
-        raise PlannerError(
-            f"{problem.name}: its effects depend on hidden atoms, and its belief has over "
-            f"{MAX_WORLDS} states to plan over one by one"
-        )
-    if not worlds:
-        raise PlannerError(f"{problem.name}: the initial belief allows no state")
-    atoms = {lit[0] for a in problem.actions for lit in a.precondition}
-    atoms |= {
-        lit[0] for a in problem.actions for e in a.effects for lit in (*e.condition, e.literal)
-    }
-    atoms |= {a.observe for a in problem.actions if a.observe is not None}
-    atoms |= {lit[0] for lit in problem.goal} | problem.known | problem.uncertain
-    atoms = tuple(sorted(atoms, key=str))
-    copies = range(len(worlds) + 1)
-    needed = tuple(
-        sorted({*problem.goal, *(lit for a in problem.actions for lit in a.precondition)}, key=str)
-    )
-    names, scale = _Names(), cost_scale(problem)
+
+def _tagged(literal: Literal, copy: int) -> Literal:
+    atom, value = literal
+    return (pddl.Atom(atom.predicate, (*atom.args, f"world{copy}")), value)
+
+
+def _dead(copy: int) -> Literal:
+    return (pddl.Atom("dead-world", (f"world{copy}",)), True)
+
+
+def _copies_task(t: WorldsTranslation, sample: tuple[State, ...]) -> CopiesTask:
+    """Copy 0 is ``sample[0]``, the assumed world; copy i + 1 is ``sample[i]``."""
+    copies = range(len(sample) + 1)
+    names, scale = _Names(), cost_scale(t.problem)
     actions = []
-    for action in problem.actions:
+    for action in t.problem.actions:
         pre = tuple((_tagged(lit, i), True) for i in copies for lit in action.precondition)
-        cost = round(action.cost * scale)
+        effects = []
         if action.observe is not None:
-            effects = []
             for i in copies[1:]:
-                kill = ((), _dead(i), True), *(((), _tagged(lit, i), True) for lit in needed)
+                kill = [_dead(i), *(_tagged(lit, i) for lit in t.needed)]
                 for value in (True, False):
                     disagree = (
                         (_tagged((action.observe, value), 0), True),
                         (_tagged((action.observe, not value), i), True),
                     )
-                    effects += [(disagree, f, add) for _, f, add in kill]
+                    effects += [(disagree, f, True) for f in kill]
             kind, name = "assume", f"sense {action.name}"
         else:
-            effects = []
             for i in copies:
                 alive = ((_dead(i), False),) if i else ()
                 for effect in action.effects:
@@ -156,10 +177,13 @@ def translate_worlds(problem: GroundProblem) -> TagTranslation:
                     effects.append((condition, _tagged(effect.literal, i), True))
                     effects.append((condition + alive, _tagged(negate(effect.literal), i), False))
             kind, name = "act", f"act {action.name}"
+        cost = round(action.cost * scale)
         actions.append(KAction(names.new(name), kind, action, None, pre, tuple(effects), cost))
-    fluents = [_tagged((atom, v), i) for i in copies for atom in atoms for v in (True, False)]
+    fluents = [_tagged((atom, v), i) for i in copies for atom in t.atoms for v in (True, False)]
     fluents += [_dead(i) for i in copies[1:]]
-    goal = tuple(_tagged(lit, i) for i in copies for lit in problem.goal)
-    return TagTranslation(
-        problem, tuple(actions), tuple(fluents), goal, scale, atoms, tuple(worlds), needed
+    goal = tuple(_tagged(lit, i) for i in copies for lit in t.problem.goal)
+    states = (sample[0], *sample)
+    start = frozenset(
+        _tagged((atom, atom in state), i) for i, state in enumerate(states) for atom in t.atoms
     )
+    return CopiesTask(t.problem, tuple(actions), tuple(fluents), goal, start)

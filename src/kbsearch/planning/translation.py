@@ -12,6 +12,7 @@ initial belief's clauses over static atoms become *inference* actions
 
 import re
 from dataclasses import dataclass
+from functools import cached_property
 
 from kbsearch.planning.grounding import GroundAction, GroundProblem, Literal
 
@@ -43,7 +44,7 @@ class KAction:
 class Translation:
     """The K(P) translation, and how a knowledge state moves on as its plan is carried out.
 
-    :class:`kbsearch.planning.tags.TagTranslation` offers the same methods, so
+    :class:`kbsearch.planning.tags.WorldsTranslation` offers the same methods, so
     the online and offline planners take either.
     """
 
@@ -55,6 +56,17 @@ class Translation:
     def by_name(self) -> dict[str, KAction]:
         return {a.name: a for a in self.actions}
 
+    @cached_property
+    def touching(self) -> dict:
+        """Each literal's static clauses that hold its negation: learning the literal
+        may leave them one way to hold."""
+        touching: dict = {}
+        for clause in self.problem.clauses:
+            if all(a in self.problem.static for a, _ in clause):
+                for lit in clause:
+                    touching.setdefault(negate(lit), []).append(clause)
+        return touching
+
     @property
     def goal(self) -> tuple[KFluent, ...]:
         return self.problem.goal
@@ -62,10 +74,17 @@ class Translation:
     def initial(self) -> Knowledge:
         return initial_knowledge(self)
 
+    def classical(self, knowledge: Knowledge) -> tuple["Translation", Knowledge]:
+        """The classical task to plan from ``knowledge``, and its initial state."""
+        return self, knowledge
+
+    def applicable(self, knowledge: Knowledge, step: KAction) -> bool:
+        return holds(knowledge, step.precondition)
+
     def after(self, knowledge: Knowledge, step: KAction) -> Knowledge:
         """The knowledge after an ``act`` or ``infer`` step."""
-        knowledge = progress(knowledge, step)
-        return propagate(self, knowledge) if step.kind == "act" else knowledge
+        after = progress(knowledge, step)
+        return propagate(self, after, after - knowledge) if step.kind == "act" else after
 
     def expects(self, knowledge: Knowledge, step: KAction) -> bool:
         """The outcome a sensing step's plan goes on with."""
@@ -73,7 +92,8 @@ class Translation:
 
     def sensed(self, knowledge: Knowledge, step: KAction, value: bool) -> Knowledge:
         """The knowledge after a sensing step saw ``value``."""
-        return propagate(self, knowledge | {(step.source.observe, value)})
+        seen = (step.source.observe, value)
+        return propagate(self, knowledge | {seen}, (seen,))
 
     def goal_known(self, knowledge: Knowledge) -> bool:
         return goal_known(self, knowledge)
@@ -150,18 +170,25 @@ def initial_knowledge(t: Translation) -> Knowledge:
     return propagate(t, frozenset(known))
 
 
-def propagate(t: Translation, knowledge: Knowledge) -> Knowledge:
-    """Close ``knowledge`` under unit resolution on the clauses over static atoms."""
+def propagate(t: Translation, knowledge: Knowledge, new=None) -> Knowledge:
+    """Close ``knowledge`` under unit resolution on the clauses over static atoms.
+
+    Args:
+        new: the literals learnt since ``knowledge`` was last closed (only the
+            clauses they touch are looked at); None to look at every clause.
+    """
     known = set(knowledge)
-    clauses = [c for c in t.problem.clauses if all(a in t.problem.static for a, _ in c)]
-    changed = True
-    while changed:
-        changed = False
-        for clause in clauses:
-            open_ = [lit for lit in clause if negate(lit) not in known]
-            if len(open_) == 1 and open_[0] not in known:
-                known.add(open_[0])
-                changed = True
+    touching = t.touching
+    if new is None:
+        queue = [c for clauses in touching.values() for c in clauses]
+    else:
+        queue = [c for lit in new for c in touching.get(lit, ())]
+    while queue:
+        clause = queue.pop()
+        open_ = [lit for lit in clause if negate(lit) not in known]
+        if len(open_) == 1 and open_[0] not in known:
+            known.add(open_[0])
+            queue += touching.get(negate(open_[0]), ())
     return frozenset(known)
 
 
