@@ -66,15 +66,26 @@ def run_instance(folder: Path, mode: str, hidden_states: int, time_limit: float)
     return row
 
 
-def planner_start_up_s(repeats: int = 5) -> float:
-    """Return the median wall time of Fast Downward on a trivial task: its fixed cost."""
+def planner_start_up_s(repeats: int = 5) -> dict[str, float]:
+    """Return the median wall time of Fast Downward on a trivial task, its fixed cost:
+    through its driver and translator (PDDL), and its search alone (SAS, as kbsearch runs it).
+    """
     domain = (
         "(define (domain d) (:predicates (p)) "
         "(:action a :parameters () :precondition (and) :effect (p)))"
     )
     problem = "(define (problem q) (:domain d) (:init) (:goal (p)))"
+    task = "\n".join(
+        ["begin_version", "3", "end_version", "begin_metric", "0", "end_metric", "1"]
+        + ["begin_variable", "var0", "-1", "2", "Atom p()", "NegatedAtom p()", "end_variable"]
+        + ["0", "begin_state", "1", "end_state", "begin_goal", "1", "0 0", "end_goal", "1"]
+        + ["begin_operator", "a", "0", "1", "0 0 -1 0", "1", "end_operator", "0", ""]
+    )
     planner = FastDownward()
-    return statistics.median(planner.solve(domain, problem).seconds for _ in range(repeats))
+    return {
+        "pddl": statistics.median(planner.solve(domain, problem).seconds for _ in range(repeats)),
+        "sas": statistics.median(planner.solve_sas(task).seconds for _ in range(repeats)),
+    }
 
 
 def run(
@@ -97,6 +108,7 @@ def run(
         offline = [r for r in rows if r["mode"] == "offline"]
         per_state = [r["time_per_state_s"] for r in online if "time_per_state_s" in r]
         calls = sum(r.get("planner_calls", 0) for r in rows)
+        planner_s = sum(r.get("planner_s", 0.0) for r in rows)
         total = sum(r.get("time_s", 0.0) for r in rows)
         return {
             "online_instances": len(online),
@@ -104,12 +116,19 @@ def run(
             "online_unsolved": sorted(r["instance"] for r in online if not r["solved"]),
             "online_time_per_state_median_s": statistics.median(per_state) if per_state else None,
             "online_time_per_state_max_s": max(per_state) if per_state else None,
+            "online_time_per_instance_median_s": (
+                statistics.median(r["time_s"] for r in online) if online else None
+            ),
+            "online_time_per_instance_max_s": max((r["time_s"] for r in online), default=None),
             "offline_instances": len(offline),
             "offline_validated": sum(r["solved"] for r in offline),
             "offline_unvalidated": sorted(r["instance"] for r in offline if not r["solved"]),
             "planner_calls": calls,
-            "planner_start_up_s": start_up,
-            "start_up_share_of_time": calls * start_up / total if total else None,
+            "planner_s": planner_s,
+            "planner_start_up_s": start_up["sas"],
+            "translator_start_up_s": start_up["pddl"],
+            "start_up_share_of_time": calls * start_up["sas"] / total if total else None,
+            "planner_share_of_time": planner_s / total if total else None,
             "wall_s": time.perf_counter() - began,
             "rows": sorted(rows, key=lambda r: (r["mode"], r["domain"], r["instance"])),
         }
