@@ -8,12 +8,14 @@ import pytest
 from conftest import run_cli
 from kbsearch.errors import PlannerMissing, PlannerOutOfMemory, PlannerTimeout, PlannerUnsolvable
 from kbsearch.planning import execution, pddl
+from kbsearch.planning.contingent import compile_problem
 from kbsearch.planning.grounding import ground
 from kbsearch.planning.online import run_online
 from kbsearch.planning.planners import FF, FastDownward, parse_ff_output
 from kbsearch.planning.plantree import build_plan_tree, validate
 from kbsearch.planning.reader import read_domain, read_problem
 from kbsearch.planning.sas import SasTask
+from kbsearch.planning.tags import WorldsTranslation, needs_worlds
 from kbsearch.planning.translation import (
     initial_knowledge,
     translate,
@@ -98,12 +100,25 @@ def test_online_branches_on_the_door(tmp_path):
 
 
 @pytest.mark.parametrize(
-    "instance", ["doors/doors5", "colorballs/colorballs-02-2", "wumpus/wumpus05", "clog/clog5"]
+    "instance",
+    [
+        "doors/doors5",
+        "colorballs/colorballs-02-2",
+        "wumpus/wumpus05",
+        "clog/clog5",
+        "localize/localize3",
+        "localize/localize5",
+    ],
 )
 def test_online_reaches_the_goal(instance):
+    import numpy as np
+
     g = load(instance)
-    t = translate(g)
-    for hidden in g.hidden[:2]:
+    t = compile_problem(g)
+    hidden_states = list(g.hidden[:2]) or [
+        s - g.known for s in execution.sample_initial_states(g, np.random.default_rng(3), 2)
+    ]
+    for hidden in hidden_states:
         run = run_online(t, execution.HiddenState(g, hidden), FastDownward())
         assert run.solved, run.reason
         state = execution.initial_state(g, hidden)
@@ -116,18 +131,52 @@ def test_online_reaches_the_goal(instance):
         assert execution.goal_holds(g, state)
 
 
-@pytest.mark.parametrize("instance", ["doors/doors5", "clog/clog5"])
-def test_offline_plan_validates(instance):
+@pytest.mark.parametrize(
+    "instance, states", [("doors/doors5", 25), ("clog/clog5", 8), ("localize/localize5", 19)]
+)
+def test_offline_plan_validates_in_every_initial_state(instance, states):
+    g = load(instance)
+    t = compile_problem(g)
+    tree = build_plan_tree(t, FastDownward())
+    every = execution.all_initial_states(g, 1000)
+    result = validate(tree, t, every)
+    assert result.states == states and result.valid, result.failures[:3]
+    assert tree.count("observe") > 0
+
+
+def test_localize_needs_one_copy_per_world_and_doors_does_not():
+    assert needs_worlds(load("localize/localize3"))
+    assert not needs_worlds(load("doors/doors5"))
+    t = compile_problem(load("localize/localize3"))
+    assert isinstance(t, WorldsTranslation) and len(t.worlds) == 8
+    # K(P) alone cannot localize: it proves the task unsolvable.
+    with pytest.raises(PlannerUnsolvable):
+        k = translate(load("localize/localize3"))
+        FastDownward().solve_sas(SasTask(k).text(k.initial()))
+
+
+def test_sensing_kills_the_worlds_that_disagree_and_moves_the_assumed_one():
+    t = compile_problem(load("localize/localize3"))
+    actions = t.classical(t.initial())[0].by_name()
+    belief = t.after(t.initial(), actions["act_checking"])  # sets the walls around
+    sense = actions["sense_sense-up"]
+    expected = t.expects(belief, sense)
+    kept = t.sensed(belief, sense, expected)
+    other = t.sensed(belief, sense, not expected)
+    assert kept.assumed == belief.assumed and other.assumed != belief.assumed
+    assert len(kept.states) + len(other.states) == len(belief.states) == 8
+    atom = sense.source.observe
+    assert all((atom in s) != expected for s in other.states)
+
+
+def test_hidden_states_are_drawn_where_rejection_starved():
     import numpy as np
 
-    g = load(instance)
-    t = translate(g)
-    tree = build_plan_tree(t, FastDownward())
-    states = [execution.initial_state(g, h) for h in g.hidden]
-    states += execution.sample_initial_states(g, np.random.default_rng(1), 50)
-    result = validate(tree, t, states)
-    assert result.states >= 50 and result.valid, result.failures[:3]
-    assert tree.count("observe") > 0
+    g = load("wumpus/wumpus07")
+    states = execution.sample_initial_states(g, np.random.default_rng(0), 20)
+    assert len(states) == 20 and len(set(states)) > 1
+    for state in states:
+        assert all(any((a in state) == v for a, v in clause) for clause in g.clauses)
 
 
 def test_offline_tree_of_the_tiny_problem(tmp_path):
@@ -278,6 +327,14 @@ def toggles_task(n: int) -> str:
     lines += ["begin_operator", "win", "2", "0 0", f"{y} 0", "1", f"0 {goal} -1 0", "1"]
     lines += ["end_operator", "0"]
     return "\n".join(lines) + "\n"
+
+
+def test_sas_task_leaves_out_what_cannot_fire(tmp_path):
+    t = translate(tiny(tmp_path))
+    shut = initial_knowledge(t) | {(pddl.Atom("open"), False)}
+    text = SasTask(t).text(shut)
+    assert "act_crawl_a_b" in text and "act_go_a_b" not in text
+    assert "assume_look_a_yes" not in text  # the door is known shut
 
 
 def test_search_out_of_memory_is_its_own_error():
