@@ -345,3 +345,26 @@ def test_search_out_of_memory_is_its_own_error():
 def test_search_out_of_time_is_its_own_error():
     with pytest.raises(PlannerTimeout):
         FastDownward(time_limit=1, memory_limit_mb=4096).solve_sas(toggles_task(40))
+
+
+def test_unit_propagation_follows_a_chain_from_what_was_learnt():
+    from kbsearch.planning.grounding import GroundProblem
+    from kbsearch.planning.translation import propagate
+
+    a, b, c = (pddl.Atom(n) for n in "abc")
+    clauses = (((a, False), (b, True)), ((b, False), (c, True)))  # a -> b -> c
+    g = GroundProblem(
+        "chain",
+        (),
+        frozenset(),
+        frozenset({a, b, c}),
+        clauses,
+        frozenset({a, b, c}),
+        ((c, True),),
+        (),
+    )
+    t = translate(g)
+    learnt = frozenset({(a, True)})
+    assert (c, True) in propagate(t, learnt, learnt)
+    assert (c, True) in propagate(t, learnt)
+    assert propagate(t, frozenset({(c, False)})) >= {(b, False), (a, False)}

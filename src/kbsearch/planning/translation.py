@@ -84,7 +84,7 @@ class Translation:
     def after(self, knowledge: Knowledge, step: KAction) -> Knowledge:
         """The knowledge after an ``act`` or ``infer`` step."""
         after = progress(knowledge, step)
-        return propagate(self, after, after - knowledge) if step.kind == "act" else after
+        return propagate(self, after, after - knowledge)
 
     def expects(self, knowledge: Knowledge, step: KAction) -> bool:
         """The outcome a sensing step's plan goes on with."""
@@ -188,7 +188,7 @@ def propagate(t: Translation, knowledge: Knowledge, new=None) -> Knowledge:
         open_ = [lit for lit in clause if negate(lit) not in known]
         if len(open_) == 1 and open_[0] not in known:
             known.add(open_[0])
-            queue += touching.get(negate(open_[0]), ())
+            queue += touching.get(open_[0], ())
     return frozenset(known)
 
 
