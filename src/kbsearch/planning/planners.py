@@ -9,6 +9,7 @@ A planner that is missing, crashes, times out, runs out of memory or proves
 the task unsolvable raises a distinct :class:`kbsearch.errors.PlannerError`.
 """
 
+import functools
 import importlib.util
 import re
 import resource
@@ -37,6 +38,12 @@ FF_SEARCH = (
     " continue_on_solve=false)"
 )
 SEARCH = ["--evaluator", "hff=ff()", "--search", FF_SEARCH]
+#: EHC that has no plan after this many seconds has failed, as FF's fails on a
+#: dead end, and GBFS takes over: on one wumpus15 state EHC wandered a plateau
+#: for 26 s (508,436 states) where GBFS took 0.1 s. EHC's own max_time cannot
+#: do this: it is looked at only between plateaus.
+EHC_SECONDS = 2.0
+GBFS = ["--evaluator", "hff=ff()", "--search", "lazy_greedy([hff], preferred=[hff])"]
 
 
 @dataclass(frozen=True)
@@ -86,19 +93,29 @@ class FastDownward:
     def solve_sas(self, task: str) -> PlanResult:
         """Plan for a task in Fast Downward's own format (:mod:`kbsearch.planning.sas`),
         running its search alone: no Python start-up, no translator."""
-        search = self.driver().parent / "builds" / "release" / "bin" / "downward"
-        if not search.is_file():
+        search = str(self.driver().parent / "builds" / "release" / "bin" / "downward")
+        if not Path(search).is_file():
             raise PlannerMissing(f"Fast Downward's search is missing: {search}")
-        return self._run([str(search), *SEARCH], {}, task, self._limits)
+        if self.time_limit <= 2 * EHC_SECONDS:
+            return self._run([search, *SEARCH], {}, task, self.time_limit)
+        try:
+            return self._run([search, *SEARCH], {}, task, EHC_SECONDS)
+        except PlannerTimeout:
+            result = self._run([search, *GBFS], {}, task, self.time_limit - EHC_SECONDS)
+            return PlanResult(result.actions, result.seconds + EHC_SECONDS)
 
-    def _limits(self) -> None:
+    def _limits(self, seconds: float) -> None:
         """Limit the search process's memory and CPU time (run in the child)."""
         memory = self.memory_limit_mb * 1024 * 1024
-        seconds = max(1, int(self.time_limit))
+        cpu = max(1, round(seconds))
         resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
-        resource.setrlimit(resource.RLIMIT_CPU, (seconds, seconds + 1))
+        resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1))
 
-    def _run(self, command, files: dict[str, str], stdin=None, limits=None) -> PlanResult:
+    def _run(self, command, files: dict[str, str], stdin=None, seconds=None) -> PlanResult:
+        """Run Fast Downward in a folder of its own. Given ``stdin``, it is the search
+        alone, limited to ``seconds`` of CPU time and the memory limit here; else the
+        driver, which sets its own limits."""
+        seconds = self.time_limit if seconds is None else seconds
         with tempfile.TemporaryDirectory(prefix="kbsearch-fd-") as tmp:
             work = Path(tmp)
             for name, text in files.items():
@@ -111,11 +128,11 @@ class FastDownward:
                     capture_output=True,
                     text=True,
                     input=stdin,
-                    timeout=self.time_limit + 30,
-                    preexec_fn=limits,
+                    timeout=seconds + 30,
+                    preexec_fn=None if stdin is None else functools.partial(self._limits, seconds),
                 )
             except subprocess.TimeoutExpired:
-                raise PlannerTimeout(f"Fast Downward took over {self.time_limit:g} s") from None
+                raise PlannerTimeout(f"Fast Downward took over {seconds:g} s") from None
             seconds = time.perf_counter() - start
             code = done.returncode
             if code in (10, 11):
@@ -127,7 +144,7 @@ class FastDownward:
                     f"Fast Downward ran out of memory ({self.memory_limit_mb} MB)"
                 )
             if code in (23, -signal.SIGXCPU, -signal.SIGKILL):
-                raise PlannerTimeout(f"Fast Downward took over {self.time_limit:g} s")
+                raise PlannerTimeout(f"Fast Downward took over {seconds:g} s")
             plans = sorted(work.glob("sas_plan*"))
             if code != 0 or not plans:
                 tail = (done.stderr or done.stdout).strip().splitlines()[-1:] or ["no output"]
