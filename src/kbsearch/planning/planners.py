@@ -41,8 +41,9 @@ SEARCH = ["--evaluator", "hff=ff()", "--search", FF_SEARCH]
 #: EHC that has no plan after this many seconds has failed, as FF's fails on a
 #: dead end, and GBFS takes over: on one wumpus15 state EHC wandered a plateau
 #: for 26 s (508,436 states) where GBFS took 0.1 s. EHC's own max_time cannot
-#: do this: it is looked at only between plateaus.
-EHC_SECONDS = 2.0
+#: do this: it is looked at only between plateaus. CPU time, not the clock,
+#: so that a mission with --no-compute-time plans the same on a busy machine.
+EHC_SECONDS = 1  # of CPU time, which load on the machine does not stretch
 GBFS = ["--evaluator", "hff=ff()", "--search", "lazy_greedy([hff], preferred=[hff])"]
 
 
@@ -98,11 +99,12 @@ class FastDownward:
             raise PlannerMissing(f"Fast Downward's search is missing: {search}")
         if self.time_limit <= 2 * EHC_SECONDS:
             return self._run([search, *SEARCH], {}, task, self.time_limit)
+        start = time.perf_counter()
         try:
             return self._run([search, *SEARCH], {}, task, EHC_SECONDS)
         except PlannerTimeout:
             result = self._run([search, *GBFS], {}, task, self.time_limit - EHC_SECONDS)
-            return PlanResult(result.actions, result.seconds + EHC_SECONDS)
+            return PlanResult(result.actions, time.perf_counter() - start)
 
     def _limits(self, seconds: float) -> None:
         """Limit the search process's memory and CPU time (run in the child)."""

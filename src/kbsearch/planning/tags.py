@@ -25,7 +25,7 @@ from kbsearch.errors import PlannerError
 from kbsearch.planning import execution, pddl
 from kbsearch.planning.execution import State
 from kbsearch.planning.grounding import GroundProblem, Literal
-from kbsearch.planning.translation import KAction, Knowledge, _Names, cost_scale, negate
+from kbsearch.planning.translation import KAction, Knowledge, UniqueNames, cost_scale, negate
 
 MAX_WORLDS = 512  # a belief with more states is not listed
 SAMPLE = 8  # worlds besides the assumed one in each compiled task
@@ -154,7 +154,7 @@ def _dead(copy: int) -> Literal:
 def _copies_task(t: WorldsTranslation, sample: tuple[State, ...]) -> CopiesTask:
     """Copy 0 is ``sample[0]``, the assumed world; copy i + 1 is ``sample[i]``."""
     copies = range(len(sample) + 1)
-    names, scale = _Names(), cost_scale(t.problem)
+    names, scale = UniqueNames(), cost_scale(t.problem)
     actions = []
     for action in t.problem.actions:
         pre = tuple((_tagged(lit, i), True) for i in copies for lit in action.precondition)

@@ -111,7 +111,7 @@ def cost_scale(problem: GroundProblem) -> int:
 def translate(problem: GroundProblem) -> Translation:
     """Return the K(P) translation of a ground contingent problem."""
     scale = cost_scale(problem)
-    names = _Names()
+    names = UniqueNames()
     actions: list[KAction] = []
     for action in problem.actions:
         pre = tuple((lit, True) for lit in action.precondition)
@@ -283,7 +283,7 @@ def _clean(text: str) -> str:
     return name if name[:1].isalpha() else "x" + name
 
 
-class _Names:
+class UniqueNames:
     """Unique PDDL names for compiled actions."""
 
     def __init__(self):
