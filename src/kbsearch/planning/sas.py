@@ -20,12 +20,27 @@ from dataclasses import dataclass
 from kbsearch.planning.translation import Knowledge, fluent_name
 
 
+def _fact_text(fact: int) -> str:
+    return f"{fact // 2} {fact % 2}"
+
+
 @dataclass(frozen=True)
 class _Operator:
     name: str
     prevail: tuple[int, ...]  # facts: 2 * variable + value (0 true, 1 false)
     effects: tuple[tuple[tuple[int, ...], int], ...]  # (condition facts, fact set)
     cost: int
+
+    def opening(self) -> str:
+        return "\n".join(
+            ["begin_operator", self.name, str(len(self.prevail)), *map(_fact_text, self.prevail)]
+        )
+
+    def effect_lines(self) -> tuple[str, ...]:
+        return tuple(
+            " ".join([str(len(condition)), *map(_fact_text, condition), f"{f // 2} -1 {f % 2}"])
+            for condition, f in self.effects
+        )
 
 
 class SasTask:
@@ -59,6 +74,9 @@ class SasTask:
             operators.append(_Operator(a.name, prevail, effects, a.cost))
         self.operators = tuple(operators)
         self.index = _Index(self.operators)
+        self.texts = [
+            (op.opening(), op.effect_lines(), f"{op.cost}\nend_operator") for op in operators
+        ]
 
     def text(self, knowledge: Knowledge) -> str:
         """Return the task starting from ``knowledge``, pruned for that start."""
@@ -74,16 +92,10 @@ class SasTask:
         goal = [g for g in self.goal if g // 2 in changing or g not in init]
         kept = _relevant(self.operators, self.index, goal, fired, changing)
         body = ["begin_state", *map(str, state), "end_state", "begin_goal", str(len(goal))]
-        body += [f"{g // 2} {g % 2}" for g in goal]
-        body += ["end_goal", str(len(kept))]
-        for op, effects in kept:
-            body += ["begin_operator", op.name, str(len(op.prevail))]
-            body += [f"{p // 2} {p % 2}" for p in op.prevail]
-            body.append(str(len(effects)))
-            for condition, f in effects:
-                facts = " ".join(f"{c // 2} {c % 2}" for c in condition)
-                body.append(f"{len(condition)} {facts + ' ' if facts else ''}{f // 2} -1 {f % 2}")
-            body += [str(op.cost), "end_operator"]
+        body += [*map(_fact_text, goal), "end_goal", str(len(kept))]
+        for i, effects in kept:
+            opening, lines, closing = self.texts[i]
+            body += [opening, str(len(effects)), *(lines[j] for j in effects), closing]
         body.append("0")  # axioms
         return self.head + "\n".join(body) + "\n"
 
@@ -147,7 +159,8 @@ def _reachable(operators, index: _Index, init: set[int]) -> dict[int, list[int]]
 
 
 def _relevant(operators, index: _Index, goal, fired, changing: set[int]) -> list:
-    """The fired operators with their effects on variables that bear on the goal.
+    """The fired operators, each with its effects (by position) on variables that
+    bear on the goal.
 
     A variable no effect can change keeps its value: a goal it meets needs
     nothing, and a condition on it needs nothing either.
@@ -166,7 +179,7 @@ def _relevant(operators, index: _Index, goal, fired, changing: set[int]) -> list
     kept = []
     for i in sorted(fired):
         op = operators[i]
-        effects = [op.effects[j] for j in sorted(fired[i]) if op.effects[j][1] // 2 in relevant]
+        effects = [j for j in sorted(fired[i]) if op.effects[j][1] // 2 in relevant]
         if effects:
-            kept.append((op, effects))
+            kept.append((i, effects))
     return kept
