@@ -15,13 +15,13 @@ from kbsearch.planning.planners import FF, FastDownward, parse_ff_output
 from kbsearch.planning.plantree import build_plan_tree, validate
 from kbsearch.planning.reader import read_domain, read_problem
 from kbsearch.planning.sas import SasTask
-from kbsearch.planning.tags import WorldsTranslation, needs_worlds
 from kbsearch.planning.translation import (
     initial_knowledge,
     translate,
     write_domain,
     write_problem,
 )
+from kbsearch.planning.worlds import WorldsTranslation, needs_worlds
 from test_pddl_reader import CLG
 
 # Two rooms joined by a door that may be shut; the robot can look at the door.

@@ -20,8 +20,8 @@ from kbsearch.planning.grounding import ground
 from kbsearch.planning.online import Replanner, run_online
 from kbsearch.planning.plantree import build_plan_tree, validate
 from kbsearch.planning.reader import read_domain, read_problem
-from kbsearch.planning.tags import WorldsTranslation, needs_worlds
 from kbsearch.planning.translation import translate, write_domain, write_problem
+from kbsearch.planning.worlds import WorldsTranslation, needs_worlds
 
 _log = logging.getLogger(__name__)
 

@@ -97,7 +97,7 @@ def run_online(
         planner: a back end of :mod:`kbsearch.planning.planners`, or a
             :class:`Replanner` that earlier runs have used.
         translation: a :class:`kbsearch.planning.translation.Translation` or a
-            :class:`kbsearch.planning.tags.TagTranslation`.
+            :class:`kbsearch.planning.worlds.WorldsTranslation`.
         environment: a :class:`kbsearch.planning.execution.Environment`.
         on_plan: called with each new plan (a list of compiled actions).
     """

@@ -44,7 +44,7 @@ class KAction:
 class Translation:
     """The K(P) translation, and how a knowledge state moves on as its plan is carried out.
 
-    :class:`kbsearch.planning.tags.WorldsTranslation` offers the same methods, so
+    :class:`kbsearch.planning.worlds.WorldsTranslation` offers the same methods, so
     the online and offline planners take either.
     """
 
