@@ -26,8 +26,8 @@ from kbsearch.planning.worlds import WorldsTranslation, needs_worlds
 _log = logging.getLogger(__name__)
 
 EVERY_STATE = 1000  # offline plans are validated in every initial state up to this many
-OFFLINE_CALLS = 20000  # planner calls for one offline plan; past them, branches are left to replan
-OFFLINE_NODES = 100000
+OFFLINE_CALLS = 100000  # planner calls for one offline plan; past them, branches are left to replan
+OFFLINE_NODES = 500000
 
 
 @dataclass(frozen=True)

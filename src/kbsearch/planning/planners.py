@@ -9,7 +9,6 @@ A planner that is missing, crashes, times out, runs out of memory or proves
 the task unsolvable raises a distinct :class:`kbsearch.errors.PlannerError`.
 """
 
-import functools
 import importlib.util
 import re
 import resource
@@ -106,12 +105,16 @@ class FastDownward:
             result = self._run([search, *GBFS], {}, task, self.time_limit - EHC_SECONDS)
             return PlanResult(result.actions, time.perf_counter() - start)
 
-    def _limits(self, seconds: float) -> None:
-        """Limit the search process's memory and CPU time (run in the child)."""
+    def _limit(self, pid: int, seconds: float) -> None:
+        """Limit a started search process's memory and CPU time. Set from outside, not in
+        a preexec_fn, so that the process can be spawned without copying this one."""
         memory = self.memory_limit_mb * 1024 * 1024
         cpu = max(1, round(seconds))
-        resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
-        resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1))
+        try:
+            resource.prlimit(pid, resource.RLIMIT_AS, (memory, memory))
+            resource.prlimit(pid, resource.RLIMIT_CPU, (cpu, cpu + 1))
+        except ProcessLookupError:  # it has finished already
+            pass
 
     def _run(self, command, files: dict[str, str], stdin=None, seconds=None) -> PlanResult:
         """Run Fast Downward in a folder of its own. Given ``stdin``, it is the search
@@ -123,19 +126,20 @@ class FastDownward:
             for name, text in files.items():
                 (work / name).write_text(text)
             start = time.perf_counter()
-            try:
-                done = subprocess.run(
-                    command,
-                    cwd=work,
-                    capture_output=True,
-                    text=True,
-                    input=stdin,
-                    timeout=seconds + 30,
-                    preexec_fn=None if stdin is None else functools.partial(self._limits, seconds),
-                )
-            except subprocess.TimeoutExpired:
-                raise PlannerTimeout(f"Fast Downward took over {seconds:g} s") from None
-            seconds = time.perf_counter() - start
+            pipe = subprocess.PIPE
+            with subprocess.Popen(
+                command, cwd=work, stdin=pipe, stdout=pipe, stderr=pipe, text=True
+            ) as process:
+                if stdin is not None:
+                    self._limit(process.pid, seconds)
+                try:
+                    stdout, stderr = process.communicate(stdin, timeout=seconds + 30)
+                except subprocess.TimeoutExpired:
+                    process.kill()
+                    process.communicate()
+                    raise PlannerTimeout(f"Fast Downward took over {seconds:g} s") from None
+            elapsed = time.perf_counter() - start
+            done = subprocess.CompletedProcess(command, process.returncode, stdout, stderr)
             code = done.returncode
             if code in (10, 11):
                 raise PlannerUnsolvable("Fast Downward proved the task unsolvable")
@@ -151,7 +155,7 @@ class FastDownward:
             if code != 0 or not plans:
                 tail = (done.stderr or done.stdout).strip().splitlines()[-1:] or ["no output"]
                 raise PlannerCrashed(f"Fast Downward failed with status {code}: {tail[0]}")
-            return PlanResult(parse_plan(plans[-1].read_text()), seconds)
+            return PlanResult(parse_plan(plans[-1].read_text()), elapsed)
 
 
 class FF:
