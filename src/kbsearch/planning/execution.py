@@ -5,6 +5,7 @@ actions; :class:`HiddenState` is one that simulates a hidden initial state,
 as the contingent benchmarks do. A mission's robot is another.
 """
 
+import itertools
 from typing import Protocol
 
 import numpy as np
@@ -56,44 +57,37 @@ def sample_initial_states(
     for _ in range(count):
         order = [atoms[i] for i in rng.permutation(len(atoms))]
         first = {atom: bool(rng.random() < 0.5) for atom in atoms}
-        model = _model(problem.clauses, order, first, {})
+        model = next(_models(problem.clauses, order, first, {}), None)
         if model is None:
             break
-        samples.append(frozenset(problem.known | {a for a, v in model.items() if v}))
+        samples.append(_state(problem, model))
     return samples
 
 
 def all_initial_states(problem: GroundProblem, limit: int) -> list[State] | None:
     """Return every initial state the belief allows, or None when there are over ``limit``."""
     atoms = sorted(problem.uncertain, key=str)
-    found: list[State] = []
-
-    def extend(values: dict) -> bool:  # False once over the limit
-        values = _unit_propagate(problem.clauses, values)
-        if values is None:
-            return True
-        atom = next((a for a in atoms if a not in values), None)
-        if atom is None:
-            found.append(frozenset(problem.known | {a for a, v in values.items() if v}))
-            return len(found) <= limit
-        return extend({**values, atom: True}) and extend({**values, atom: False})
-
-    return found if extend({}) else None
+    models = _models(problem.clauses, atoms, dict.fromkeys(atoms, True), {})
+    found = [_state(problem, m) for m in itertools.islice(models, limit + 1)]
+    return found if len(found) <= limit else None
 
 
-def _model(clauses, order, first, values: dict) -> dict | None:
-    """Extend ``values`` to a model of ``clauses`` by DPLL; None if there is none."""
+def _state(problem: GroundProblem, model: dict) -> State:
+    return frozenset(problem.known | {a for a, v in model.items() if v})
+
+
+def _models(clauses, order, first, values: dict):
+    """Yield the models of ``clauses`` that extend ``values``, by DPLL: atoms taken in
+    ``order``, each tried with its ``first`` value first, with unit propagation."""
     values = _unit_propagate(clauses, dict(values))
     if values is None:
-        return None
+        return
     atom = next((a for a in order if a not in values), None)
     if atom is None:
-        return values
+        yield values
+        return
     for value in (first[atom], not first[atom]):
-        model = _model(clauses, order, first, {**values, atom: value})
-        if model is not None:
-            return model
-    return None
+        yield from _models(clauses, order, first, {**values, atom: value})
 
 
 def _unit_propagate(clauses, values: dict) -> dict | None:
