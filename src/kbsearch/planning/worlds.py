@@ -124,9 +124,9 @@ class WorldsTranslation:
         """The copies task for the sample of ``belief``, and its initial state."""
         ordered = sorted(belief.states, key=_order)
         unmet = [s for s in ordered if not execution.goal_holds(self.problem, s)]
-        step = max(1, len(ordered) // SAMPLE)
+        stride = max(1, len(ordered) // SAMPLE)
         sample = [belief.assumed]
-        for state in (*self.failed.get(belief, ()), *unmet[::step], *unmet, *ordered[::step]):
+        for state in (*self.failed.get(belief, ()), *unmet[::stride], *unmet, *ordered[::stride]):
             if len(sample) > SAMPLE:
                 break
             if state not in sample:
