@@ -11,6 +11,7 @@ from kbsearch.geometry import (
     pose_from_2d,
     quaternion_to_matrix,
     rigid_fit,
+    width_across,
 )
 
 unit = st.floats(-1.0, 1.0, allow_nan=False)
@@ -54,3 +55,12 @@ def test_fit_is_a_rotation_never_a_reflection():
 def test_floor_pose_turns_about_z():
     pose = pose_from_2d(Pose2D(1.0, 2.0, np.pi / 2))
     np.testing.assert_allclose(pose.apply([[1.0, 0.0, 0.0]]), [[1.0, 3.0, 0.0]], atol=1e-12)
+
+
+def test_width_across_is_the_narrowest_extent_not_the_shortest_edge():
+    rectangle = np.array([[0, 0], [10, 0], [10, 3], [0, 3]], float)
+    assert np.isclose(width_across(rectangle), 3.0)
+    # A sheared sliver, as a top face seen at a grazing angle: edges 10 and 2.8 long, 2 wide.
+    sliver = np.array([[0, 0], [10, 0], [12, 2], [2, 2]], float)
+    assert np.isclose(width_across(sliver), 2.0)
+    assert np.isclose(width_across(np.roll(sliver[::-1], 1, axis=0)), 2.0)  # either winding

@@ -104,6 +104,14 @@ def test_a_thin_strip_and_a_face_at_the_range_limit_are_incomplete(detector):
     assert [f.complete for f in detector.detect(near)] == [True]
 
 
+def test_a_face_at_the_near_range_limit_is_incomplete(detector):
+    """The camera measures no depth nearer than 0.5 m, so a face whose corners lie at
+    0.52 m may run on where no depth is; at 0.7 m it is seen whole."""
+    face = (-0.1, 0.1, 0.42, 0.58, hex_rgb("yellow"))
+    assert [f.complete for f in detector.detect(synthetic([(0.52, *face)]))] == [False]
+    assert [f.complete for f in detector.detect(synthetic([(0.7, *face)]))] == [True]
+
+
 def test_two_faces_of_one_colour_side_by_side(detector):
     frame = synthetic(
         [(2.0, -0.6, -0.1, 0.1, 0.5, hex_rgb("cyan")), (3.0, 0.1, 0.6, 0.1, 0.5, hex_rgb("cyan"))]

@@ -13,7 +13,7 @@ from kbsearch.kb import KnowledgeBase, queries
 from kbsearch.loading import open_scenario
 from kbsearch.world.generate import generate_scenario
 from kbsearch.world.scenario import check_scenario
-from kbsearch.world.sim import SimulatedWorld, depth_sigma
+from kbsearch.world.sim import SimulatedWorld, _hidden_share, depth_sigma
 from kbsearch.world.truth import undiscernible_from
 
 BASE = {
@@ -207,6 +207,17 @@ def test_ground_truth_tells_complete_from_occluded_faces(library, palette):
     assert sightings[(0, front)].pixels > 0 and not sightings[(0, front)].complete
     post = next(j for j, f in enumerate(library["RedPost"].faces) if f.iri.endswith("_back"))
     assert sightings[(1, post)].complete
+
+
+def test_a_face_with_a_sliver_hidden_is_not_seen_whole():
+    """Ground truth counts a face complete only when every pixel inside its outline shows
+    it; a post hiding 4 % of it (which a share-of-pixels rule of 92 % would pass) fails."""
+    seg = np.full((100, 100), -1)
+    seg[20:80, 20:80] = 7
+    outline = np.array([[20, 20], [80, 20], [80, 80], [20, 80]], float)
+    assert _hidden_share(seg, outline, 7) == 0.0
+    seg[20:80, 76:80] = 3  # a post in front of the right edge
+    assert 0.03 < _hidden_share(seg, outline, 7) < 0.06
 
 
 @pytest.mark.parametrize("number", range(1, 9))

@@ -109,3 +109,21 @@ def rigid_fit(model: np.ndarray, observed: np.ndarray) -> RigidFit:
     t = cb - r @ ca
     residual = float(np.sqrt(np.mean(np.sum((a @ r.T + t - b) ** 2, axis=1))))
     return RigidFit(Pose(t, matrix_to_quaternion(r)), residual)
+
+
+def width_across(polygon: np.ndarray) -> float:
+    """The narrowest width of a convex polygon: for each edge, how far the polygon
+    reaches from the edge's line; the least of those.
+
+    Args:
+        polygon: (N, 2) vertices in order, N >= 3 (pixels, say).
+    """
+    p = np.asarray(polygon, dtype=float)
+    edges = np.roll(p, -1, axis=0) - p
+    lengths = np.linalg.norm(edges, axis=1)
+    keep = lengths > 1e-12
+    normals = np.stack([-edges[keep, 1], edges[keep, 0]], axis=1) / lengths[keep, None]
+    if not keep.any():
+        return 0.0
+    reach = np.abs(p @ normals.T - np.sum(p[keep] * normals, axis=1))  # (vertex, edge)
+    return float(reach.max(axis=0).min())

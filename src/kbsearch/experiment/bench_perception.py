@@ -2,8 +2,9 @@
 
 Poses are drawn at random from the free floor of the paper's scenarios,
 looking at random headings, with depth noise on. A ground-truth face counts
-when it is fully visible and at least 30 pixels across (its shorter side in
-the image). A complete detection is correct when its corners lie within
+when it is fully visible and at least 30 pixels across: its image, a
+quadrilateral, is 30 pixels wide in its narrowest direction (a top face seen
+at a grazing angle has long edges in the image but is a thin sliver). A complete detection is correct when its corners lie within
 10 cm of a true face of its colour (after the best cyclic shift); recall is
 the share of counted true faces that a correct complete detection found.
 """
@@ -14,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kbsearch.geometry import Pose2D, pose_from_2d
+from kbsearch.geometry import Pose2D, pose_from_2d, width_across
 from kbsearch.loading import open_scenario
 from kbsearch.mapping import VoxelMap
 from kbsearch.perception import FaceDetector
@@ -57,7 +58,7 @@ def _truth_faces(world: SimulatedWorld):
         corners = pose_from_2d(obj.pose).apply(face.corners())
         cam = corners @ to_cam[:3, :3].T + to_cam[:3, 3]
         uv = cam[:, :2] / np.maximum(cam[:, 2:], 1e-6) * [k.fx, k.fy]
-        across = min(np.linalg.norm(uv[1] - uv[0]), np.linalg.norm(uv[3] - uv[0]))
+        across = width_across(uv)
         out.append((face.colour, corners, s.complete, float(across)))
     return out
 
@@ -160,7 +161,7 @@ def integrate_ms(world: SimulatedWorld, rng: np.random.Generator, frames: int = 
     return statistics.median(times)
 
 
-def run(out=None, poses_per_scenario: int = 150, seed: int = 0) -> dict:
+def run(out=None, poses_per_scenario: int = 400, seed: int = 0) -> dict:
     """Score detection over the eight paper scenarios, and time voxel integration."""
     rng = np.random.default_rng(seed)
     tally = Tally()

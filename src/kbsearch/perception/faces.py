@@ -10,9 +10,12 @@
 4. Fit a rectangle in the plane: a vertical face has a vertical edge, a
    horizontal one takes the minimum-area rectangle.
 5. Mark the face complete only when all four edges were seen: inside the
-   image, within range, and not against something nearer. Strips thinner
-   than 12 cm are not complete: where two colours meet, the blend makes a
-   thin strip of a third hue.
+   image, within the camera's range at both ends (a face running nearer than
+   0.5 m has no depth there), at most 80 degrees from the normal, and not
+   against something nearer and in front of the face's plane (the floor and a
+   coplanar neighbour hide nothing). Strips thinner than 12 cm are not
+   complete: where two colours meet, the blend makes a thin strip of a third
+   hue.
 
 All geometry is in the world frame (metres); pixels follow OpenCV.
 """
@@ -36,14 +39,17 @@ class DetectorSettings:
     ransac_iterations: int = 48
     plane_tolerance: float = 0.012  # m, plus three sigma of the depth noise
     min_inlier_share: float = 0.5
-    border: int = 2  # px: a region this close to the image border is cut by it
+    border: int = 1  # px: a region this close to the image border is cut by it
     edge_probe: int = 3  # px outside an edge where occlusion is checked
     occluder_margin: float = 0.05  # m: nearer than the face by this much hides it
+    coplanar: float = 0.02  # m: ... unless this near the face's plane: then it lies beside it
     max_invalid_share: float = 0.03  # of a region's pixels without depth: cut by the range
     floor_height: float = 0.03  # m: points this low are floor, which occludes nothing
-    max_view_angle_deg: float = 72.0  # beyond this from the normal, edges are unreliable
+    max_view_angle_deg: float = 80.0  # beyond this from the normal, edges are unreliable
+    min_range: float = 0.5  # m of depth: the camera's; nearer pixels have none
     max_range: float = 4.5  # m of depth: the camera's; farther pixels have none
-    range_margin: float = 0.15  # m: a corner this near the range limit may be cut by it
+    near_margin: float = 0.05  # m: a corner this near the minimum range may be cut by it
+    range_margin: float = 0.15  # m: a corner this near the maximum range may be cut by it
     min_complete_side: float = 0.12  # m: thinner strips are colour fringes at an edge
 
 
@@ -238,7 +244,7 @@ class FaceDetector:
             invalid_share <= self.settings.max_invalid_share
             and min(a, b) * 2 >= self.settings.min_complete_side
             and facing >= np.cos(np.radians(self.settings.max_view_angle_deg))
-            and self.edges_seen(frame, depth, corners, mask)
+            and self.edges_seen(frame, depth, corners, normal, mask)
         )
         return ObservedFace(
             colour,
@@ -251,13 +257,18 @@ class FaceDetector:
             frame.time,
         )
 
-    def edges_seen(self, frame: RGBDFrame, depth, corners: np.ndarray, mask) -> bool:
-        """Whether all four edges lie in the image and against nothing nearer."""
+    def edges_seen(self, frame: RGBDFrame, depth, corners: np.ndarray, normal, mask) -> bool:
+        """Whether all four edges lie in the image and against nothing nearer.
+
+        Nearer means in front of the face's plane: a surface in that plane (a
+        neighbouring face of another colour, seen at a grazing angle) hides
+        nothing, and nor does the floor.
+        """
         k = frame.intrinsics
         world_to_cam = np.linalg.inv(frame.camera.matrix())
         cam = corners @ world_to_cam[:3, :3].T + world_to_cam[:3, 3]
-        if (cam[:, 2] <= 0.05).any():
-            return False
+        if (cam[:, 2] < self.settings.min_range + self.settings.near_margin).any():
+            return False  # an edge may lie too near for depth, as on a face below the camera
         if (cam[:, 2] > self.settings.max_range - self.settings.range_margin).any():
             return False  # an edge may lie beyond the range, where no depth is
         uv = cam[:, :2] / cam[:, 2:] * [k.fx, k.fy] + [k.cx, k.cy]
@@ -281,10 +292,10 @@ class FaceDetector:
                 seen = depth[v, u]
                 expected = zp + t * (zq - zp)
                 if np.isfinite(seen) and seen < expected - self.settings.occluder_margin:
-                    # Nearer, but the floor hides nothing: a face cannot go on below it.
-                    ground = self.back_project(
+                    point = self.back_project(
                         frame, np.array([u]), np.array([v]), np.array([seen])
-                    )[0, 2]
-                    if ground > self.settings.floor_height:
+                    )[0]
+                    in_front = np.dot(normal, point - corners[0]) > self.settings.coplanar
+                    if in_front and point[2] > self.settings.floor_height:
                         return False
         return True

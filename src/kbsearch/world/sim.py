@@ -20,6 +20,24 @@ from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
 _MJ_TO_CV = np.diag([1.0, -1.0, -1.0])
 
 
+def _hidden_share(seg: np.ndarray, uv: np.ndarray, geom: int, inset: float = 1.0) -> float:
+    """The share of pixels inside a convex outline (uv, pixels), ``inset`` pixels in from
+    it, where the segmentation shows something other than ``geom``."""
+    lo = np.maximum(np.floor(uv.min(axis=0)).astype(int), 0)
+    hi = np.minimum(np.ceil(uv.max(axis=0)).astype(int), [seg.shape[1], seg.shape[0]])
+    us, vs = np.meshgrid(np.arange(lo[0], hi[0]) + 0.5, np.arange(lo[1], hi[1]) + 0.5)
+    edges = np.roll(uv, -1, axis=0) - uv
+    turn = np.sign(edges[0, 0] * edges[1, 1] - edges[0, 1] * edges[1, 0]) or 1.0
+    normals = turn * np.stack([-edges[:, 1], edges[:, 0]], axis=1)
+    normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
+    points = np.stack([us.ravel(), vs.ravel()], axis=1)
+    inner = ((points @ normals.T - np.sum(uv * normals, axis=1)) >= inset).all(axis=1)
+    if not inner.any():
+        return 0.0
+    shown = seg[lo[1] : hi[1], lo[0] : hi[0]].ravel()[inner]
+    return float(np.mean(shown != geom))
+
+
 def depth_sigma(z: np.ndarray) -> np.ndarray:
     """Kinect-like depth noise (m) at depth z (m), after Nguyen et al. 2012."""
     return 0.0012 + 0.0019 * (z - 0.4) ** 2
@@ -174,8 +192,14 @@ class SimulatedWorld:
     def face_geom(self, object_index: int, face_index: int) -> int:
         return self.model.geom(f"obj{object_index}_face{face_index}").id
 
-    def visible_faces(self, min_fraction: float = 0.92) -> list[FaceSighting]:
-        """Ground truth: every face the camera sees, and whether it sees all of it."""
+    def visible_faces(self, max_hidden: float = 0.01) -> list[FaceSighting]:
+        """Ground truth: every face the camera sees, and whether it sees all of it.
+
+        A face is complete when it faces the camera, lies in the range and in the
+        image, and the segmentation render shows it at every pixel inside its
+        projected outline (pixels within one of the outline excepted, and up to
+        ``max_hidden`` of the rest, for the rasteriser's rounding).
+        """
         seg = self.render_segmentation()
         counts = np.bincount(seg[seg >= 0].ravel(), minlength=self.model.ngeom)
         camera = self.camera_pose()
@@ -187,7 +211,8 @@ class SimulatedWorld:
             body = self.data.body(f"obj{i}")
             pose = Pose(body.xpos.copy(), body.xquat.copy())
             for j, face in enumerate(shape.faces):
-                pixels = int(counts[self.face_geom(i, j)])
+                geom = self.face_geom(i, j)
+                pixels = int(counts[geom])
                 if pixels == 0:
                     continue
                 corners = pose.apply(face.corners())
@@ -208,9 +233,10 @@ class SimulatedWorld:
                         np.dot(uv[:, 0], np.roll(uv[:, 1], 1))
                         - np.dot(uv[:, 1], np.roll(uv[:, 0], 1))
                     )
+                    unhidden = inside and _hidden_share(seg, uv, geom) <= max_hidden
                 else:
-                    inside, area = False, float("inf")
-                complete = bool(facing and in_range and inside and pixels >= min_fraction * area)
+                    unhidden, area = False, float("inf")
+                complete = bool(facing and in_range and unhidden)
                 out.append(FaceSighting(i, j, pixels, float(area), complete))
         return out
 
