@@ -368,3 +368,29 @@ def test_unit_propagation_follows_a_chain_from_what_was_learnt():
     assert (c, True) in propagate(t, learnt, learnt)
     assert (c, True) in propagate(t, learnt)
     assert propagate(t, frozenset({(c, False)})) >= {(b, False), (a, False)}
+
+
+def test_online_runs_in_two_processes_reach_the_goal_in_every_hidden_state(tmp_path):
+    """Hidden states shared out among forked processes: each run comes back, in order,
+    as it would in one process (the runs are deterministic: the same trace each)."""
+    from kbsearch.planning.contingent import run_hidden_states
+
+    problem = load("doors/doors5")
+    states = problem.hidden[:6]
+    t = compile_problem(problem)
+    one = run_hidden_states(t, problem, states, FastDownward(), jobs=1)
+    two = run_hidden_states(compile_problem(problem), problem, states, FastDownward(), jobs=2)
+    assert all(r.solved for r in one + two)
+    assert [r.trace for r in two] == [r.trace for r in one]
+    done = run_cli(
+        "plan",
+        str(CLG / "doors" / "doors5" / "d.pddl"),
+        str(CLG / "doors" / "doors5" / "p.pddl"),
+        "--max-hidden",
+        "4",
+        "--jobs",
+        "2",
+        "--json",
+    )
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["hidden_states"] == 4

@@ -51,6 +51,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
         planner=make_planner(args.planner, args.time_limit),
         max_hidden=args.max_hidden,
         out=args.out,
+        jobs=args.jobs,
     )
     if args.json:
         print(json.dumps(summary.as_dict()))
@@ -299,6 +300,9 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--planner", choices=["fd", "ff"], default="fd")
     plan.add_argument(
         "--time-limit", type=float, default=60.0, metavar="S", help="per planner call"
+    )
+    plan.add_argument(
+        "--jobs", type=int, default=1, metavar="N", help="processes for the online runs"
     )
     plan.add_argument("--out", type=Path, metavar="DIR")
     plan.add_argument("--json", action="store_true", help="print one JSON object")

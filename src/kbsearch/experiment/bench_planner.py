@@ -2,14 +2,15 @@
 
 Online mode on every instance, for the first 20 hidden states (drawn from
 the belief, seeded, where an instance lists none); offline mode on the
-small instances the planner issue names. Instances run in parallel
-processes; the results file is rewritten after each one, so an
-interrupted run keeps what it finished.
+small instances the planner issue names. Instances run one after another,
+each with the machine to itself: an online one shares its hidden states
+among ``jobs`` processes, so its time is the wall time of solving them all
+here. The results file is rewritten after each instance, so an interrupted
+run keeps what it finished.
 """
 
 import statistics
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 import numpy as np
@@ -37,7 +38,9 @@ def instances(root: Path) -> list[Path]:
     return sorted(p.parent for p in root.glob("*/*/p.pddl"))
 
 
-def run_instance(folder: Path, mode: str, hidden_states: int, time_limit: float) -> dict:
+def run_instance(
+    folder: Path, mode: str, hidden_states: int, time_limit: float, jobs: int = 1
+) -> dict:
     """Solve one instance in one mode; return its row."""
     hidden = folder / "hidden.pddl"
     start = time.perf_counter()
@@ -50,6 +53,7 @@ def run_instance(folder: Path, mode: str, hidden_states: int, time_limit: float)
             planner=FastDownward(time_limit=time_limit),
             max_hidden=hidden_states,
             rng=np.random.default_rng(0),
+            jobs=jobs,
         )
         row = summary.as_dict()
     except Exception as error:  # noqa: BLE001 - a failed instance is a result, not a crash
@@ -90,7 +94,7 @@ def planner_start_up_s(repeats: int = 5) -> dict[str, float]:
 
 def run(
     out: Path | None = None,
-    jobs: int = 2,
+    jobs: int = 2,  # processes for one online instance's hidden states
     hidden_states: int = 20,
     time_limit: float = 60.0,
     names: list[str] | None = None,
@@ -134,12 +138,8 @@ def run(
         }
 
     began = time.perf_counter()
-    with ProcessPoolExecutor(max_workers=jobs) as pool:
-        futures = [
-            pool.submit(run_instance, f, mode, hidden_states, time_limit) for f, mode in tasks
-        ]
-        for future in as_completed(futures):
-            rows.append(future.result())
-            if out is not None:
-                write_results(out, "planner", figures())
+    for folder, mode in tasks:
+        rows.append(run_instance(folder, mode, hidden_states, time_limit, jobs))
+        if out is not None:
+            write_results(out, "planner", figures())
     return figures()

@@ -1,19 +1,22 @@
 """Solve a contingent problem from its files: what ``kbsearch plan`` and the benchmark run.
 
-Online mode runs the K-replanner on each hidden state tried; offline mode
-builds the whole branching plan and validates it. Both write the compiled
-PDDL, the plans and a log to the output folder when one is given.
+Online mode runs the K-replanner on each hidden state tried, in ``jobs``
+processes at once; offline mode builds the whole branching plan and
+validates it. Both write the compiled PDDL, the plans and a log to the
+output folder when one is given.
 """
 
 import json
 import logging
+import multiprocessing
 import time
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from kbsearch.errors import PddlError
+from kbsearch.errors import PddlError, PlannerError
 from kbsearch.files import write_text_atomically
 from kbsearch.planning import execution
 from kbsearch.planning.grounding import ground
@@ -61,6 +64,40 @@ def hidden_states(problem, limit: int, rng: np.random.Generator):
     return [s - problem.known for s in execution.sample_initial_states(problem, rng, limit)]
 
 
+def run_hidden_states(translation, problem, states: list, planner, jobs: int = 1) -> list:
+    """Run the K-replanner on each hidden state; return their OnlineRuns, in order.
+
+    One process keeps one :class:`Replanner`, so runs there share the plans they
+    have in common. With ``jobs`` > 1 the states are shared out among forked
+    processes, which inherit the compiled problem rather than pickle it, and
+    the first plan, which every run starts with.
+    """
+    replanner = Replanner(translation, planner)
+    if jobs <= 1 or len(states) <= 1:
+        return [run_online(translation, execution.HiddenState(problem, h), replanner) for h in states]
+    try:
+        replanner.plan(translation.initial())
+    except PlannerError:
+        pass  # every run will meet it, and say so
+    global _worker
+    _worker = (translation, problem, replanner)
+    try:
+        context = multiprocessing.get_context("fork")
+        with ProcessPoolExecutor(min(jobs, len(states)), mp_context=context) as pool:
+            # In runs, not one by one: neighbouring listed states share more plans.
+            return list(pool.map(_run_one, states, chunksize=-(-len(states) // jobs)))
+    finally:
+        _worker = None
+
+
+_worker = None  # (translation, problem, replanner) of a forked online worker
+
+
+def _run_one(hidden):
+    translation, problem, replanner = _worker
+    return run_online(translation, execution.HiddenState(problem, hidden), replanner)
+
+
 def solve_files(
     domain_file: Path,
     problem_file: Path,
@@ -72,12 +109,14 @@ def solve_files(
     out: Path | None = None,
     rng: np.random.Generator | None = None,
     validation_samples: int = 200,
+    jobs: int = 1,
 ) -> Summary:
     """Read, compile and solve a contingent problem.
 
     Args:
         planner: a back end from :mod:`kbsearch.planning.planners`.
         rng: draws hidden states when none are listed, and validation samples.
+        jobs: processes for the online runs (offline mode plans in one).
     """
     if mode not in ("online", "offline"):
         raise PddlError(str(problem_file), 0, 0, "mode online or offline", mode)
@@ -98,11 +137,7 @@ def solve_files(
         write_text_atomically(out / "compiled-domain.pddl", write_domain(task))
         write_text_atomically(out / "compiled-problem.pddl", write_problem(task, task_start))
     if mode == "online":
-        replanner = Replanner(translation, planner)
-        runs = [
-            run_online(translation, execution.HiddenState(ground_problem, hidden), replanner)
-            for hidden in states
-        ]
+        runs = run_hidden_states(translation, ground_problem, states, planner, jobs)
         for number, run in enumerate(runs):
             log.append(
                 f"hidden state {number}: {'solved' if run.solved else 'failed'} in "

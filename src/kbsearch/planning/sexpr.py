@@ -7,6 +7,7 @@ PDDL is case-insensitive.
 """
 
 import re
+from bisect import bisect_right
 
 from kbsearch.errors import PddlError
 
@@ -43,11 +44,8 @@ def parse(text: str, source: str) -> SList:
     line_starts = [0] + [m.end() for m in re.finditer("\n", text)]
 
     def where(offset: int) -> tuple[int, int]:
-        lo, hi = 0, len(line_starts)
-        while hi - lo > 1:
-            mid = (lo + hi) // 2
-            lo, hi = (mid, hi) if line_starts[mid] <= offset else (lo, mid)
-        return lo + 1, offset - line_starts[lo] + 1
+        line = bisect_right(line_starts, offset)
+        return line, offset - line_starts[line - 1] + 1
 
     stack: list[SList] = []
     top: SList | None = None
