@@ -2,11 +2,13 @@
 
 Poses are drawn at random from the free floor of the paper's scenarios,
 looking at random headings, with depth noise on. A ground-truth face counts
-when it is fully visible and at least 30 pixels across: its image, a
-quadrilateral, is 30 pixels wide in its narrowest direction (a top face seen
-at a grazing angle has long edges in the image but is a thin sliver). A complete detection is correct when its corners lie within
-10 cm of a true face of its colour (after the best cyclic shift); recall is
-the share of counted true faces that a correct complete detection found.
+when it is fully visible (:meth:`SimulatedWorld.visible_faces`) and at least
+30 pixels across: its image, a quadrilateral, is 30 pixels wide in its
+narrowest direction (a top face seen at a grazing angle has long edges in
+the image but is a thin sliver). A complete detection is correct when its
+corners lie within 10 cm of a true face of its colour (after the best cyclic
+shift); recall is the share of counted true faces that a correct complete
+detection found.
 """
 
 import statistics

@@ -74,7 +74,9 @@ def run_hidden_states(translation, problem, states: list, planner, jobs: int = 1
     """
     replanner = Replanner(translation, planner)
     if jobs <= 1 or len(states) <= 1:
-        return [run_online(translation, execution.HiddenState(problem, h), replanner) for h in states]
+        return [
+            run_online(translation, execution.HiddenState(problem, h), replanner) for h in states
+        ]
     try:
         replanner.plan(translation.initial())
     except PlannerError:
