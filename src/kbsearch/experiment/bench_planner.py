@@ -131,6 +131,8 @@ def run(
             "planner_s": planner_s,
             "planner_start_up_s": start_up["sas"],
             "translator_start_up_s": start_up["pddl"],
+            # Start-up and planner seconds are summed over an instance's processes, and
+            # so, with jobs > 1, are shares of its wall time that can add up past 1.
             "start_up_share_of_time": calls * start_up["sas"] / total if total else None,
             "planner_share_of_time": planner_s / total if total else None,
             "wall_s": time.perf_counter() - began,
