@@ -122,8 +122,8 @@ def width_across(polygon: np.ndarray) -> float:
     edges = np.roll(p, -1, axis=0) - p
     lengths = np.linalg.norm(edges, axis=1)
     keep = lengths > 1e-12
-    normals = np.stack([-edges[keep, 1], edges[keep, 0]], axis=1) / lengths[keep, None]
     if not keep.any():
         return 0.0
+    normals = np.stack([-edges[keep, 1], edges[keep, 0]], axis=1) / lengths[keep, None]
     reach = np.abs(p @ normals.T - np.sum(p[keep] * normals, axis=1))  # (vertex, edge)
     return float(reach.max(axis=0).min())
