@@ -347,6 +347,28 @@ def test_search_out_of_time_is_its_own_error():
         FastDownward(time_limit=1, memory_limit_mb=4096).solve_sas(toggles_task(40))
 
 
+def test_ehc_that_runs_out_of_its_second_hands_over_to_gbfs(tmp_path):
+    """EHC has EHC_SECONDS of CPU; when it times out, a second Fast Downward run does
+    GBFS alone. Here EHC is made to time out at once; GBFS (real) plans."""
+    from kbsearch.planning.planners import FF_SEARCH
+
+    class StallingEhc(FastDownward):
+        searches: list = []
+
+        def _run(self, command, files, stdin=None, seconds=None):
+            self.searches.append(command[-1])
+            if command[-1] == FF_SEARCH:
+                raise PlannerTimeout("EHC wandered a plateau")
+            return super()._run(command, files, stdin, seconds)
+
+    t = translate(tiny(tmp_path))
+    knowledge = initial_knowledge(t) | {(pddl.Atom("open"), True)}
+    planner = StallingEhc(time_limit=10)
+    plan = planner.solve_sas(SasTask(t).text(knowledge)).actions
+    assert plan in (("act_go_a_b",), ("act_crawl_a_b",))  # GBFS does not weigh costs
+    assert planner.searches == [FF_SEARCH, "lazy_greedy([hff], preferred=[hff])"]
+
+
 def test_unit_propagation_follows_a_chain_from_what_was_learnt():
     from kbsearch.planning.grounding import GroundProblem
     from kbsearch.planning.translation import propagate
