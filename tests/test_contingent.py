@@ -353,7 +353,9 @@ def test_ehc_that_runs_out_of_its_second_hands_over_to_gbfs(tmp_path):
     from kbsearch.planning.planners import FF_SEARCH
 
     class StallingEhc(FastDownward):
-        searches: list = []
+        def __init__(self, time_limit):
+            super().__init__(time_limit)
+            self.searches = []
 
         def _run(self, command, files, stdin=None, seconds=None):
             self.searches.append(command[-1])
