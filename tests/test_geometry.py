@@ -7,6 +7,7 @@ from hypothesis import strategies as st
 from kbsearch.geometry import (
     Pose,
     Pose2D,
+    inside_convex,
     matrix_to_quaternion,
     pose_from_2d,
     quaternion_to_matrix,
@@ -64,3 +65,10 @@ def test_width_across_is_the_narrowest_extent_not_the_shortest_edge():
     sliver = np.array([[0, 0], [10, 0], [12, 2], [2, 2]], float)
     assert np.isclose(width_across(sliver), 2.0)
     assert np.isclose(width_across(np.roll(sliver[::-1], 1, axis=0)), 2.0)  # either winding
+
+
+def test_inside_convex_with_an_inset_and_either_winding():
+    square = np.array([[0, 0], [4, 0], [4, 4], [0, 4]], float)
+    points = np.array([[2, 2], [0.5, 2], [3.8, 3.8], [5, 2]], float)
+    assert inside_convex(square, points).tolist() == [True, True, True, False]
+    assert inside_convex(square[::-1], points, inset=1.0).tolist() == [True, False, False, False]

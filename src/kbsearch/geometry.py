@@ -111,6 +111,19 @@ def rigid_fit(model: np.ndarray, observed: np.ndarray) -> RigidFit:
     return RigidFit(Pose(t, matrix_to_quaternion(r)), residual)
 
 
+def _edge_normals(polygon: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The unit normals (E, 2) of a polygon's edges, turned to its inside, and the
+    first vertex (E, 2) of each; edges of no length are left out."""
+    edges = np.roll(polygon, -1, axis=0) - polygon
+    lengths = np.linalg.norm(edges, axis=1)
+    keep = lengths > 1e-12
+    normals = np.stack([-edges[keep, 1], edges[keep, 0]], axis=1) / lengths[keep, None]
+    area2 = np.dot(polygon[:, 0], np.roll(polygon[:, 1], -1)) - np.dot(
+        polygon[:, 1], np.roll(polygon[:, 0], -1)
+    )
+    return (normals if area2 >= 0 else -normals), polygon[keep]
+
+
 def width_across(polygon: np.ndarray) -> float:
     """The narrowest width of a convex polygon: for each edge, how far the polygon
     reaches from the edge's line; the least of those.
@@ -119,11 +132,19 @@ def width_across(polygon: np.ndarray) -> float:
         polygon: (N, 2) vertices in order, N >= 3 (pixels, say).
     """
     p = np.asarray(polygon, dtype=float)
-    edges = np.roll(p, -1, axis=0) - p
-    lengths = np.linalg.norm(edges, axis=1)
-    keep = lengths > 1e-12
-    if not keep.any():
+    normals, starts = _edge_normals(p)
+    if not len(normals):
         return 0.0
-    normals = np.stack([-edges[keep, 1], edges[keep, 0]], axis=1) / lengths[keep, None]
-    reach = np.abs(p @ normals.T - np.sum(p[keep] * normals, axis=1))  # (vertex, edge)
+    reach = np.abs(p @ normals.T - np.sum(starts * normals, axis=1))  # (vertex, edge)
     return float(reach.max(axis=0).min())
+
+
+def inside_convex(polygon: np.ndarray, points: np.ndarray, inset: float = 0.0) -> np.ndarray:
+    """(M,) bool: which ``points`` (M, 2) lie inside a convex ``polygon`` (N, 2), at
+    least ``inset`` in from each of its edges. Either winding."""
+    p = np.asarray(polygon, dtype=float)
+    normals, starts = _edge_normals(p)
+    if not len(normals):
+        return np.zeros(len(points), bool)
+    depth = np.asarray(points, dtype=float) @ normals.T - np.sum(starts * normals, axis=1)
+    return (depth >= inset).all(axis=1)

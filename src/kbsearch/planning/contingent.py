@@ -72,27 +72,25 @@ def run_hidden_states(translation, problem, states: list, planner, jobs: int = 1
     processes, which inherit the compiled problem rather than pickle it, and
     the first plan, which every run starts with.
     """
-    replanner = Replanner(translation, planner)
-    if jobs <= 1 or len(states) <= 1:
-        return [
-            run_online(translation, execution.HiddenState(problem, h), replanner) for h in states
-        ]
-    try:
-        replanner.plan(translation.initial())
-    except PlannerError:
-        pass  # every run will meet it, and say so
     global _worker
-    _worker = (translation, problem, replanner)
+    _worker = (translation, problem, Replanner(translation, planner))
     try:
+        workers = min(jobs, len(states))
+        if workers <= 1:
+            return [_run_one(hidden) for hidden in states]
+        try:
+            _worker[2].plan(translation.initial())
+        except PlannerError:
+            pass  # every run will meet it, and say so
         context = multiprocessing.get_context("fork")
-        with ProcessPoolExecutor(min(jobs, len(states)), mp_context=context) as pool:
+        with ProcessPoolExecutor(workers, mp_context=context) as pool:
             # In runs, not one by one: neighbouring listed states share more plans.
-            return list(pool.map(_run_one, states, chunksize=-(-len(states) // jobs)))
+            return list(pool.map(_run_one, states, chunksize=-(-len(states) // workers)))
     finally:
         _worker = None
 
 
-_worker = None  # (translation, problem, replanner) of a forked online worker
+_worker = None  # (translation, problem, replanner) of the online runs, for forked workers
 
 
 def _run_one(hidden):

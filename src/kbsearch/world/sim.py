@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from kbsearch.geometry import Pose, Pose2D, matrix_to_quaternion
+from kbsearch.geometry import Pose, Pose2D, inside_convex, matrix_to_quaternion
 from kbsearch.robot import FollowResult, Intrinsics, RGBDFrame
 from kbsearch.shapes import ShapeLibrary
 from kbsearch.world.mjcf import build_mjcf
@@ -26,12 +26,7 @@ def _hidden_share(seg: np.ndarray, uv: np.ndarray, geom: int, inset: float = 1.0
     lo = np.maximum(np.floor(uv.min(axis=0)).astype(int), 0)
     hi = np.minimum(np.ceil(uv.max(axis=0)).astype(int), [seg.shape[1], seg.shape[0]])
     us, vs = np.meshgrid(np.arange(lo[0], hi[0]) + 0.5, np.arange(lo[1], hi[1]) + 0.5)
-    edges = np.roll(uv, -1, axis=0) - uv
-    turn = np.sign(edges[0, 0] * edges[1, 1] - edges[0, 1] * edges[1, 0]) or 1.0
-    normals = turn * np.stack([-edges[:, 1], edges[:, 0]], axis=1)
-    normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
-    points = np.stack([us.ravel(), vs.ravel()], axis=1)
-    inner = ((points @ normals.T - np.sum(uv * normals, axis=1)) >= inset).all(axis=1)
+    inner = inside_convex(uv, np.stack([us.ravel(), vs.ravel()], axis=1), inset)
     if not inner.any():
         return 0.0
     shown = seg[lo[1] : hi[1], lo[0] : hi[0]].ravel()[inner]
