@@ -28,6 +28,27 @@ def test_points_favour_the_face_to_be_seen_whole():
     assert plain[0].weight < points[0].weight
 
 
+def test_a_face_to_be_seen_whole_counts_once():
+    """A second look at a face tells nothing the first did not: with one face, only the
+    first point chosen has its bonus; with two, the first two points see one each."""
+    from kbsearch.inspection import InspectionSettings
+
+    bonus = InspectionSettings().disambiguating_weight * 100.0
+    voxels = VoxelMap((9.0, 7.0))
+    here = Pose2D(1.0, 1.0, 0.0)
+    one = inspection_points(np.random.default_rng(0), voxels, here, targets=[FACE])
+    assert [p.weight > bonus for p in one] == [True, False, False, False, False]
+    # The same face near the far wall, facing -y, into the room.
+    other = np.array([[1.35, 6.0, 0.0], [1.65, 6.0, 0.0], [1.65, 6.0, 0.4], [1.35, 6.0, 0.4]])
+    two = inspection_points(np.random.default_rng(0), voxels, here, targets=[FACE, other])
+    assert [p.weight > bonus for p in two] == [True, True, False, False, False]
+    sees = [
+        (sees_whole(p.pose, FACE, DEFAULT_ROBOT), sees_whole(p.pose, other, DEFAULT_ROBOT))
+        for p in two[:2]
+    ]
+    assert sorted(sees) == [(False, True), (True, False)]
+
+
 def test_an_unreachable_point_is_dropped_with_a_log_line(caplog):
     kb = KnowledgeBase()
     library = queries.shape_library(kb)
@@ -90,7 +111,7 @@ def test_points_look_away_from_known_objects():
     settings = InspectionSettings()
     rays, ranges = cone_rays(DEFAULT_ROBOT, settings)
     facing = Pose2D(1.0, 1.0, 0.0)
-    args = (voxels, [], rays, ranges, DEFAULT_ROBOT, settings)
+    args = (voxels, rays, ranges, DEFAULT_ROBOT, settings)
     assert weigh(facing, voxels, crate, *args[1:]) < weigh(facing, voxels, (), *args[1:])
     away = Pose2D(1.0, 1.0, np.pi / 2)  # the crate is out of this cone: no difference
     assert weigh(away, voxels, crate, *args[1:]) == weigh(away, voxels, (), *args[1:])

@@ -4,10 +4,13 @@ Candidates are drawn uniformly over the reachable floor (free or unknown),
 each with a heading. A candidate's weight sums its view cone: each voxel
 that is occupied or unknown counts positively, a voxel inside an object the
 KB already holds counts negatively (do not look again at what is found),
-and a voxel of the best disambiguating face counts a great deal. Rays stop
-at the first occupied voxel. The top N, kept apart by a minimum separation,
-become the inspection points. The very first set, before anything is
-known, is drawn at random over the AoI, as in the paper.
+and seeing a target face whole (the best disambiguating face, or a face
+seen in part) counts a great deal. Rays stop at the first occupied voxel.
+N points, kept apart by a minimum separation, are chosen one at a time,
+the best first; a target face counts only for the first point that sees
+it, so five points do not queue for one face while another goes unseen.
+The very first set, before anything is known, is drawn at random over the
+AoI, as in the paper.
 """
 
 from dataclasses import dataclass
@@ -75,20 +78,17 @@ def weigh(
     pose: Pose2D,
     voxels: VoxelMap,
     boxes,
-    targets: list[np.ndarray],
     rays,
     ranges,
     spec: RobotSpec,
     settings: InspectionSettings,
     structure: np.ndarray | None = None,
-    occupied: np.ndarray | None = None,
 ) -> float:
-    """The weight of one candidate's view cone.
+    """The weight of one candidate's view cone, without the target faces it sees.
 
     Args:
         boxes: the :func:`object_boxes` of the objects the KB holds.
         structure: (nx, ny) columns of walls and containers, whose voxels weigh nothing.
-        occupied: (nx, ny, nz) occupied voxels, which may hide a target face.
     """
     points = cone_points(pose, rays, ranges, spec.camera_height)
     shape = points.shape
@@ -110,9 +110,6 @@ def weigh(
     if boxes:
         inside = inside_boxes(flat, boxes).reshape(shape[:2])
         weight += settings.known_object_weight * float((visible & inside).sum())
-    for corners in targets:
-        if _sees_target(pose, corners, spec, occupied, voxels.resolution):
-            weight += settings.disambiguating_weight * 100.0
     return weight
 
 
@@ -305,36 +302,44 @@ def inspection_points(
     candidates = [Pose2D(float(x), float(y), float(t)) for (x, y), t in zip(xy, yaws, strict=True)]
     if first:
         weights = rng.random(len(candidates))
+        tells = [frozenset()] * len(candidates)
     else:
         rays, ranges = cone_rays(spec, settings)
         top = int(np.ceil(settings.structure_height / voxels.resolution))
         structure = occupied[:, :, top:].any(axis=2)
         boxes = object_boxes(objects)
         weights = np.array(
-            [
-                weigh(
-                    p,
-                    voxels,
-                    boxes,
-                    list(targets),
-                    rays,
-                    ranges,
-                    spec,
-                    settings,
-                    structure,
-                    occupied,
-                )
-                for p in candidates
-            ]
+            [weigh(p, voxels, boxes, rays, ranges, spec, settings, structure) for p in candidates]
         )
-    chosen: list[InspectionPoint] = []
-    for i in np.argsort(-weights):
-        p = candidates[i]
-        if all(np.hypot(p.x - q.pose.x, p.y - q.pose.y) >= settings.min_separation for q in chosen):
-            telling = not first and any(
-                _sees_target(p, corners, spec, occupied, voxels.resolution) for corners in targets
+        tells = [
+            frozenset(
+                k
+                for k, corners in enumerate(targets)
+                if _sees_target(p, corners, spec, occupied, voxels.resolution)
             )
-            chosen.append(InspectionPoint(p, float(weights[i]), telling))
-        if len(chosen) == settings.count:
-            break
+            for p in candidates
+        ]
+    return _choose(candidates, weights, tells, settings)
+
+
+def _choose(candidates, weights, tells, settings: InspectionSettings) -> list[InspectionPoint]:
+    """The ``settings.count`` best candidates, kept apart, chosen one at a time.
+
+    A target face counts only for the first point chosen that sees it whole: a second
+    look at a face adds nothing a first did not, so the bonus goes to the faces no point
+    chosen yet tells.
+    """
+    bonus = settings.disambiguating_weight * 100.0
+    told: set[int] = set()
+    chosen: list[InspectionPoint] = []
+    open_ = np.ones(len(candidates), bool)
+    while len(chosen) < settings.count and open_.any():
+        gain = np.array([w + bonus * len(t - told) for w, t in zip(weights, tells, strict=True)])
+        i = int(np.argmax(np.where(open_, gain, -np.inf)))
+        p = candidates[i]
+        chosen.append(InspectionPoint(p, float(gain[i]), bool(tells[i])))
+        told |= tells[i]
+        for j, q in enumerate(candidates):
+            if open_[j] and np.hypot(p.x - q.x, p.y - q.y) < settings.min_separation:
+                open_[j] = False
     return chosen
