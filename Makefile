@@ -34,7 +34,7 @@ test:
 	$(VENV)/bin/pytest -q
 
 test-prolog:
-	swipl -g run_tests -t halt kb/tests.pl
+	swipl -g kb_test_all -t halt kb/tests.pl
 
 bench:
 	$(VENV)/bin/kbsearch bench all

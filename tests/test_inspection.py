@@ -49,6 +49,24 @@ def test_a_face_to_be_seen_whole_counts_once():
     assert sorted(sees) == [(False, True), (True, False)]
 
 
+def test_a_face_no_camera_can_see_gives_way_to_the_next():
+    """A face against the AoI's wall, facing it, has no viewpoint: the target's next
+    alternative, which can be seen, draws the point instead."""
+    from kbsearch.inspection import InspectionSettings
+
+    bonus = InspectionSettings().disambiguating_weight * 100.0
+    walled = np.array([[8.9, 3.35, 0.0], [8.9, 3.65, 0.0], [8.9, 3.65, 0.4], [8.9, 3.35, 0.4]])
+    voxels = VoxelMap((9.0, 7.0))
+    points = inspection_points(
+        np.random.default_rng(0), voxels, Pose2D(1.0, 1.0, 0.0), targets=[(walled, FACE)]
+    )
+    assert points[0].weight > bonus and sees_whole(points[0].pose, FACE, DEFAULT_ROBOT)
+    alone = inspection_points(
+        np.random.default_rng(0), voxels, Pose2D(1.0, 1.0, 0.0), targets=[(walled,)]
+    )
+    assert all(p.weight < bonus for p in alone)
+
+
 def test_an_unreachable_point_is_dropped_with_a_log_line(caplog):
     kb = KnowledgeBase()
     library = queries.shape_library(kb)

@@ -26,6 +26,17 @@ ONE_OBJECT = {
     "obstacles": [{"size": [2.0, 0.6, 1.0], "pose": [2.0, 6.0, 0.0]}],
 }
 
+# The target and a twin that shares its blue back, which the robot sees first.
+TWINS = {
+    **ONE_OBJECT,
+    "name": "twins",
+    "robot": [1.5, 3.5, 0.0],
+    "objects": [
+        {"shape": "TargetBox", "pose": [4.5, 3.5, 0.0]},
+        {"shape": "TwinOrange", "pose": [7.5, 1.2, 1.5708]},
+    ],
+}
+
 
 @pytest.fixture
 def one_object(tmp_path):
@@ -210,6 +221,47 @@ def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
         assert "forgot" in " ".join(ctx.record.events)
 
 
+def test_a_target_candidate_the_plan_did_not_know_ends_the_round(tmp_path):
+    """The round's plan was made before the target could be anywhere; a capture that
+    shows the twins' shared blue back (the target may be there) ends it."""
+    from kbsearch.belief import Belief
+    from kbsearch.loading import open_scenario
+    from kbsearch.mapping import VoxelMap
+    from kbsearch.mission.context import MissionContext
+    from kbsearch.mission.strategies import RobotEnvironment
+    from kbsearch.perception import FaceDetector
+    from kbsearch.planning.search import SearchProblem
+    from kbsearch.world.sim import SimulatedWorld
+    from kbsearch.world.spec import DEFAULT_ROBOT
+
+    path = tmp_path / "twins.yaml"
+    path.write_text(yaml.safe_dump(TWINS))
+    loaded = open_scenario(path)
+    rng = np.random.default_rng(0)
+    with SimulatedWorld(loaded.scenario, loaded.library, loaded.palette, rng) as world:
+        voxels = VoxelMap(loaded.scenario.aoi)
+        belief = Belief(loaded.kb, loaded.library, "TargetBox", loaded.scenario.aoi, voxels=voxels)
+        ctx = MissionContext(
+            world,
+            DEFAULT_ROBOT,
+            belief,
+            voxels,
+            FaceDetector(loaded.palette, rng),
+            Pose2D(4.5, 3.5, 0.0),
+            600,
+            True,
+            rng,
+        )
+        problem = SearchProblem("before", (world.pose(), Pose2D(4.0, 6.0, 0.0)), (), (), 1, ())
+        environment = RobotEnvironment(ctx, problem)
+        assert not environment.finished()
+        ctx.sense()
+        assert ctx.outcome is None and belief.target_candidates()
+        assert environment.finished()
+        assert any("which the round's plan did not know" in e for e in ctx.record.events)
+        assert not RobotEnvironment(ctx, problem).finished()  # a new round knows it
+
+
 @pytest.mark.slow
 def test_the_planned_run_sees_the_telling_faces_before_it_settles(tmp_path):
     """From the start the robot sees only the target's blue back, which the twins share.
@@ -219,16 +271,7 @@ def test_the_planned_run_sees_the_telling_faces_before_it_settles(tmp_path):
     from kbsearch.kb import KnowledgeBase
 
     path = tmp_path / "twins.yaml"
-    scenario = {
-        **ONE_OBJECT,
-        "name": "twins",
-        "robot": [1.5, 3.5, 0.0],
-        "objects": [
-            {"shape": "TargetBox", "pose": [4.5, 3.5, 0.0]},
-            {"shape": "TwinOrange", "pose": [7.5, 1.2, 1.5708]},
-        ],
-    }
-    path.write_text(yaml.safe_dump(scenario))
+    path.write_text(yaml.safe_dump(TWINS))
     out = tmp_path / "run"
     result = run_mission(MissionConfig(path, "planned", seed=2, out=out, time_limit=900))
     assert result["outcome"] == "found", result["error"]

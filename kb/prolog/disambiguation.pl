@@ -1,6 +1,7 @@
 :- module(kb_disambiguation,
           [ disambiguating_face/4,      % +Targets, +Distractors, -Face, -Placements
             disambiguating_face/5,      % +Targets, +Distractors, -Face, -Lacking, -Placements
+            disambiguating_faces/3,     % +Targets, +Distractors, -Ranked
             face_observed_on/2,         % +Object, ?Face
             object_lacks_face/3         % +Distractor, +Object, +Face
           ]).
@@ -10,7 +11,9 @@
 Given the candidate target objects (all of the target's shape, in one or
 more poses) and the candidate distractors around them, the best
 disambiguating face is the unobserved face of the target that the most
-distractors lack (Section II.3 of the paper). A distractor _lacks_ a face
+distractors lack (Section II.3 of the paper). The best face may be one
+no camera can see (it faces a wall), so the others that some distractor
+lacks are ranked after it. A distractor _lacks_ a face
 of a target candidate when it has no face of the same colour and size in
 the same place in the world, facing the same way. Seeing that face, or
 seeing that it is not there, removes those distractors.
@@ -18,7 +21,7 @@ seeing that it is not there, removes those distractors.
 
 :- use_module(library(semweb/rdf11)).
 :- use_module(library(error), [must_be/2]).
-:- use_module(library(lists), [member/2, max_member/2]).
+:- use_module(library(lists), [member/2]).
 :- use_module(library(apply), [include/3]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(poses, [point_distance/3, vector_dot/3]).
@@ -58,14 +61,31 @@ disambiguating_face(Targets, Distractors, Face, Placements) :-
     disambiguating_face(Targets, Distractors, Face, _, Placements).
 
 disambiguating_face(Targets, Distractors, Face, Lacking, Placements) :-
+    disambiguating_faces(Targets, Distractors, [face(Face, Lacking, Placements)|_]).
+
+%!  disambiguating_faces(+Targets, +Distractors, -Ranked) is det.
+%
+%   Ranked is a list face(Face, Lacking, Placements), the best first as
+%   disambiguating_face/5 chooses, of every unobserved face of the target
+%   that some distractor lacks. Empty when there is none.
+
+disambiguating_faces(Targets, Distractors, Ranked) :-
     must_be(list(atom), Targets),
     must_be(list(atom), Distractors),
     target_shape(Targets, Shape),
-    findall(score(Lacking0, Area, Face0),
-            face_score(Shape, Targets, Distractors, Face0, Lacking0, Area),
+    findall(score(Lacking, Area, Face),
+            ( face_score(Shape, Targets, Distractors, Face, Lacking, Area),
+              Lacking > 0
+            ),
             Scores),
-    max_member(score(Lacking, _, Face), Scores),
-    Lacking > 0,
+    sort(0, @>=, Scores, Best),
+    findall(face(Face, Lacking, Placements),
+            ( member(score(Lacking, _, Face), Best),
+              face_placements(Targets, Face, Placements)
+            ),
+            Ranked).
+
+face_placements(Targets, Face, Placements) :-
     findall(T-Pose,
             ( member(T, Targets),
               \+ face_observed_on(T, Face),

@@ -53,6 +53,24 @@ test(each_target_pose_counts_its_distractor_pairs, Lacking == 4) :-
     disambiguating_face([T1, T2], [D1, D2], _, Lacking, Placements),
     length(Placements, 2).
 
+test(faces_ranked_best_first) :-
+    rdf_global_id(shape:'TargetBox_right', Right),
+    place('TargetBox', 2.0, 3.0, 0.0, T),
+    place('TwinOrange', 2.0, 3.0, 0.0, D1),
+    place('RedPost', 2.1, 3.0, 0.0, D2),
+    seen_front([T, D1, D2]),
+    disambiguating_faces([T], [D1, D2], Ranked),
+    Ranked = [face(Right, 2, [T-_]), face(Next, N, _)|_],
+    Next \== Right,
+    N >= 1, N =< 2,
+    findall(L, member(face(_, L, _), Ranked), Ls),
+    msort(Ls, Ascending),
+    reverse(Ascending, Ls).
+
+test(no_face_lacked_ranks_none, Ranked == []) :-
+    place('TargetBox', 2.0, 3.0, 0.0, T),
+    disambiguating_faces([T], [], Ranked).
+
 test(mixed_target_shapes, error(domain_error(one_target_shape, _))) :-
     place('TargetBox', 2.0, 3.0, 0.0, T),
     place('RedPost', 2.0, 3.0, 0.0, D),

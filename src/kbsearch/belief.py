@@ -192,24 +192,34 @@ class Belief:
         pose = queries.term_pose(row["P"])
         return Pose2D(float(pose.position[0]), float(pose.position[1]), _yaw(pose))
 
-    def face_targets(self, recent: int = 12) -> list[np.ndarray]:
-        """World corners (4, 3) of faces worth seeing whole: the best disambiguating face
-        of each target candidate, and the latest faces seen only in part."""
-        out = []
-        hint = self.disambiguation()
-        if hint is not None:
+    def target_candidates(self) -> list[Pose2D]:
+        """Where the target may be: its floor pose in each scene that holds it."""
+        rows = self.kb.ask(
+            "scene_object(_, O), object_shape(O, %p), object_pose(O, P)", self.target_iri
+        )
+        poses = [queries.term_pose(r["P"]) for r in rows]
+        return [Pose2D(float(p.position[0]), float(p.position[1]), _yaw(p)) for p in poses]
+
+    def face_targets(self, recent: int = 12, ranked: int = 3) -> list[tuple[np.ndarray, ...]]:
+        """Faces worth seeing whole, each as world corners (4, 3) of its alternatives, the
+        best first: for each target candidate, up to ``ranked`` of its disambiguating
+        faces (the best may face a wall); and the latest faces seen only in part."""
+        faces: dict[str, list[np.ndarray]] = {}
+        for hint in self.disambiguations()[:ranked]:
             for obj in hint.placements:
                 row = self.kb.ask_one("object_face_corners(%p, %p, C)", obj, hint.face)
                 if row:
-                    out.append(np.array(row["C"], dtype=float))
+                    faces.setdefault(obj, []).append(np.array(row["C"], dtype=float))
+        out = [tuple(alternatives) for alternatives in faces.values()]
         rows = self.kb.ask(
             "is_observed_face(F), \\+ observed_face_complete(F), observed_face_corners(F, C)"
         )
-        out += [np.array(r["C"], dtype=float) for r in rows[-recent:]]
+        out += [(np.array(r["C"], dtype=float),) for r in rows[-recent:]]
         return out
 
-    def disambiguation(self) -> queries.Disambiguation | None:
-        """The best face to look at next, over the target candidates in all scenes."""
+    def disambiguations(self) -> list[queries.Disambiguation]:
+        """The faces to look at next, the best first, over the target candidates in all
+        scenes."""
         targets = sorted(
             {
                 r["O"]
@@ -217,7 +227,7 @@ class Belief:
             }
         )
         if not targets:
-            return None
+            return []
         distractors = sorted(
             {
                 r["O"]
@@ -226,4 +236,4 @@ class Belief:
                 )
             }
         )
-        return queries.disambiguating_face(self.kb, targets, distractors)
+        return queries.disambiguating_faces(self.kb, targets, distractors)

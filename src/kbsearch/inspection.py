@@ -216,46 +216,49 @@ def reachable_cells(grid: np.ndarray, start_cell) -> np.ndarray:
     return seen
 
 
-def _in_front(
-    rng,
-    targets,
-    which,
-    reach,
-    voxels: VoxelMap,
-    fallback: np.ndarray,
-    spec: RobotSpec,
-    occupied: np.ndarray,
-    draws: int = 300,
+def _viewpoints(
+    rng, corners: np.ndarray, reach, voxels: VoxelMap, spec: RobotSpec, occupied, draws: int = 300
 ) -> np.ndarray:
-    """(N, 2) floor points from where target face ``which[i]`` would be seen whole.
+    """(M, 2) floor points from where the face with these corners is seen whole.
 
-    For each face, ``draws`` points are drawn 1.4 to 3.6 m in front of it, within 60
-    degrees of its normal, wherever the robot fits (the few poses that see a face whole
-    may lie close to a wall); those that are reachable, see it whole and have a clear
-    view are kept, and each candidate takes one of them. ``fallback[i]`` where none is.
+    ``draws`` points are drawn 1.4 to 3.6 m in front of it, within 60 degrees of its
+    normal, wherever the robot fits (the few poses that see a face whole may lie close
+    to a wall); those that are reachable, see it whole and have a clear view are kept.
     """
-    out = fallback.copy()
-    for k in np.unique(which):
-        corners = np.asarray(targets[k])
-        centre = corners.mean(axis=0)
-        normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])
-        heading = np.arctan2(normal[1], normal[0]) + rng.uniform(-1.05, 1.05, draws)
-        distance = rng.uniform(1.4, 3.6, draws)
-        xy = centre[:2] + distance[:, None] * np.stack([np.cos(heading), np.sin(heading)], 1)
-        cell = np.floor(xy / voxels.resolution).astype(int)
-        inside = ((cell >= 0) & (cell < reach.shape)).all(axis=1)
-        ok = np.zeros(draws, bool)
-        ok[inside] = reach[tuple(cell[inside].T)]
-        good = [
-            (x, y)
-            for x, y in xy[ok]
-            for pose in [Pose2D(x, y, float(np.arctan2(centre[1] - y, centre[0] - x)))]
-            if _sees_target(pose, corners, spec, occupied, voxels.resolution)
-        ]
-        mine = np.flatnonzero(which == k)
-        if good:
-            out[mine] = np.array(good)[rng.integers(len(good), size=len(mine))]
-    return out
+    centre = corners.mean(axis=0)
+    normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])
+    heading = np.arctan2(normal[1], normal[0]) + rng.uniform(-1.05, 1.05, draws)
+    distance = rng.uniform(1.4, 3.6, draws)
+    xy = centre[:2] + distance[:, None] * np.stack([np.cos(heading), np.sin(heading)], 1)
+    cell = np.floor(xy / voxels.resolution).astype(int)
+    inside = ((cell >= 0) & (cell < reach.shape)).all(axis=1)
+    ok = np.zeros(draws, bool)
+    ok[inside] = reach[tuple(cell[inside].T)]
+    good = [
+        (x, y)
+        for x, y in xy[ok]
+        for pose in [Pose2D(x, y, float(np.arctan2(centre[1] - y, centre[0] - x)))]
+        if _sees_target(pose, corners, spec, occupied, voxels.resolution)
+    ]
+    return np.array(good).reshape(-1, 2)
+
+
+def _seeable(rng, targets, reach, voxels: VoxelMap, spec: RobotSpec, occupied):
+    """For each target, its first alternative that some viewpoint sees whole (else its
+    first), and that face's viewpoints."""
+    faces, views = [], []
+    for target in targets:
+        alternatives = [target] if np.ndim(target) == 2 else list(target)
+        for corners in alternatives:
+            corners = np.asarray(corners, dtype=float)
+            seen_from = _viewpoints(rng, corners, reach, voxels, spec, occupied)
+            if len(seen_from):
+                break
+        else:
+            corners = np.asarray(alternatives[0], dtype=float)
+        faces.append(corners)
+        views.append(seen_from)
+    return faces, views
 
 
 def inspection_points(
@@ -263,7 +266,7 @@ def inspection_points(
     voxels: VoxelMap,
     robot: Pose2D,
     objects: list[tuple[Shape, Pose]] = (),
-    targets: list[np.ndarray] = (),
+    targets=(),
     first: bool = False,
     spec: RobotSpec = DEFAULT_ROBOT,
     settings: InspectionSettings = InspectionSettings(),
@@ -272,8 +275,10 @@ def inspection_points(
 
     Args:
         objects: the objects the KB holds (in any scene), to look away from.
-        targets: (4, 3) world corners of faces to see whole: the best
-            disambiguating face of each target candidate, and faces seen in part.
+        targets: faces to see whole, each the (4, 3) world corners of one face, or a
+            sequence of them, alternatives, the best first (of which the first that
+            can be seen counts): the disambiguating faces of each target candidate,
+            and faces seen in part.
         first: draw the points at random over the AoI, as before anything is known.
     """
     start = (int(robot.x / voxels.resolution), int(robot.y / voxels.resolution))
@@ -287,17 +292,20 @@ def inspection_points(
     cells = np.argwhere(clear if clear.sum() >= 20 else reach)
     if len(cells) == 0:
         return []
-    aim = (rng.random(settings.candidates) < 0.5) if len(targets) else None
+    occupied = voxels.states() == OCCUPIED
+    faces, views = _seeable(rng, targets, reach, voxels, spec, occupied)
     picks = cells[rng.integers(len(cells), size=settings.candidates)]
     jitter = rng.uniform(-0.5, 0.5, size=picks.shape) * voxels.resolution
     xy = np.array([cell_centre(c, voxels.resolution) for c in picks]) + jitter
     yaws = rng.uniform(-np.pi, np.pi, size=len(xy))
-    occupied = voxels.states() == OCCUPIED
-    if aim is not None:  # half the candidates look at a target face from in front of it
-        which = rng.integers(len(targets), size=len(xy))
-        centres = np.array([np.asarray(t).mean(axis=0) for t in targets])[which]
-        ahead = _in_front(rng, targets, which[aim], reach, voxels, xy[aim], spec, occupied)
-        xy[aim] = ahead
+    if faces:  # half the candidates look at a target face from in front of it
+        aim = rng.random(len(xy)) < 0.5
+        which = rng.integers(len(faces), size=len(xy))
+        for k in np.unique(which[aim]):
+            mine = np.flatnonzero(aim & (which == k))
+            if len(views[k]):
+                xy[mine] = views[k][rng.integers(len(views[k]), size=len(mine))]
+        centres = np.array([f.mean(axis=0) for f in faces])[which]
         yaws = np.where(aim, np.arctan2(centres[:, 1] - xy[:, 1], centres[:, 0] - xy[:, 0]), yaws)
     candidates = [Pose2D(float(x), float(y), float(t)) for (x, y), t in zip(xy, yaws, strict=True)]
     if first:
@@ -314,7 +322,7 @@ def inspection_points(
         tells = [
             frozenset(
                 k
-                for k, corners in enumerate(targets)
+                for k, corners in enumerate(faces)
                 if _sees_target(p, corners, spec, occupied, voxels.resolution)
             )
             for p in candidates

@@ -87,11 +87,23 @@ def disambiguating_face(
     kb: KnowledgeBase, targets: list[str], distractors: list[str]
 ) -> Disambiguation | None:
     """Return the unobserved target face that the most distractors lack, or None."""
-    solution = kb.ask_one("disambiguating_face(%p, %p, F, N, Ps)", targets, distractors)
-    if solution is None:
-        return None
-    placements = {pair.args[0]: term_pose(pair.args[1]) for pair in solution["Ps"]}
-    return Disambiguation(solution["F"], solution["N"], placements)
+    ranked = disambiguating_faces(kb, targets, distractors)
+    return ranked[0] if ranked else None
+
+
+def disambiguating_faces(
+    kb: KnowledgeBase, targets: list[str], distractors: list[str]
+) -> list[Disambiguation]:
+    """Every unobserved target face that some distractor lacks, the best first."""
+    solution = kb.ask_one("disambiguating_faces(%p, %p, R)", targets, distractors)
+    return [
+        Disambiguation(
+            str(face.args[0]),
+            int(face.args[1]),
+            {pair.args[0]: term_pose(pair.args[1]) for pair in face.args[2]},
+        )
+        for face in solution["R"]
+    ]
 
 
 def store_plan(kb: KnowledgeBase, problem, tree, expected_s: float, fixed_order_s: float) -> str:

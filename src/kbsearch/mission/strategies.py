@@ -148,12 +148,17 @@ def nearest_frontier(ctx: MissionContext, looked=(), apart: float = 0.6) -> Pose
 
 
 class RobotEnvironment:
-    """Carries out the search plan's actions on the robot (an Environment)."""
+    """Carries out the search plan's actions on the robot (an Environment).
 
-    def __init__(self, ctx: MissionContext, problem):
-        self.ctx, self.problem = ctx, problem
+    The round ends when a move fails, and when the target may be somewhere the round's
+    plan did not know of: the plan no longer matches the scenes.
+    """
+
+    def __init__(self, ctx: MissionContext, problem, apart: float = 0.3):
+        self.ctx, self.problem, self.apart = ctx, problem, apart
         self.tokens = {t.name: t for t in problem.tokens}
-        self.rebuild = False  # a move failed: the round ends and the problem is built anew
+        self.rebuild = False  # the round ends and the problem is built anew
+        self.candidates = ctx.belief.target_candidates()
 
     def act(self, action) -> bool:
         words = action.name.split()
@@ -185,7 +190,22 @@ class RobotEnvironment:
         )
 
     def finished(self) -> bool:
-        return self.rebuild or self.ctx.outcome is not None
+        if self.ctx.outcome is not None or self.rebuild:
+            return True
+        start = time.perf_counter()
+        new = [
+            p
+            for p in self.ctx.belief.target_candidates()
+            if all(np.hypot(p.x - q.x, p.y - q.y) > self.apart for q in self.candidates)
+        ]
+        self.ctx.record.kb_s += time.perf_counter() - start
+        if new:
+            self.ctx.log(
+                f"the target may be at ({new[0].x:.2f}, {new[0].y:.2f}), which the round's "
+                "plan did not know: replan"
+            )
+            self.rebuild = True
+        return self.rebuild
 
 
 def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
