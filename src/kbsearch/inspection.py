@@ -248,16 +248,18 @@ def _seeable(rng, targets, reach, voxels: VoxelMap, spec: RobotSpec, occupied):
     first), and that face's viewpoints."""
     faces, views = [], []
     for target in targets:
-        alternatives = [target] if np.ndim(target) == 2 else list(target)
-        for corners in alternatives:
-            corners = np.asarray(corners, dtype=float)
-            seen_from = _viewpoints(rng, corners, reach, voxels, spec, occupied)
-            if len(seen_from):
-                break
-        else:
-            corners = np.asarray(alternatives[0], dtype=float)
-        faces.append(corners)
-        views.append(seen_from)
+        alternatives = [
+            np.asarray(a, float) for a in ([target] if np.ndim(target) == 2 else target)
+        ]
+        seen = (
+            (face, view)
+            for face in alternatives
+            for view in [_viewpoints(rng, face, reach, voxels, spec, occupied)]
+            if len(view)
+        )
+        face, view = next(seen, (alternatives[0], np.empty((0, 2))))
+        faces.append(face)
+        views.append(view)
     return faces, views
 
 

@@ -5,7 +5,8 @@
   (built whole, stored in the KB, priced against the best fixed order)
   orders navigation, captures and face observations, and each OBSERVE-FACE
   takes the branch that the observation selects; replan when a move fails,
-  a branch ends in a replan leaf, or every point has been visited. A
+  a branch ends in a replan leaf, every point has been visited, or the
+  target may be somewhere the round's plan did not know of. A
   planner error falls back to the reactive choice for that round, and says
   so.
 - ``reactive``: the same detector and a similar point generator, but no KB
