@@ -342,14 +342,17 @@ def _choose(candidates, weights, tells, settings: InspectionSettings) -> list[In
     bonus = settings.disambiguating_weight * 100.0
     told: set[int] = set()
     chosen: list[InspectionPoint] = []
-    open_ = np.ones(len(candidates), bool)
-    while len(chosen) < settings.count and open_.any():
+
+    def apart(p: Pose2D) -> bool:
+        return all(
+            np.hypot(p.x - q.pose.x, p.y - q.pose.y) >= settings.min_separation for q in chosen
+        )
+
+    while len(chosen) < settings.count:
         gain = np.array([w + bonus * len(t - told) for w, t in zip(weights, tells, strict=True)])
-        i = int(np.argmax(np.where(open_, gain, -np.inf)))
-        p = candidates[i]
-        chosen.append(InspectionPoint(p, float(gain[i]), bool(tells[i])))
-        told |= tells[i]
-        for j, q in enumerate(candidates):
-            if open_[j] and np.hypot(p.x - q.x, p.y - q.y) < settings.min_separation:
-                open_[j] = False
+        best = next((i for i in np.argsort(-gain) if apart(candidates[i])), None)
+        if best is None:
+            break
+        chosen.append(InspectionPoint(candidates[best], float(gain[best]), bool(tells[best])))
+        told |= tells[best]
     return chosen
