@@ -1,5 +1,6 @@
 """Missions: finding the target, repeatability, faults and interruptions, the outputs."""
 
+import contextlib
 import json
 import os
 import signal
@@ -161,47 +162,45 @@ def test_a_failing_part_ends_the_mission_with_a_written_failure(tmp_path):
     assert done.returncode == 1 and "mission failed" in done.stderr
 
 
-def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
-    from types import SimpleNamespace
-
+@contextlib.contextmanager
+def _mission_context(path, scenario: dict):
+    """A mission's context in ``scenario`` (written to ``path``): the simulated world,
+    an empty map and a belief of only the shape library, as a mission starts."""
     from kbsearch.belief import Belief
     from kbsearch.loading import open_scenario
-    from kbsearch.mapping import OCCUPIED, VoxelMap
+    from kbsearch.mapping import VoxelMap
     from kbsearch.mission.context import MissionContext
-    from kbsearch.mission.strategies import RobotEnvironment
     from kbsearch.perception import FaceDetector
-    from kbsearch.planning.search import SearchProblem
     from kbsearch.world.sim import SimulatedWorld
     from kbsearch.world.spec import DEFAULT_ROBOT
 
-    path = tmp_path / "wall.yaml"
-    path.write_text(
-        yaml.safe_dump(
-            {
-                **ONE_OBJECT,  # a corridor 1 m wide, which the box across it closes
-                "aoi": [9.0, 1.0],
-                "robot": [1.0, 0.5, 0.0],
-                "objects": [{"shape": "TargetBox", "pose": [2.2, 0.5, 1.5708]}],
-                "obstacles": [],
-            }
-        )
-    )
+    path.write_text(yaml.safe_dump(scenario))
     loaded = open_scenario(path)
     rng = np.random.default_rng(0)
+    target = Pose2D(*scenario["objects"][0]["pose"])
     with SimulatedWorld(loaded.scenario, loaded.library, loaded.palette, rng) as world:
         voxels = VoxelMap(loaded.scenario.aoi)
         belief = Belief(loaded.kb, loaded.library, "TargetBox", loaded.scenario.aoi, voxels=voxels)
-        ctx = MissionContext(
-            world,
-            DEFAULT_ROBOT,
-            belief,
-            voxels,
-            FaceDetector(loaded.palette, rng),
-            Pose2D(2.2, 0.5, 1.5708),
-            600,
-            True,
-            rng,
-        )
+        detector = FaceDetector(loaded.palette, rng)
+        yield MissionContext(world, DEFAULT_ROBOT, belief, voxels, detector, target, 600, True, rng)
+
+
+def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
+    from types import SimpleNamespace
+
+    from kbsearch.mapping import OCCUPIED
+    from kbsearch.mission.strategies import RobotEnvironment, look_around
+    from kbsearch.planning.search import SearchProblem
+
+    corridor = {
+        **ONE_OBJECT,  # a corridor 1 m wide, which the box across it closes
+        "aoi": [9.0, 1.0],
+        "robot": [1.0, 0.5, 0.0],
+        "objects": [{"shape": "TargetBox", "pose": [2.2, 0.5, 1.5708]}],
+        "obstacles": [],
+    }
+    with _mission_context(tmp_path / "wall.yaml", corridor) as ctx:
+        world, voxels = ctx.robot, ctx.voxels
         # The box is below the camera's view at this range: only the bumper finds it.
         # The move is a planned round's NAVIGATE; its failure ends the round, so that the
         # problem is built anew (a replan).
@@ -214,8 +213,6 @@ def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
         assert voxels.state_at(np.array(ahead))[0] == OCCUPIED
         assert any("blocked" in e for e in ctx.record.events)
         # Walled in by what it felt, the robot forgets it when it looks around.
-        from kbsearch.mission.strategies import look_around
-
         look_around(ctx)
         assert not voxels.felt.any()
         assert "forgot" in " ".join(ctx.record.events)
@@ -224,39 +221,15 @@ def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
 def test_a_target_candidate_the_plan_did_not_know_ends_the_round(tmp_path):
     """The round's plan was made before the target could be anywhere; a capture that
     shows the twins' shared blue back (the target may be there) ends it."""
-    from kbsearch.belief import Belief
-    from kbsearch.loading import open_scenario
-    from kbsearch.mapping import VoxelMap
-    from kbsearch.mission.context import MissionContext
     from kbsearch.mission.strategies import RobotEnvironment
-    from kbsearch.perception import FaceDetector
     from kbsearch.planning.search import SearchProblem
-    from kbsearch.world.sim import SimulatedWorld
-    from kbsearch.world.spec import DEFAULT_ROBOT
 
-    path = tmp_path / "twins.yaml"
-    path.write_text(yaml.safe_dump(TWINS))
-    loaded = open_scenario(path)
-    rng = np.random.default_rng(0)
-    with SimulatedWorld(loaded.scenario, loaded.library, loaded.palette, rng) as world:
-        voxels = VoxelMap(loaded.scenario.aoi)
-        belief = Belief(loaded.kb, loaded.library, "TargetBox", loaded.scenario.aoi, voxels=voxels)
-        ctx = MissionContext(
-            world,
-            DEFAULT_ROBOT,
-            belief,
-            voxels,
-            FaceDetector(loaded.palette, rng),
-            Pose2D(4.5, 3.5, 0.0),
-            600,
-            True,
-            rng,
-        )
-        problem = SearchProblem("before", (world.pose(), Pose2D(4.0, 6.0, 0.0)), (), (), 1, ())
+    with _mission_context(tmp_path / "twins.yaml", TWINS) as ctx:
+        problem = SearchProblem("before", (ctx.robot.pose(), Pose2D(4.0, 6.0, 0.0)), (), (), 1, ())
         environment = RobotEnvironment(ctx, problem)
         assert not environment.finished()
         ctx.sense()
-        assert ctx.outcome is None and belief.target_candidates()
+        assert ctx.outcome is None and ctx.belief.target_candidates()
         assert environment.finished()
         assert any("which the round's plan did not know" in e for e in ctx.record.events)
         assert not RobotEnvironment(ctx, problem).finished()  # a new round knows it
