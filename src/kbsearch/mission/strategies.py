@@ -159,7 +159,7 @@ class RobotEnvironment:
         self.ctx, self.problem, self.apart = ctx, problem, apart
         self.tokens = {t.name: t for t in problem.tokens}
         self.rebuild = False  # the round ends and the problem is built anew
-        self.candidates = ctx.belief.target_candidates()
+        self.candidates = self._target_candidates()
 
     def act(self, action) -> bool:
         words = action.name.split()
@@ -190,16 +190,20 @@ class RobotEnvironment:
             for f in faces
         )
 
+    def _target_candidates(self) -> list[Pose2D]:
+        start = time.perf_counter()
+        candidates = self.ctx.belief.target_candidates()
+        self.ctx.record.kb_s += time.perf_counter() - start
+        return candidates
+
     def finished(self) -> bool:
         if self.ctx.outcome is not None or self.rebuild:
             return True
-        start = time.perf_counter()
         new = [
             p
-            for p in self.ctx.belief.target_candidates()
+            for p in self._target_candidates()
             if all(np.hypot(p.x - q.x, p.y - q.y) > self.apart for q in self.candidates)
         ]
-        self.ctx.record.kb_s += time.perf_counter() - start
         if new:
             self.ctx.log(
                 f"the target may be at ({new[0].x:.2f}, {new[0].y:.2f}), which the round's "
