@@ -45,7 +45,6 @@ class FaceSighting:
     object_index: int
     face_index: int  # into the shape's faces
     pixels: int  # pixels of the face in the segmentation render
-    expected_pixels: float  # its projected area, were nothing in front of it
     complete: bool  # all of it in the image, in range, facing the camera and unoccluded
 
 
@@ -224,15 +223,11 @@ class SimulatedWorld:
                         and (uv[:, 0] <= k.width - 1).all()
                         and (uv[:, 1] <= k.height - 1).all()
                     )
-                    area = 0.5 * abs(
-                        np.dot(uv[:, 0], np.roll(uv[:, 1], 1))
-                        - np.dot(uv[:, 1], np.roll(uv[:, 0], 1))
-                    )
                     unhidden = inside and _hidden_share(seg, uv, geom) <= max_hidden
                 else:
-                    unhidden, area = False, float("inf")
+                    unhidden = False
                 complete = bool(facing and in_range and unhidden)
-                out.append(FaceSighting(i, j, pixels, float(area), complete))
+                out.append(FaceSighting(i, j, pixels, complete))
         return out
 
     def close(self) -> None:
