@@ -7,10 +7,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kbsearch.belief import Belief
 from kbsearch.errors import CallbackError
 from kbsearch.geometry import Pose, Pose2D, matrix_to_quaternion, pose_from_2d
 from kbsearch.kb import KnowledgeBase, queries
+from kbsearch.kb.belief import Belief
 from kbsearch.observations import ObservedFace
 
 

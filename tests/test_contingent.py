@@ -6,22 +6,22 @@ import os
 import pytest
 
 from conftest import run_cli
-from kbsearch.errors import PlannerMissing, PlannerOutOfMemory, PlannerTimeout, PlannerUnsolvable
-from kbsearch.planning import execution, pddl
-from kbsearch.planning.contingent import compile_problem
-from kbsearch.planning.grounding import ground
-from kbsearch.planning.online import run_online
-from kbsearch.planning.planners import FF, FastDownward, parse_ff_output
-from kbsearch.planning.plantree import build_plan_tree, validate
-from kbsearch.planning.reader import read_domain, read_problem
-from kbsearch.planning.sas import SasTask
-from kbsearch.planning.translation import (
+from kbsearch.contingent import execution, pddl
+from kbsearch.contingent.grounding import ground
+from kbsearch.contingent.online import run_online
+from kbsearch.contingent.planners import FF, FastDownward, parse_ff_output
+from kbsearch.contingent.plantree import build_plan_tree, validate
+from kbsearch.contingent.reader import read_domain, read_problem
+from kbsearch.contingent.sas import SasTask
+from kbsearch.contingent.solve import compile_problem
+from kbsearch.contingent.translation import (
     initial_knowledge,
     translate,
     write_domain,
     write_problem,
 )
-from kbsearch.planning.worlds import WorldsTranslation, needs_worlds
+from kbsearch.contingent.worlds import WorldsTranslation, needs_worlds
+from kbsearch.errors import PlannerMissing, PlannerOutOfMemory, PlannerTimeout, PlannerUnsolvable
 from test_pddl_reader import CLG
 
 # Two rooms joined by a door that may be shut; the robot can look at the door.
@@ -350,7 +350,7 @@ def test_search_out_of_time_is_its_own_error():
 def test_ehc_that_runs_out_of_its_second_hands_over_to_gbfs(tmp_path):
     """EHC has EHC_SECONDS of CPU; when it times out, a second Fast Downward run does
     GBFS alone. Here EHC is made to time out at once; GBFS (real) plans."""
-    from kbsearch.planning.planners import FF_SEARCH
+    from kbsearch.contingent.planners import FF_SEARCH
 
     class StallingEhc(FastDownward):
         def __init__(self, time_limit):
@@ -372,8 +372,8 @@ def test_ehc_that_runs_out_of_its_second_hands_over_to_gbfs(tmp_path):
 
 
 def test_unit_propagation_follows_a_chain_from_what_was_learnt():
-    from kbsearch.planning.grounding import GroundProblem
-    from kbsearch.planning.translation import propagate
+    from kbsearch.contingent.grounding import GroundProblem
+    from kbsearch.contingent.translation import propagate
 
     a, b, c = (pddl.Atom(n) for n in "abc")
     clauses = (((a, False), (b, True)), ((b, False), (c, True)))  # a -> b -> c
@@ -397,7 +397,7 @@ def test_unit_propagation_follows_a_chain_from_what_was_learnt():
 def test_online_runs_in_two_processes_reach_the_goal_in_every_hidden_state(tmp_path):
     """Hidden states shared out among forked processes: each run comes back, in order,
     as it would in one process (the runs are deterministic: the same trace each)."""
-    from kbsearch.planning.contingent import run_hidden_states
+    from kbsearch.contingent.solve import run_hidden_states
 
     problem = load("doors/doors5")
     states = problem.hidden[:6]

@@ -6,12 +6,11 @@ import numpy as np
 
 from kbsearch.collision import ShapeCollider
 from kbsearch.geometry import Pose2D
-from kbsearch.inspection import inspection_points, sees_whole
 from kbsearch.kb import KnowledgeBase, queries
 from kbsearch.mapping import VoxelMap
-from kbsearch.planning.search import build_search_problem, write_problem
-from kbsearch.robot import Intrinsics
-from kbsearch.world.spec import DEFAULT_ROBOT
+from kbsearch.robot import DEFAULT_ROBOT, Intrinsics
+from kbsearch.search.inspection import inspection_points, sees_whole
+from kbsearch.search.problem import build_search_problem, write_problem
 
 K = Intrinsics(290.0, 290.0, 160.0, 120.0, 320, 240)
 # A 0.3 x 0.4 m face at x = 6, facing -x (towards the start).
@@ -31,7 +30,7 @@ def test_points_favour_the_face_to_be_seen_whole():
 def test_a_face_to_be_seen_whole_counts_once():
     """A second look at a face tells nothing the first did not: with one face, only the
     first point chosen has its bonus; with two, the first two points see one each."""
-    from kbsearch.inspection import InspectionSettings
+    from kbsearch.search.inspection import InspectionSettings
 
     bonus = InspectionSettings().disambiguating_weight * 100.0
     voxels = VoxelMap((9.0, 7.0))
@@ -52,7 +51,7 @@ def test_a_face_to_be_seen_whole_counts_once():
 def test_a_face_no_camera_can_see_gives_way_to_the_next():
     """A face against the AoI's wall, facing it, has no viewpoint: the target's next
     alternative, which can be seen, draws the point instead."""
-    from kbsearch.inspection import InspectionSettings
+    from kbsearch.search.inspection import InspectionSettings
 
     bonus = InspectionSettings().disambiguating_weight * 100.0
     walled = np.array([[8.9, 3.35, 0.0], [8.9, 3.65, 0.0], [8.9, 3.65, 0.4], [8.9, 3.35, 0.4]])
@@ -121,7 +120,7 @@ def test_points_look_away_from_known_objects():
     """A view cone onto an object the KB already holds weighs less than the same view of
     space not yet explained."""
     from kbsearch.geometry import pose_from_2d
-    from kbsearch.inspection import InspectionSettings, cone_rays, object_boxes, weigh
+    from kbsearch.search.inspection import InspectionSettings, cone_rays, object_boxes, weigh
 
     voxels = VoxelMap((9.0, 7.0))
     library = queries.shape_library(KnowledgeBase())
@@ -139,7 +138,7 @@ def _fig4_problem():
     """The paper's Fig. 4, by hand: two routes from w0 to the inspection point w3, by w1
     on the left or w2 on the right. In scene 0 a red wall blocks the right route's last
     edge (and its red face is seen from w0); in scene 1 a green wall blocks the left."""
-    from kbsearch.planning.search import Edge, SearchProblem, Token
+    from kbsearch.search.problem import Edge, SearchProblem, Token
 
     waypoints = (
         Pose2D(4.0, 0.5, 1.57),
@@ -161,12 +160,12 @@ def _fig4_problem():
 def test_the_fig4_plan_observes_then_takes_the_route_each_scene_allows(tmp_path):
     import math
 
-    from kbsearch.planning.cost import plan_cost, scene_state
-    from kbsearch.planning.grounding import ground
-    from kbsearch.planning.planners import make_planner
-    from kbsearch.planning.plantree import build_plan_tree, validate
-    from kbsearch.planning.reader import read_domain, read_problem
-    from kbsearch.planning.translation import translate
+    from kbsearch.contingent.grounding import ground
+    from kbsearch.contingent.planners import make_planner
+    from kbsearch.contingent.plantree import build_plan_tree, validate
+    from kbsearch.contingent.reader import read_domain, read_problem
+    from kbsearch.contingent.translation import translate
+    from kbsearch.search.cost import plan_cost, scene_state
 
     problem = _fig4_problem()
     path = tmp_path / "fig4.pddl"

@@ -166,13 +166,13 @@ def test_a_failing_part_ends_the_mission_with_a_written_failure(tmp_path):
 def _mission_context(path, scenario: dict):
     """A mission's context in ``scenario`` (written to ``path``): the simulated world,
     an empty map and a belief of only the shape library, as a mission starts."""
-    from kbsearch.belief import Belief
+    from kbsearch.kb.belief import Belief
     from kbsearch.loading import open_scenario
     from kbsearch.mapping import VoxelMap
     from kbsearch.mission.context import MissionContext
     from kbsearch.perception import FaceDetector
+    from kbsearch.robot import DEFAULT_ROBOT
     from kbsearch.world.sim import SimulatedWorld
-    from kbsearch.world.spec import DEFAULT_ROBOT
 
     path.write_text(yaml.safe_dump(scenario))
     loaded = open_scenario(path)
@@ -190,7 +190,7 @@ def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
 
     from kbsearch.mapping import OCCUPIED
     from kbsearch.mission.strategies import RobotEnvironment, look_around
-    from kbsearch.planning.search import SearchProblem
+    from kbsearch.search.problem import SearchProblem
 
     corridor = {
         **ONE_OBJECT,  # a corridor 1 m wide, which the box across it closes
@@ -222,7 +222,7 @@ def test_a_target_candidate_the_plan_did_not_know_ends_the_round(tmp_path):
     """The round's plan was made before the target could be anywhere; a capture that
     shows the twins' shared blue back (the target may be there) ends it."""
     from kbsearch.mission.strategies import RobotEnvironment
-    from kbsearch.planning.search import SearchProblem
+    from kbsearch.search.problem import SearchProblem
 
     with _mission_context(tmp_path / "twins.yaml", TWINS) as ctx:
         problem = SearchProblem("before", (ctx.robot.pose(), Pose2D(4.0, 6.0, 0.0)), (), (), 1, ())

@@ -4,9 +4,9 @@ from pathlib import Path
 
 import pytest
 
+from kbsearch.contingent import pddl
+from kbsearch.contingent.reader import read_domain, read_hidden, read_problem
 from kbsearch.errors import PddlError
-from kbsearch.planning import pddl
-from kbsearch.planning.reader import read_domain, read_hidden, read_problem
 from kbsearch.resources import clg_dir
 
 CLG = clg_dir()  # ../shared/benchmarks/contingent/clg, or $KBSEARCH_CLG

@@ -106,8 +106,8 @@ def test_kbsearch_report_on_a_missing_file_is_one_line_and_status_2(tmp_path):
 def test_the_oracle_view_of_s1_is_quick_and_reachable():
     """An all-knowing robot needs well under a minute in s1, from a pose it can reach,
     seeing the target's faces whole."""
+    from kbsearch.experiment.truth import oracle_view
     from kbsearch.loading import open_scenario
-    from kbsearch.world.truth import oracle_view
 
     loaded = open_scenario(sim_dir() / "scenarios" / "paper" / "s1.yaml")
     view = oracle_view(loaded.scenario, loaded.library)
@@ -123,9 +123,9 @@ def test_the_oracle_view_of_s1_is_quick_and_reachable():
 def test_a_telling_face_against_a_container_makes_the_target_undiscernible():
     """TwinBlueFront differs from the target only in its front. With the front 0.35 m
     from a container, no view tells the two apart; turned to the open floor, one does."""
+    from kbsearch.experiment.truth import undiscernible_from
     from kbsearch.loading import open_scenario
     from kbsearch.world.scenario import check_scenario
-    from kbsearch.world.truth import undiscernible_from
 
     loaded = open_scenario(sim_dir() / "scenarios" / "paper" / "s1.yaml")
     raw = {

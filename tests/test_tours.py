@@ -2,14 +2,14 @@
 
 import numpy as np
 
+from kbsearch.contingent.grounding import ground
+from kbsearch.contingent.plantree import PlanNode, PlanTree, validate
+from kbsearch.contingent.reader import read_domain, read_problem
+from kbsearch.contingent.translation import translate
 from kbsearch.geometry import Pose2D
-from kbsearch.planning.cost import plan_cost, scene_state
-from kbsearch.planning.grounding import ground
-from kbsearch.planning.plantree import PlanNode, PlanTree, validate
-from kbsearch.planning.reader import read_domain, read_problem
-from kbsearch.planning.search import Edge, SearchProblem, Token, write_problem
-from kbsearch.planning.tours import shorten_tails, shortest_tour
-from kbsearch.planning.translation import translate
+from kbsearch.search.cost import plan_cost, scene_state
+from kbsearch.search.problem import Edge, SearchProblem, Token, write_problem
+from kbsearch.search.tours import shorten_tails, shortest_tour
 
 
 def _line_problem(scenes: int = 1, tokens=()) -> SearchProblem:

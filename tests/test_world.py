@@ -8,13 +8,13 @@ import yaml
 
 from conftest import ROOT, run_cli
 from kbsearch.errors import ScenarioError
+from kbsearch.experiment.generate import generate_scenario
+from kbsearch.experiment.truth import undiscernible_from
 from kbsearch.geometry import Pose2D
 from kbsearch.kb import KnowledgeBase, queries
 from kbsearch.loading import open_scenario
-from kbsearch.world.generate import generate_scenario
 from kbsearch.world.scenario import check_scenario
 from kbsearch.world.sim import SimulatedWorld, _hidden_share, depth_sigma
-from kbsearch.world.truth import undiscernible_from
 
 BASE = {
     "name": "test",

@@ -40,8 +40,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
     """Solve a contingent PDDL problem online or offline; exit 0 solved, 1 not."""
     import json
 
-    from kbsearch.planning.contingent import solve_files
-    from kbsearch.planning.planners import make_planner
+    from kbsearch.contingent.planners import make_planner
+    from kbsearch.contingent.solve import solve_files
 
     summary = solve_files(
         args.domain,
@@ -81,12 +81,12 @@ def cmd_render(args: argparse.Namespace) -> int:
     """Draw a scenario from above, or render the robot's camera at a pose."""
     import numpy as np
 
-    from kbsearch import viz
     from kbsearch.loading import open_scenario
+    from kbsearch.mission import pictures
 
     loaded = open_scenario(args.scenario)
     if args.top:
-        viz.save_scenario_map(args.out, loaded.scenario, loaded.library, loaded.palette)
+        pictures.save_scenario_map(args.out, loaded.scenario, loaded.library, loaded.palette)
     else:
         from kbsearch.world.sim import SimulatedWorld
 
@@ -95,7 +95,7 @@ def cmd_render(args: argparse.Namespace) -> int:
         ) as world:
             world.teleport(args.pose)
             p = args.pose
-            viz.save_rgbd(
+            pictures.save_rgbd(
                 args.out,
                 world.capture(),
                 f"{loaded.scenario.name} from ({p.x:g}, {p.y:g}, yaw {p.yaw:g})",
@@ -109,9 +109,9 @@ def cmd_scenario_generate(args: argparse.Namespace) -> int:
     import numpy as np
     import yaml
 
+    from kbsearch.experiment.generate import generate_scenario
     from kbsearch.files import write_text_atomically
     from kbsearch.kb import KnowledgeBase, queries
-    from kbsearch.world.generate import generate_scenario
 
     library = queries.shape_library(KnowledgeBase())
     name = args.name or f"generated-{args.objects}-{args.seed}"
@@ -215,8 +215,8 @@ def cmd_draw_plan(args: argparse.Namespace) -> int:
     """Draw one round's search plan of a mission over the top-down map."""
     import json
 
-    from kbsearch import viz
     from kbsearch.loading import open_scenario
+    from kbsearch.mission import pictures
 
     result_file = args.mission / "result.json"
     if not result_file.is_file():
@@ -237,7 +237,7 @@ def cmd_draw_plan(args: argparse.Namespace) -> int:
     loaded = open_scenario(Path(json.loads(result_file.read_text())["scenario"]))
     document = json.loads(chosen[0].read_text())
     out = args.out or chosen[0].with_suffix(".png")
-    viz.save_plan_map(out, loaded.scenario, loaded.library, loaded.palette, document)
+    pictures.save_plan_map(out, loaded.scenario, loaded.library, loaded.palette, document)
     print(f"wrote {out}")
     return 0
 

@@ -17,6 +17,7 @@ PACKAGES = {
     "rdflib": "rdflib",
     "up_fast_downward": "up-fast-downward",
     "yaml": "pyyaml",
+    "scipy": "scipy",
 }
 PROGRAMS = {"swipl": "Debian's swi-prolog-nox", "java": "Debian's default-jre-headless"}
 

@@ -7,9 +7,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from kbsearch.kb import KnowledgeBase, queries
+from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
 from kbsearch.shapes import ShapeLibrary
 from kbsearch.world.scenario import Scenario, load_scenario, shape_files
-from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
 
 
 @dataclass(frozen=True)

@@ -14,9 +14,9 @@ import time
 
 import numpy as np
 
-from kbsearch.belief import Belief
 from kbsearch.geometry import Pose, Pose2D, matrix_to_quaternion, pose_from_2d
 from kbsearch.kb import KnowledgeBase, queries
+from kbsearch.kb.belief import Belief
 from kbsearch.observations import ObservedFace
 
 SIDES = ("left", "left", "left", "right", "right", "left", "left", "right")

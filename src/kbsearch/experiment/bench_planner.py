@@ -15,9 +15,9 @@ from pathlib import Path
 
 import numpy as np
 
+from kbsearch.contingent.planners import FastDownward
+from kbsearch.contingent.solve import solve_files
 from kbsearch.experiment.results import write_results
-from kbsearch.planning.contingent import solve_files
-from kbsearch.planning.planners import FastDownward
 from kbsearch.resources import clg_dir
 
 OFFLINE = (

@@ -20,22 +20,22 @@ from pathlib import Path
 
 import numpy as np
 
+from kbsearch.contingent.grounding import ground
+from kbsearch.contingent.planners import make_planner
+from kbsearch.contingent.plantree import build_plan_tree
+from kbsearch.contingent.reader import read_domain, read_problem
+from kbsearch.contingent.translation import translate
 from kbsearch.experiment.report import against_fixed_order
 from kbsearch.geometry import Pose2D, pose_from_2d
-from kbsearch.inspection import inspection_points
 from kbsearch.loading import open_scenario
 from kbsearch.mapping import OCCUPIED, VoxelMap
-from kbsearch.planning.cost import plan_cost, seconds_or_none
-from kbsearch.planning.grounding import ground
-from kbsearch.planning.planners import make_planner
-from kbsearch.planning.plantree import build_plan_tree
-from kbsearch.planning.reader import read_domain, read_problem
-from kbsearch.planning.search import build_search_problem, write_problem
-from kbsearch.planning.tours import shorten_tails
-from kbsearch.planning.translation import translate
 from kbsearch.resources import pddl_dir, sim_dir
+from kbsearch.robot import DEFAULT_ROBOT
+from kbsearch.search.cost import plan_cost, seconds_or_none
+from kbsearch.search.inspection import inspection_points
+from kbsearch.search.problem import build_search_problem, write_problem
+from kbsearch.search.tours import shorten_tails
 from kbsearch.world.sim import SimulatedWorld
-from kbsearch.world.spec import DEFAULT_ROBOT
 
 TWINS = {"TargetBox": ["TargetBox", "TwinOrange", "TwinBlueFront"]}
 

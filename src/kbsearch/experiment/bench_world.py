@@ -9,8 +9,8 @@ import numpy as np
 from kbsearch.geometry import Pose2D
 from kbsearch.loading import open_scenario
 from kbsearch.resources import sim_dir
+from kbsearch.robot import DEFAULT_ROBOT
 from kbsearch.world.sim import SimulatedWorld
-from kbsearch.world.spec import DEFAULT_ROBOT
 
 
 def _capture_ms(loaded, width: int, height: int, captures: int) -> float:

@@ -7,7 +7,7 @@ the number of objects. It adds the honest comparisons the paper's figure
 lacks: the ratio of mission times over trials that both strategies solved,
 with a bootstrap confidence interval, and a success-weighted mean that
 counts a failure as the time limit. Each scenario's oracle time (see
-:mod:`kbsearch.world.truth`) bounds what any strategy can reach.
+:mod:`kbsearch.experiment.truth`) bounds what any strategy can reach.
 """
 
 import statistics
@@ -234,8 +234,8 @@ def _plan_quality(rows: list[dict]) -> list[str]:
 
 def oracle_times(rows: list[dict]) -> dict[str, float | None]:
     """The oracle time of each scenario the rows name (None where no view tells apart)."""
+    from kbsearch.experiment.truth import oracle_view
     from kbsearch.loading import open_scenario
-    from kbsearch.world.truth import oracle_view
 
     out = {}
     for path in dict.fromkeys(r["scenario"] for r in rows):
@@ -247,7 +247,7 @@ def oracle_times(rows: list[dict]) -> dict[str, float | None]:
 
 def write_report(results: Path, out: Path, with_oracle: bool = True) -> tuple[str, list[Path]]:
     """Read ``results``; return the markdown and write it and the figures into ``out``."""
-    from kbsearch import viz
+    from kbsearch.experiment import figures
 
     rows = read_results(Path(results))
     if not rows:
@@ -258,6 +258,6 @@ def write_report(results: Path, out: Path, with_oracle: bool = True) -> tuple[st
     written = [out / "report.md", out / "fig6.png", out / "growth.png"]
     write_text_atomically(written[0], text)
     summary = cells(rows)
-    viz.save_fig6(written[1], summary)
-    viz.save_growth(written[2], summary)
+    figures.save_fig6(written[1], summary)
+    figures.save_growth(written[2], summary)
     return text, written

@@ -107,8 +107,8 @@ def disambiguating_faces(
 
 
 def store_plan(kb: KnowledgeBase, problem, tree, expected_s: float, fixed_order_s: float) -> str:
-    """Assert a search plan (a :class:`~kbsearch.planning.plantree.PlanTree` over a
-    :class:`~kbsearch.planning.search.SearchProblem`) as a kbs:Plan; return its IRI."""
+    """Assert a search plan (a :class:`~kbsearch.contingent.plantree.PlanTree` over a
+    :class:`~kbsearch.search.problem.SearchProblem`) as a kbs:Plan; return its IRI."""
 
     def kind(k: int) -> str:
         return "robot" if k == 0 else "waypoint" if k in problem.connecting else "inspection"

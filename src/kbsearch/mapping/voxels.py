@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from kbsearch.grid import dilate
 from kbsearch.robot import RGBDFrame
 
 UNKNOWN, FREE, OCCUPIED = 0, 1, 2
@@ -199,21 +200,3 @@ class VoxelMap:
     def known_floor(self) -> np.ndarray:
         """(nx, ny) bool: columns whose lowest voxel layer above the floor has been seen."""
         return (self.passes[:, :, 1] > 0) | (self.blind[:, :, 1] > 0)
-
-
-def dilate(mask: np.ndarray, radius_cells: float) -> np.ndarray:
-    """Grow a 2D mask by a disc of ``radius_cells``."""
-    r = int(np.ceil(radius_cells))
-    out = mask.copy()
-    for dx in range(-r, r + 1):
-        for dy in range(-r, r + 1):
-            if dx * dx + dy * dy > radius_cells * radius_cells + 1e-9 or (dx == 0 and dy == 0):
-                continue
-            shifted = np.zeros_like(mask)
-            xs = slice(max(dx, 0), mask.shape[0] + min(dx, 0))
-            xd = slice(max(-dx, 0), mask.shape[0] + min(-dx, 0))
-            ys = slice(max(dy, 0), mask.shape[1] + min(dy, 0))
-            yd = slice(max(-dy, 0), mask.shape[1] + min(-dy, 0))
-            shifted[xs, ys] = mask[xd, yd]
-            out |= shifted
-    return out

@@ -10,13 +10,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from kbsearch.belief import Belief
 from kbsearch.geometry import Pose2D
+from kbsearch.grid import plan_path
+from kbsearch.kb.belief import Belief
 from kbsearch.mapping import VoxelMap
-from kbsearch.navigation import plan_path
 from kbsearch.perception import FaceDetector
-from kbsearch.robot import FollowResult
-from kbsearch.world.spec import RobotSpec
+from kbsearch.robot import FollowResult, RobotSpec
 
 
 class MissionOver(Exception):

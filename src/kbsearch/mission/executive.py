@@ -17,17 +17,17 @@ from pathlib import Path
 
 import numpy as np
 
-from kbsearch.belief import Belief
+from kbsearch.contingent.planners import make_planner
 from kbsearch.errors import KbsearchError
 from kbsearch.files import write_text_atomically
+from kbsearch.kb.belief import Belief
 from kbsearch.loading import open_scenario
 from kbsearch.mapping import VoxelMap
 from kbsearch.mission import strategies
 from kbsearch.mission.context import MissionContext, MissionOver
 from kbsearch.perception import FaceDetector
-from kbsearch.planning.planners import make_planner
+from kbsearch.robot import DEFAULT_ROBOT
 from kbsearch.world.sim import SimulatedWorld
-from kbsearch.world.spec import DEFAULT_ROBOT
 
 STRATEGIES = {
     "planned": strategies.planned,
@@ -167,9 +167,9 @@ class Mission:
         except KbsearchError as error:
             ctx.log(f"no snapshot: {error}")
         if self.config.pictures:
-            from kbsearch import viz
+            from kbsearch.mission import pictures
 
-            viz.save_mission_map(
+            pictures.save_mission_map(
                 out / "map.png",
                 loaded.scenario,
                 loaded.library,
@@ -178,7 +178,7 @@ class Mission:
                 ctx.record,
                 ctx.belief.scenes(),
             )
-            viz.save_mission_gif(
+            pictures.save_mission_gif(
                 out / "mission.gif", loaded.scenario, loaded.library, loaded.palette, ctx.record
             )
 

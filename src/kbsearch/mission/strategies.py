@@ -22,22 +22,22 @@ from pathlib import Path
 
 import numpy as np
 
+from kbsearch.contingent.grounding import ground
+from kbsearch.contingent.plantree import build_plan_tree, run_tree
+from kbsearch.contingent.reader import read_domain, read_problem
+from kbsearch.contingent.translation import translate
 from kbsearch.errors import PlannerError, PlannerMissing
 from kbsearch.files import write_text_atomically
 from kbsearch.geometry import Pose2D, pose_from_2d
-from kbsearch.inspection import InspectionSettings, inspection_points, reachable_cells
+from kbsearch.grid import cell_centre, reachable_cells, with_way_out
 from kbsearch.kb import queries
 from kbsearch.mapping import OCCUPIED
 from kbsearch.mission.context import MissionContext
-from kbsearch.navigation import cell_centre, with_way_out
-from kbsearch.planning.cost import plan_cost, seconds_or_none
-from kbsearch.planning.grounding import ground
-from kbsearch.planning.plantree import build_plan_tree, run_tree
-from kbsearch.planning.reader import read_domain, read_problem
-from kbsearch.planning.search import build_search_problem, write_problem
-from kbsearch.planning.tours import shorten_tails
-from kbsearch.planning.translation import translate
 from kbsearch.resources import pddl_dir
+from kbsearch.search.cost import plan_cost, seconds_or_none
+from kbsearch.search.inspection import InspectionSettings, inspection_points
+from kbsearch.search.problem import build_search_problem, write_problem
+from kbsearch.search.tours import shorten_tails
 
 REACTIVE = InspectionSettings(known_object_weight=0.0, disambiguating_weight=0.0)
 PLANNING_SCENES = 24  # at most this many scenes (the fewest objects first) go to the planner

@@ -10,9 +10,9 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from kbsearch.geometry import Pose2D
+from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
 from kbsearch.shapes import ShapeLibrary
 from kbsearch.world.scenario import Scenario
-from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
 
 SLAB = 0.002  # m, thickness of a face slab: thin enough that its edge is sub-pixel
 WALL_HEIGHT, WALL_THICKNESS = 1.0, 0.1

@@ -13,8 +13,8 @@ import yaml
 
 from kbsearch.errors import ScenarioError
 from kbsearch.geometry import Pose2D
+from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
 from kbsearch.shapes import ShapeLibrary
-from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
 
 TOP_KEYS = {"name", "seed", "aoi", "robot", "target", "objects", "obstacles", "shapes"}
 OBJECT_KEYS = {"shape", "pose"}

@@ -11,11 +11,10 @@ import mujoco
 import numpy as np
 
 from kbsearch.geometry import Pose, Pose2D, inside_convex, matrix_to_quaternion
-from kbsearch.robot import FollowResult, Intrinsics, RGBDFrame
+from kbsearch.robot import DEFAULT_ROBOT, FollowResult, Intrinsics, RGBDFrame, RobotSpec
 from kbsearch.shapes import ShapeLibrary
 from kbsearch.world.mjcf import build_mjcf
 from kbsearch.world.scenario import Scenario
-from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
 
 _MJ_TO_CV = np.diag([1.0, -1.0, -1.0])
 
@@ -137,9 +136,7 @@ class SimulatedWorld:
     # ---- rendering and geometry -----------------------------------------------
 
     def intrinsics(self) -> Intrinsics:
-        h, w = self.spec.height_px, self.spec.width
-        f = (h / 2) / np.tan(np.radians(self.spec.fov_vertical_deg) / 2)
-        return Intrinsics(f, f, w / 2, h / 2, w, h)
+        return self.spec.intrinsics()
 
     def camera_pose(self) -> Pose:
         """The camera frame (OpenCV axes) in the world."""

@@ -14,7 +14,7 @@ import re
 from dataclasses import dataclass
 from functools import cached_property
 
-from kbsearch.planning.grounding import GroundAction, GroundProblem, Literal
+from kbsearch.contingent.grounding import GroundAction, GroundProblem, Literal
 
 KFluent = Literal  # K (atom, value): the atom is known to have that value
 Knowledge = frozenset[Literal]
@@ -44,7 +44,7 @@ class KAction:
 class Translation:
     """The K(P) translation, and how a knowledge state moves on as its plan is carried out.
 
-    :class:`kbsearch.planning.worlds.WorldsTranslation` offers the same methods, so
+    :class:`kbsearch.contingent.worlds.WorldsTranslation` offers the same methods, so
     the online and offline planners take either.
     """
 

@@ -21,11 +21,11 @@ Geffner) and SDR (Shani and Brafman):
 from dataclasses import dataclass
 from typing import NamedTuple
 
+from kbsearch.contingent import execution, pddl
+from kbsearch.contingent.execution import State
+from kbsearch.contingent.grounding import GroundProblem, Literal
+from kbsearch.contingent.translation import KAction, Knowledge, UniqueNames, cost_scale, negate
 from kbsearch.errors import PlannerError
-from kbsearch.planning import execution, pddl
-from kbsearch.planning.execution import State
-from kbsearch.planning.grounding import GroundProblem, Literal
-from kbsearch.planning.translation import KAction, Knowledge, UniqueNames, cost_scale, negate
 
 MAX_WORLDS = 512  # a belief with more states is not listed
 SAMPLE = 8  # worlds besides the assumed one in each compiled task

@@ -6,13 +6,16 @@ Every scenario is checked by the loader, every object must be reachable
 (some free floor within viewing distance of it connects to the robot's
 start), and the target must be discernible: for every other shape of the
 library, some face of the target that the shape lacks can be seen whole
-from a reachable pose (:mod:`kbsearch.world.truth`).
+from a reachable pose (:mod:`kbsearch.experiment.truth`).
 """
 
 import numpy as np
 
 from kbsearch.errors import ScenarioError
+from kbsearch.experiment.truth import undiscernible_from
 from kbsearch.geometry import Pose2D
+from kbsearch.grid import reachable_cells
+from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
 from kbsearch.shapes import ShapeLibrary
 from kbsearch.world.scenario import (
     check_scenario,
@@ -21,8 +24,6 @@ from kbsearch.world.scenario import (
     point_rectangle_distance,
     rectangles_overlap,
 )
-from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
-from kbsearch.world.truth import undiscernible_from
 
 CONTAINER_DEPTH, CONTAINER_HEIGHT = 0.6, 1.0
 CLEARANCE = 0.25  # m kept free around every object, so the robot can pass between two
@@ -75,17 +76,7 @@ def _reachable(raw: dict, library: ShapeLibrary, robot: RobotSpec) -> bool:
     start = (int(raw["robot"][0] / CELL), int(raw["robot"][1] / CELL))
     if not free[start]:
         return False
-    seen = np.zeros_like(free)
-    seen[start] = True
-    frontier = [start]
-    while frontier:
-        nxt = []
-        for i, j in frontier:
-            for a, b in ((i + 1, j), (i - 1, j), (i, j + 1), (i, j - 1)):
-                if 0 <= a < nx and 0 <= b < ny and free[a, b] and not seen[a, b]:
-                    seen[a, b] = True
-                    nxt.append((a, b))
-        frontier = nxt
+    seen = reachable_cells(free, start)
     cells = grid.reshape(nx, ny, 2)[seen]
     return all(
         np.min(np.linalg.norm(cells - o["pose"][:2], axis=1)) <= VIEW_DISTANCE

@@ -10,9 +10,9 @@ from typing import Protocol
 
 import numpy as np
 
+from kbsearch.contingent import pddl
+from kbsearch.contingent.grounding import GroundAction, GroundProblem, Literal
 from kbsearch.errors import PddlError
-from kbsearch.planning import pddl
-from kbsearch.planning.grounding import GroundAction, GroundProblem, Literal
 
 State = frozenset[pddl.Atom]
 

@@ -17,7 +17,7 @@ translator's task of 198 operators, not 492, took 3 ms.
 
 from dataclasses import dataclass
 
-from kbsearch.planning.translation import Knowledge, fluent_name
+from kbsearch.contingent.translation import Knowledge, fluent_name
 
 
 def _fact_text(fact: int) -> str:

@@ -18,10 +18,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from kbsearch.geometry import Pose, Pose2D
+from kbsearch.grid import cell_centre, reachable_cells, with_way_out
 from kbsearch.mapping import OCCUPIED, UNKNOWN, VoxelMap
-from kbsearch.navigation import cell_centre, with_way_out
+from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
 from kbsearch.shapes import Shape, inside_boxes, posed_boxes
-from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
 
 
 @dataclass(frozen=True)
@@ -190,30 +190,6 @@ def sees_whole(
     return float(np.dot(normal, view)) >= np.cos(np.radians(max_angle_deg)) * np.linalg.norm(
         normal
     ) * np.linalg.norm(view)
-
-
-def reachable_cells(grid: np.ndarray, start_cell) -> np.ndarray:
-    """(nx, ny) bool: the free cells connected to ``start_cell``."""
-    seen = np.zeros_like(grid)
-    x, y = start_cell
-    if not (0 <= x < grid.shape[0] and 0 <= y < grid.shape[1]):
-        return seen
-    seen[x, y] = True
-    frontier = [(x, y)]
-    while frontier:
-        nxt = []
-        for i, j in frontier:
-            for a, b in ((i + 1, j), (i - 1, j), (i, j + 1), (i, j - 1)):
-                if (
-                    0 <= a < grid.shape[0]
-                    and 0 <= b < grid.shape[1]
-                    and grid[a, b]
-                    and not seen[a, b]
-                ):
-                    seen[a, b] = True
-                    nxt.append((a, b))
-        frontier = nxt
-    return seen
 
 
 def _viewpoints(

@@ -1,12 +1,16 @@
-"""Grid path planning for the base: A* over the navigation grid, then shortcuts.
+"""The 2D grid: A* paths with shortcuts, path lengths from one cell to all, flood fill
+and dilation.
 
 Grids are (nx, ny) bool arrays, True where the robot's centre may go, with
-cells of ``resolution`` metres from the world origin.
+cells of ``resolution`` metres from the world origin. The one home of grid
+searches: navigation, inspection points, the oracle and the scenario
+generator all use these.
 """
 
 import heapq
 
 import numpy as np
+from scipy import ndimage
 
 from kbsearch.geometry import Pose2D
 
@@ -145,3 +149,40 @@ def _astar(grid: np.ndarray, start, goal):
                 h = np.hypot(goal[0] - nxt[0], goal[1] - nxt[1])
                 heapq.heappush(frontier, (new + h, new, nxt))
     return None
+
+
+def distances(free: np.ndarray, start) -> np.ndarray:
+    """Shortest 8-connected path lengths (cells) from ``start`` over ``free`` (Dijkstra)."""
+    dist = np.full(free.shape, np.inf)
+    dist[start] = 0.0
+    queue = [(0.0, start)]
+    while queue:
+        d, (x, y) = heapq.heappop(queue)
+        if d > dist[x, y]:
+            continue
+        for dx, dy, step in GRID_STEPS:
+            a, b = x + dx, y + dy
+            if 0 <= a < free.shape[0] and 0 <= b < free.shape[1] and free[a, b]:
+                if d + step < dist[a, b]:
+                    dist[a, b] = d + step
+                    heapq.heappush(queue, (d + step, (a, b)))
+    return dist
+
+
+def reachable_cells(grid: np.ndarray, start_cell) -> np.ndarray:
+    """(nx, ny) bool: the free cells 4-connected to ``start_cell`` (a flood fill)."""
+    x, y = start_cell
+    if not (0 <= x < grid.shape[0] and 0 <= y < grid.shape[1]):
+        return np.zeros(grid.shape, dtype=bool)
+    free = grid.astype(bool)
+    free[x, y] = True  # the robot's own cell, even inside an obstacle's margin
+    labels, _ = ndimage.label(free)
+    return labels == labels[x, y]
+
+
+def dilate(mask: np.ndarray, radius_cells: float) -> np.ndarray:
+    """Grow a 2D mask by a disc of ``radius_cells``."""
+    r = int(np.ceil(radius_cells))
+    dx, dy = np.mgrid[-r : r + 1, -r : r + 1]
+    disc = dx * dx + dy * dy <= radius_cells * radius_cells + 1e-9
+    return ndimage.binary_dilation(mask, structure=disc)

@@ -1,25 +1,22 @@
-"""Pictures for people: top-down maps of a scenario and side-by-side RGB-D frames.
+"""Pictures of a mission for people: top-down maps of a scenario, the belief, the
+track and a round's plan, side-by-side RGB-D frames and the mission's GIF.
 
-Drawn with matplotlib (Agg, no display). Map coordinates are world metres.
+Map coordinates are world metres.
 """
 
 import io
 
-import matplotlib
+import numpy as np
+from matplotlib.patches import Circle, Polygon
+from PIL import Image  # Pillow comes with matplotlib
 
-matplotlib.use("Agg")
-
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.patches import Circle, Polygon  # noqa: E402
-from PIL import Image  # noqa: E402  (Pillow comes with matplotlib)
-
-from kbsearch.files import write_atomically  # noqa: E402
-from kbsearch.geometry import Pose2D, pose_from_2d  # noqa: E402
-from kbsearch.mapping import FREE, OCCUPIED  # noqa: E402
-from kbsearch.robot import RGBDFrame  # noqa: E402
-from kbsearch.shapes import ShapeLibrary  # noqa: E402
-from kbsearch.world.scenario import Scenario, obstacle_footprint  # noqa: E402
+from kbsearch.files import write_atomically
+from kbsearch.geometry import Pose2D, pose_from_2d
+from kbsearch.mapping import FREE, OCCUPIED
+from kbsearch.plotting import plt, save_figure
+from kbsearch.robot import RGBDFrame
+from kbsearch.shapes import ShapeLibrary
+from kbsearch.world.scenario import Scenario, obstacle_footprint
 
 
 def draw_scenario(
@@ -125,8 +122,7 @@ def save_scenario_map(
     draw_scenario(ax, scenario, library, palette)
     ax.set_title(f"{scenario.name}: {len(scenario.objects)} objects, target {scenario.target}")
     fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def save_rgbd(path, frame: RGBDFrame, title: str = "") -> None:
@@ -145,8 +141,7 @@ def save_rgbd(path, frame: RGBDFrame, title: str = "") -> None:
     if title:
         fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def draw_voxel_map(
@@ -194,8 +189,7 @@ def save_voxel_map(path, voxels, track=(), views=(), title: str = "") -> None:
         draw_robot(ax, track[-1])
     ax.set_title(title or "voxel map: dark occupied, light free, grey unknown")
     fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def draw_belief(ax, scenes, library: ShapeLibrary) -> None:
@@ -227,8 +221,7 @@ def save_mission_map(
         draw_robot(ax, record.track[-1], colour="#1f77b4")
     ax.set_title(f"{scenario.name}: {len(scenes)} scenes (dashed), track and views")
     fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def save_mission_gif(
@@ -259,71 +252,6 @@ def save_mission_gif(
             buffer, format="GIF", save_all=True, append_images=frames[1:], duration=400, loop=0
         )
         write_atomically(path, lambda tmp: tmp.write_bytes(buffer.getvalue()))
-
-
-# ---- charts of a mission sweep -----------------------------------------------------------
-
-STRATEGY_COLOURS = {"planned": "#1f77b4", "reactive": "#ff7f0e", "frontier": "#2ca02c"}
-
-
-def _save_figure(fig, path) -> None:
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png")
-    plt.close(fig)
-    write_atomically(path, lambda tmp: tmp.write_bytes(buffer.getvalue()))
-
-
-def save_fig6(path, cells) -> None:
-    """The paper's Fig. 6: successes, mean replans and mean time of successes, per
-    scenario (object count in brackets), one bar per strategy."""
-    scenarios = list(dict.fromkeys(c.scenario for c in cells))
-    strategies = list(dict.fromkeys(c.strategy for c in cells))
-    by = {(c.scenario, c.strategy): c for c in cells}
-    objects = {c.scenario: c.objects for c in cells}
-    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), dpi=100)
-    width = 0.8 / max(1, len(strategies))
-    x = np.arange(len(scenarios))
-    panels = [
-        ("successes", lambda c: c.found),
-        ("mean replans", lambda c: c.mean_replans),
-        ("mean time of successes (s)", lambda c: c.mean_time_s or 0.0),
-    ]
-    for ax, (title, value) in zip(axes, panels, strict=True):
-        for k, s in enumerate(strategies):
-            heights = [value(by[n, s]) if (n, s) in by else 0.0 for n in scenarios]
-            ax.bar(
-                x + (k - (len(strategies) - 1) / 2) * width,
-                heights,
-                width,
-                label=s,
-                color=STRATEGY_COLOURS.get(s),
-            )
-        ax.set_xticks(x, [f"{n} ({objects[n]})" for n in scenarios], rotation=45)
-        ax.set_title(title)
-    axes[0].legend()
-    fig.tight_layout()
-    _save_figure(fig, path)
-
-
-def save_growth(path, cells) -> None:
-    """Mean compute time (planning, perception, KB) and the most scenes, against the
-    number of objects, per strategy."""
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4), dpi=100)
-    for s in dict.fromkeys(c.strategy for c in cells):
-        mine = sorted(
-            (c for c in cells if c.strategy == s and c.objects is not None), key=lambda c: c.objects
-        )
-        n = [c.objects for c in mine]
-        colour = STRATEGY_COLOURS.get(s)
-        axes[0].plot(
-            n, [c.planning_s + c.perception_kb_s for c in mine], "o-", label=s, color=colour
-        )
-        axes[1].plot(n, [c.scenes_max for c in mine], "o-", label=s, color=colour)
-    axes[0].set(xlabel="objects", ylabel="compute per mission (s)", title="compute time")
-    axes[1].set(xlabel="objects", ylabel="scenes (most in a mission)", title="scenes", yscale="log")
-    axes[0].legend()
-    fig.tight_layout()
-    _save_figure(fig, path)
 
 
 # ---- a search plan over the map ----------------------------------------------------------
@@ -411,4 +339,4 @@ def save_plan_map(path, scenario: Scenario, library: ShapeLibrary, palette, docu
     )
     ax.legend(loc="upper right", fontsize=7)
     fig.tight_layout()
-    _save_figure(fig, path)
+    save_figure(fig, path)

@@ -9,9 +9,9 @@ what it now knows.
 import time
 from dataclasses import dataclass, field
 
+from kbsearch.contingent.sas import SasTask
+from kbsearch.contingent.translation import Knowledge, progress, write_domain, write_problem
 from kbsearch.errors import PlannerError, PlannerMissing
-from kbsearch.planning.sas import SasTask
-from kbsearch.planning.translation import Knowledge, progress, write_domain, write_problem
 
 
 @dataclass
@@ -94,11 +94,11 @@ def run_online(
     """Run the K-replanner in ``environment`` until the goal is known to hold.
 
     Args:
-        planner: a back end of :mod:`kbsearch.planning.planners`, or a
+        planner: a back end of :mod:`kbsearch.contingent.planners`, or a
             :class:`Replanner` that earlier runs have used.
-        translation: a :class:`kbsearch.planning.translation.Translation` or a
-            :class:`kbsearch.planning.worlds.WorldsTranslation`.
-        environment: a :class:`kbsearch.planning.execution.Environment`.
+        translation: a :class:`kbsearch.contingent.translation.Translation` or a
+            :class:`kbsearch.contingent.worlds.WorldsTranslation`.
+        environment: a :class:`kbsearch.contingent.execution.Environment`.
         on_plan: called with each new plan (a list of compiled actions).
     """
     start = time.perf_counter()

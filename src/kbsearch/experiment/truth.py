@@ -14,18 +14,16 @@ seen whole from some reachable pose. Where it is not (a telling face
 against a container, say), no strategy can ever be sure of the target.
 """
 
-import heapq
 from dataclasses import dataclass
 
 import numpy as np
 
 from kbsearch.geometry import Pose2D, pose_from_2d
-from kbsearch.inspection import clear_view, sees_whole
-from kbsearch.mapping.voxels import dilate
-from kbsearch.navigation import GRID_STEPS, cell_centre, to_cell
+from kbsearch.grid import cell_centre, dilate, distances, to_cell
+from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
+from kbsearch.search.inspection import clear_view, sees_whole
 from kbsearch.shapes import ShapeLibrary
 from kbsearch.world.scenario import Scenario, object_footprint, obstacle_footprint
-from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
 
 CLEARANCE = 0.05  # m kept between the robot and anything, as the mission's navigation does
 SIGHT_MARGIN = 0.1  # m kept between a line of sight and anything it passes
@@ -73,24 +71,6 @@ def _occupancy(scenario: Scenario, library: ShapeLibrary, resolution: float, top
     return occupied
 
 
-def _distances(free: np.ndarray, start) -> np.ndarray:
-    """Shortest 8-connected path lengths (cells) from ``start`` over ``free`` (Dijkstra)."""
-    dist = np.full(free.shape, np.inf)
-    dist[start] = 0.0
-    queue = [(0.0, start)]
-    while queue:
-        d, (x, y) = heapq.heappop(queue)
-        if d > dist[x, y]:
-            continue
-        for dx, dy, step in GRID_STEPS:
-            a, b = x + dx, y + dy
-            if 0 <= a < free.shape[0] and 0 <= b < free.shape[1] and free[a, b]:
-                if d + step < dist[a, b]:
-                    dist[a, b] = d + step
-                    heapq.heappush(queue, (d + step, (a, b)))
-    return dist
-
-
 def _reachable_poses(scenario: Scenario, library: ShapeLibrary, spec: RobotSpec, resolution):
     """The true occupancy, and every reachable cell with its path length (m), nearest first."""
     occupied = _occupancy(scenario, library, resolution, 2.0)
@@ -99,7 +79,7 @@ def _reachable_poses(scenario: Scenario, library: ShapeLibrary, spec: RobotSpec,
     free = ~dilate(blocked, (spec.radius + CLEARANCE) / resolution)
     start = to_cell(scenario.robot_start.x, scenario.robot_start.y, resolution)
     free[start] = True
-    dist = _distances(free, start)
+    dist = distances(free, start)
     cells = np.argwhere(np.isfinite(dist))
     metres = dist[tuple(cells.T)] * resolution
     order = np.argsort(metres, kind="stable")

@@ -16,15 +16,15 @@ from pathlib import Path
 
 import numpy as np
 
+from kbsearch.contingent import execution
+from kbsearch.contingent.grounding import ground
+from kbsearch.contingent.online import Replanner, run_online
+from kbsearch.contingent.plantree import build_plan_tree, validate
+from kbsearch.contingent.reader import read_domain, read_problem
+from kbsearch.contingent.translation import translate, write_domain, write_problem
+from kbsearch.contingent.worlds import WorldsTranslation, needs_worlds
 from kbsearch.errors import PddlError, PlannerError
 from kbsearch.files import write_text_atomically
-from kbsearch.planning import execution
-from kbsearch.planning.grounding import ground
-from kbsearch.planning.online import Replanner, run_online
-from kbsearch.planning.plantree import build_plan_tree, validate
-from kbsearch.planning.reader import read_domain, read_problem
-from kbsearch.planning.translation import translate, write_domain, write_problem
-from kbsearch.planning.worlds import WorldsTranslation, needs_worlds
 
 _log = logging.getLogger(__name__)
 
@@ -114,7 +114,7 @@ def solve_files(
     """Read, compile and solve a contingent problem.
 
     Args:
-        planner: a back end from :mod:`kbsearch.planning.planners`.
+        planner: a back end from :mod:`kbsearch.contingent.planners`.
         rng: draws hidden states when none are listed, and validation samples.
         jobs: processes for the online runs (offline mode plans in one).
     """

@@ -91,7 +91,7 @@ class FastDownward:
         return self._run([sys.executable, str(self.driver()), *options, *SEARCH], files)
 
     def solve_sas(self, task: str) -> PlanResult:
-        """Plan for a task in Fast Downward's own format (:mod:`kbsearch.planning.sas`),
+        """Plan for a task in Fast Downward's own format (:mod:`kbsearch.contingent.sas`),
         running its search alone: no Python start-up, no translator."""
         search = str(self.driver().parent / "builds" / "release" / "bin" / "downward")
         if not Path(search).is_file():

@@ -14,11 +14,11 @@ is infinite: only observing can reach every point.
 import math
 from dataclasses import dataclass
 
-from kbsearch.planning import execution, pddl
-from kbsearch.planning.plantree import PlanTree
-from kbsearch.planning.search import SearchProblem
-from kbsearch.planning.tours import shortest_tour
-from kbsearch.planning.translation import Translation
+from kbsearch.contingent import execution, pddl
+from kbsearch.contingent.plantree import PlanTree
+from kbsearch.contingent.translation import Translation
+from kbsearch.search.problem import SearchProblem
+from kbsearch.search.tours import shortest_tour
 
 
 @dataclass(frozen=True)

@@ -11,10 +11,10 @@ state, and branches that reach the same knowledge share one sub-plan.
 import json
 from dataclasses import asdict, dataclass, field
 
+from kbsearch.contingent import execution
+from kbsearch.contingent.online import Replanner
+from kbsearch.contingent.translation import Knowledge, Translation
 from kbsearch.errors import PlannerError, PlannerMissing
-from kbsearch.planning import execution
-from kbsearch.planning.online import Replanner
-from kbsearch.planning.translation import Knowledge, Translation
 
 
 @dataclass
@@ -210,7 +210,7 @@ def run_tree(tree: PlanTree, translation: Translation, environment) -> TreeRun:
     the observation selects, until a leaf, a failed action, or the environment stops it.
 
     Args:
-        environment: a :class:`kbsearch.planning.execution.Environment`.
+        environment: a :class:`kbsearch.contingent.execution.Environment`.
     """
     index = {a.name: a for a in translation.problem.actions}
     node, trace = tree.nodes[tree.root], []

@@ -18,12 +18,11 @@ import numpy as np
 
 from kbsearch.collision import ShapeCollider
 from kbsearch.geometry import Pose, Pose2D, matrix_to_quaternion, pose_from_2d
-from kbsearch.navigation import path_length, plan_path
+from kbsearch.grid import path_length, plan_path
 from kbsearch.resources import pddl_dir
-from kbsearch.robot import Intrinsics
+from kbsearch.robot import DEFAULT_ROBOT, Intrinsics, RobotSpec
 from kbsearch.shapes import Shape, ShapeLibrary
 from kbsearch.visibility import in_sight, in_view_cone, predicted_faces
-from kbsearch.world.spec import DEFAULT_ROBOT, RobotSpec
 
 _log = logging.getLogger(__name__)
 

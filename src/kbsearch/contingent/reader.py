@@ -7,9 +7,9 @@ there (:class:`kbsearch.errors.PddlError`).
 import logging
 from pathlib import Path
 
+from kbsearch.contingent import pddl
+from kbsearch.contingent.sexpr import SList, Symbol, parse
 from kbsearch.errors import PddlError
-from kbsearch.planning import pddl
-from kbsearch.planning.sexpr import SList, Symbol, parse
 
 _log = logging.getLogger(__name__)
 

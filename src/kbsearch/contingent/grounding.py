@@ -10,8 +10,8 @@ predicates.
 import itertools
 from dataclasses import dataclass
 
+from kbsearch.contingent import pddl
 from kbsearch.errors import PddlError
-from kbsearch.planning import pddl
 
 Literal = tuple[pddl.Atom, bool]
 

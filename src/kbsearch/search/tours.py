@@ -15,8 +15,8 @@ import itertools
 import math
 from dataclasses import dataclass
 
-from kbsearch.planning.plantree import PlanNode, PlanTree
-from kbsearch.planning.search import SearchProblem
+from kbsearch.contingent.plantree import PlanNode, PlanTree
+from kbsearch.search.problem import SearchProblem
 
 EXACT_ORDERS_UP_TO = 7  # points; past this, the tour is the nearest point next
 

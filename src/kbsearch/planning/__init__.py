@@ -1,1 +1,0 @@
-"""Contingent planning: reading contingent PDDL, compiling it to classical PDDL, planners."""
