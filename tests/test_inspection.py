@@ -160,18 +160,13 @@ def _fig4_problem():
 def test_the_fig4_plan_observes_then_takes_the_route_each_scene_allows(tmp_path):
     import math
 
-    from kbsearch.contingent.grounding import ground
     from kbsearch.contingent.planners import make_planner
     from kbsearch.contingent.plantree import build_plan_tree, validate
-    from kbsearch.contingent.reader import read_domain, read_problem
-    from kbsearch.contingent.translation import translate
     from kbsearch.search.cost import plan_cost, scene_state
+    from kbsearch.search.round import compile_problem, plan_term, price, search_domain
 
     problem = _fig4_problem()
-    path = tmp_path / "fig4.pddl"
-    path.write_text(write_problem(problem))
-    domain = read_domain(problem.domain_file())
-    translation = translate(ground(domain, read_problem(path, domain)))
+    translation = compile_problem(problem, search_domain())
     tree = build_plan_tree(translation, make_planner("fd"))
     root = tree.nodes[tree.root]
     assert root.kind == "observe" and root.action == "observe-face t0 w0"
@@ -192,7 +187,20 @@ def test_the_fig4_plan_observes_then_takes_the_route_each_scene_allows(tmp_path)
     assert cost.per_scene_s == (26.0, 24.0) and cost.expected_s == 25.0
     assert math.isinf(cost.fixed_order_s)  # without looking, no route is sure
     kb = KnowledgeBase()
-    plan = queries.store_plan(kb, problem, tree, cost.expected_s, cost.fixed_order_s)
+    plan = queries.store_plan(kb, plan_term(problem, price(tree, tree, translation, problem)))
     text = kb.ask("with_output_to(string(S), plan_print(%p))", plan)[0]["S"]
     assert "expected travel 25.0 s, no fixed order" in text
     assert "  seen:" in text and "not seen:" in text and "navigate to (1.00, 3.00)" in text
+
+
+def test_the_problem_file_reads_back_as_the_problem_the_planner_was_given(tmp_path):
+    """The search hands its problem to the planner as data; the file it keeps is a record,
+    and reading that record gives the same problem (several scenes, tokens, ties)."""
+    from kbsearch.contingent.reader import read_problem
+    from kbsearch.search.problem import to_pddl
+    from kbsearch.search.round import search_domain
+
+    problem = _fig4_problem()
+    path = tmp_path / "fig4.pddl"
+    path.write_text(write_problem(problem))
+    assert read_problem(path, search_domain()) == to_pddl(problem)

@@ -206,7 +206,8 @@ def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
         # problem is built anew (a replan).
         problem = SearchProblem("blocked", (world.pose(), Pose2D(4.0, 0.5, 0.0)), (), (), 1, ())
         environment = RobotEnvironment(ctx, problem)
-        assert not environment.act(SimpleNamespace(name="navigate e0 w0 w1"))
+        move = SimpleNamespace(name="navigate e0 w0 w1", schema="navigate", args=("e0", "w0", "w1"))
+        assert not environment.act(move)
         assert environment.finished() and ctx.record.replans == 1
         assert world.pose().x < 2.2 - 0.15
         ahead = [[world.pose().x + 0.3, 0.5, 0.2]]

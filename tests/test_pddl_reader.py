@@ -138,3 +138,42 @@ def test_missing_file(tmp_path):
 def test_hidden_file_alone():
     states = read_hidden(CLG / "wumpus" / "wumpus05" / "hidden.pddl")
     assert len(states) == 8 and all(isinstance(s, frozenset) for s in states)
+
+
+def test_the_writer_is_the_readers_other_half(tmp_path):
+    """Every form the reader knows, written and read again, is the same domain and problem."""
+    from kbsearch.contingent.writer import write_domain, write_problem
+
+    domain_text = """(define (domain every-form)
+      (:requirements :strips :typing :conditional-effects :action-costs)
+      (:types room - place place)
+      (:constants hall - room)
+      (:predicates (at ?r - room) (lit ?r - room) (door ?a - room ?b - room) (done))
+      (:functions (steps) - number (total-cost) - number)
+      (:action walk
+        :parameters (?a - room ?b - room)
+        :precondition (and (at ?a) (or (door ?a ?b) (door ?b ?a)) (not (at ?b)))
+        :effect (and (not (at ?a)) (at ?b) (increase (total-cost) 2.5)
+                     (when (and (lit ?b) (imply (lit ?a) (at hall))) (done))
+                     (forall (?c - room) (when (door ?b ?c) (lit ?c)))))
+      (:action look
+        :parameters (?r - room)
+        :precondition (and (at ?r) (exists (?c - room) (door ?r ?c)))
+        :observe (lit ?r)))"""
+    (tmp_path / "d.pddl").write_text(domain_text)
+    domain = read_domain(tmp_path / "d.pddl")
+    (tmp_path / "d2.pddl").write_text(write_domain(domain))
+    assert read_domain(tmp_path / "d2.pddl") == domain
+    (tmp_path / "p.pddl").write_text(
+        """(define (problem every-init) (:domain every-form)
+        (:objects kitchen attic - room)
+        (:init (at hall) (door hall kitchen) (unknown (lit attic)) (= (steps) 3)
+               (oneof (lit hall) (lit kitchen)) (or (not (lit hall)) (door kitchen attic)))
+        (:goal (and (done) (not (at hall))))
+        (:hidden (lit hall) (door kitchen attic))
+        (:metric minimize (total-cost)))"""
+    )
+    problem = read_problem(tmp_path / "p.pddl", domain)
+    assert problem.metric == "minimize (total-cost)"
+    (tmp_path / "p2.pddl").write_text(write_problem(problem, ("a comment",)))
+    assert read_problem(tmp_path / "p2.pddl", domain) == problem

@@ -2,13 +2,11 @@
 
 import numpy as np
 
-from kbsearch.contingent.grounding import ground
 from kbsearch.contingent.plantree import PlanNode, PlanTree, validate
-from kbsearch.contingent.reader import read_domain, read_problem
-from kbsearch.contingent.translation import translate
 from kbsearch.geometry import Pose2D
 from kbsearch.search.cost import plan_cost, scene_state
-from kbsearch.search.problem import Edge, SearchProblem, Token, write_problem
+from kbsearch.search.problem import Edge, SearchProblem, Token
+from kbsearch.search.round import compile_problem, search_domain
 from kbsearch.search.tours import shorten_tails, shortest_tour
 
 
@@ -25,10 +23,7 @@ def _line_problem(scenes: int = 1, tokens=()) -> SearchProblem:
 
 
 def _translation(problem, tmp_path):
-    path = tmp_path / f"{problem.name}.pddl"
-    path.write_text(write_problem(problem))
-    domain = read_domain(problem.domain_file())
-    return translate(ground(domain, read_problem(path, domain)))
+    return compile_problem(problem, search_domain())
 
 
 def _chain(actions: list[str]) -> PlanTree:

@@ -26,11 +26,13 @@ class Effect:
 
 @dataclass(frozen=True)
 class GroundAction:
-    name: str  # "move p1-1 p2-1"
+    name: str  # "move p1-1 p2-1": the schema and its arguments, for plans and people
     precondition: tuple[Literal, ...]
     effects: tuple[Effect, ...]
     observe: pddl.Atom | None
     cost: float
+    schema: str = ""  # "move": the domain's action
+    args: tuple[str, ...] = ()  # ("p1-1", "p2-1"): its arguments, in parameter order
 
 
 @dataclass(frozen=True)
@@ -192,11 +194,19 @@ class _Grounder:
                     observe = None  # sensing a rigid atom tells nothing
                 if observe is None and not effects:
                     continue
-                name = " ".join([action.name, *(binding[p] for p, _ in action.parameters)])
+                args = tuple(binding[p] for p, _ in action.parameters)
                 if not _has_increase(action.effect):
                     cost = 1.0  # no action costs: every action costs one
                 out.append(
-                    GroundAction(name, tuple(dict.fromkeys(pre)), tuple(effects), observe, cost)
+                    GroundAction(
+                        " ".join([action.name, *args]),
+                        tuple(dict.fromkeys(pre)),
+                        tuple(effects),
+                        observe,
+                        cost,
+                        action.name,
+                        args,
+                    )
                 )
         return out
 

@@ -253,7 +253,7 @@ class _Reader:
             elif key == ":hidden":
                 hidden.append(frozenset(self.atom(a) for a in section[1:]))
             elif key == ":metric":
-                metric = " ".join(_show(s) for s in section[1:])
+                metric = " ".join(_text(s) for s in section[1:])
             elif key == ":requirements":
                 continue
             else:
@@ -279,6 +279,13 @@ class _Reader:
 
 def _is_bound_variable(arg: str) -> bool:
     return arg.startswith("?")  # quantified variables; their scope is not tracked here
+
+
+def _text(item) -> str:
+    """An s-expression as PDDL text."""
+    if isinstance(item, SList):
+        return "(" + " ".join(_text(i) for i in item) + ")"
+    return str(item)
 
 
 def _show(item) -> str:

@@ -12,29 +12,22 @@ shortened, is priced against the best fixed order.
 """
 
 import itertools
-import shutil
 import statistics
-import tempfile
 import time
-from pathlib import Path
 
 import numpy as np
 
-from kbsearch.contingent.grounding import ground
+from kbsearch.collision import ShapeCollider
 from kbsearch.contingent.planners import make_planner
-from kbsearch.contingent.plantree import build_plan_tree
-from kbsearch.contingent.reader import read_domain, read_problem
-from kbsearch.contingent.translation import translate
 from kbsearch.experiment.report import against_fixed_order
 from kbsearch.geometry import Pose2D, pose_from_2d
 from kbsearch.loading import open_scenario
-from kbsearch.mapping import OCCUPIED, VoxelMap
-from kbsearch.resources import pddl_dir, sim_dir
+from kbsearch.mapping import VoxelMap
+from kbsearch.resources import sim_dir
 from kbsearch.robot import DEFAULT_ROBOT
-from kbsearch.search.cost import plan_cost, seconds_or_none
+from kbsearch.search.cost import seconds_or_none
 from kbsearch.search.inspection import inspection_points
-from kbsearch.search.problem import build_search_problem, write_problem
-from kbsearch.search.tours import shorten_tails
+from kbsearch.search.round import compile_problem, plan_tree, price, search_domain, search_problem
 from kbsearch.world.sim import SimulatedWorld
 
 TWINS = {"TargetBox": ["TargetBox", "TwinOrange", "TwinBlueFront"]}
@@ -73,44 +66,35 @@ def run(out=None, counts=(5, 20, 50, 200), repeats: int = 3) -> dict:
     loaded = open_scenario(sim_dir() / "scenarios" / "paper" / "s8.yaml")
     library = loaded.library
     voxels, intrinsics = _map(loaded, rng)
-    loaded.kb.geometry.use_library(library)
-    collider = loaded.kb.geometry.collider
-    domain = read_domain(pddl_dir() / "object-search" / "domain.pddl")
+    collider = ShapeCollider({shape.iri: shape for shape in library.values()})
+    domain = search_domain()
     planner = make_planner("fd")
-    grid = voxels.navigation_grid(DEFAULT_ROBOT.radius + 0.04)
-    occluders = voxels.voxel_centres(voxels.states() == OCCUPIED)
     robot = loaded.scenario.robot_start
     rows = []
-    scratch = Path(tempfile.mkdtemp(prefix="kbsearch-bench-search-"))
     for count in counts:
         for r in range(repeats):
             scenes = _scenes(loaded.scenario, count, rng)
             objects = [(library[n], pose_from_2d(p)) for scene in scenes for n, p in scene]
             points = inspection_points(rng, voxels, robot, objects, spec=DEFAULT_ROBOT)
             start = time.perf_counter()
-            problem = build_search_problem(
+            problem = search_problem(
                 f"bench-{count}-{r}",
                 robot,
                 [p.pose for p in points],
                 scenes,
                 library,
                 collider,
-                grid,
-                voxels.resolution,
+                voxels,
                 intrinsics,
                 DEFAULT_ROBOT,
-                occluders=occluders,
             )
             built = time.perf_counter()
-            path = scratch / f"bench-{count}-{r}.pddl"
-            path.write_text(write_problem(problem))
-            translation = translate(ground(domain, read_problem(path, domain)))
+            translation = compile_problem(problem, domain)
             compiled = time.perf_counter()
-            planner_tree = build_plan_tree(translation, planner, max_calls=16)
-            tree = shorten_tails(planner_tree, problem)
+            planner_tree, tree = plan_tree(translation, problem, planner)
             planned = time.perf_counter()
-            cost = plan_cost(tree, translation, problem)
-            planner_cost = plan_cost(planner_tree, translation, problem)
+            plan = price(planner_tree, tree, translation, problem)
+            cost, planner_cost = plan.cost, plan.planner_cost
             rows.append(
                 {
                     "scenes": len(scenes),
@@ -130,8 +114,6 @@ def run(out=None, counts=(5, 20, 50, 200), repeats: int = 3) -> dict:
                     "fixed_order_s": seconds_or_none(cost.fixed_order_s),
                 }
             )
-
-    shutil.rmtree(scratch, ignore_errors=True)
 
     def median(n, key):
         values = [row[key] for row in rows if row["scenes"] == n]

@@ -10,7 +10,7 @@ import numpy as np
 
 from kbsearch.geometry import Pose
 from kbsearch.kb.gateway import KnowledgeBase
-from kbsearch.kb.terms import Compound, PlString
+from kbsearch.kb.terms import Compound
 from kbsearch.observations import ObservedFace
 from kbsearch.shapes import Shape, ShapeFace, ShapeLibrary
 
@@ -106,34 +106,7 @@ def disambiguating_faces(
     ]
 
 
-def store_plan(kb: KnowledgeBase, problem, tree, expected_s: float, fixed_order_s: float) -> str:
-    """Assert a search plan (a :class:`~kbsearch.contingent.plantree.PlanTree` over a
-    :class:`~kbsearch.search.problem.SearchProblem`) as a kbs:Plan; return its IRI."""
-
-    def kind(k: int) -> str:
-        return "robot" if k == 0 else "waypoint" if k in problem.connecting else "inspection"
-
-    waypoints = [
-        Compound("waypoint", (f"w{k}", float(p.x), float(p.y), float(p.yaw), kind(k)))
-        for k, p in enumerate(problem.waypoints)
-    ]
-    edges = {e.name: e for e in problem.edges}
-    faces = {t.name: t.face for t in problem.tokens}
-    steps = []
-    for node in tree.nodes.values():
-        n, words = f"n{node.id}", node.action.split()
-        if node.kind == "goal":
-            steps.append(Compound("goal", (n,)))
-        elif node.kind == "replan":
-            steps.append(Compound("replan", (n, PlString(node.reason))))
-        elif words[0] == "navigate":
-            seconds = edges[words[1]].seconds
-            steps.append(Compound("navigate", (n, words[2], words[3], seconds, f"n{node.next}")))
-        elif words[0] == "sense-view-cone":
-            steps.append(Compound("sense", (n, words[1], f"n{node.next}")))
-        else:
-            yes, no = f"n{node.if_true}", f"n{node.if_false}"
-            steps.append(Compound("observe", (n, words[2], faces[words[1]], yes, no)))
-    cost = [c if np.isfinite(c) else "inf" for c in (expected_s, fixed_order_s)]
-    term = Compound("plan", (waypoints, f"n{tree.root}", steps, *cost))
-    return kb.tell("plan_assert(%p, P)", term)["P"]
+def store_plan(kb: KnowledgeBase, plan: Compound) -> str:
+    """Assert a search plan, a ``plan/5`` term (kb/prolog/plans.pl), as a kbs:Plan; return
+    its IRI."""
+    return kb.tell("plan_assert(%p, P)", plan)["P"]

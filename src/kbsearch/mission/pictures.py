@@ -15,6 +15,7 @@ from kbsearch.geometry import Pose2D, pose_from_2d
 from kbsearch.mapping import FREE, OCCUPIED
 from kbsearch.plotting import plt, save_figure
 from kbsearch.robot import RGBDFrame
+from kbsearch.search.actions import Navigate, action_named
 from kbsearch.shapes import ShapeLibrary
 from kbsearch.world.scenario import Scenario, obstacle_footprint
 
@@ -309,10 +310,10 @@ def save_plan_map(path, scenario: Scenario, library: ShapeLibrary, palette, docu
         colour = BRANCH_COLOURS[k % len(BRANCH_COLOURS)]
         offset = 0.04 * k
         for node in branch:
-            words = node["action"].split()
-            if node["kind"] == "act" and words[0] == "navigate":
-                e = edges[words[1]]
-                ends = e["ends"] if words[2] == f"w{e['ends'][0]}" else e["ends"][::-1]
+            action = action_named(node["action"]) if node["kind"] == "act" else None
+            if isinstance(action, Navigate):
+                e = edges[action.edge]
+                ends = e["ends"] if action.start == e["ends"][0] else e["ends"][::-1]
                 xy = np.array([waypoints[e["ends"][0]][:2]] + e["path"]) + offset
                 if ends != e["ends"]:
                     xy = xy[::-1]

@@ -16,32 +16,33 @@
   known free floor and unknown floor, look, repeat.
 """
 
-import json
 import time
 from pathlib import Path
 
 import numpy as np
 
-from kbsearch.contingent.grounding import ground
-from kbsearch.contingent.plantree import build_plan_tree, run_tree
-from kbsearch.contingent.reader import read_domain, read_problem
-from kbsearch.contingent.translation import translate
+from kbsearch.contingent.plantree import run_tree
 from kbsearch.errors import PlannerError, PlannerMissing
 from kbsearch.files import write_text_atomically
 from kbsearch.geometry import Pose2D, pose_from_2d
 from kbsearch.grid import cell_centre, reachable_cells, with_way_out
 from kbsearch.kb import queries
-from kbsearch.mapping import OCCUPIED
 from kbsearch.mission.context import MissionContext
-from kbsearch.resources import pddl_dir
-from kbsearch.search.cost import plan_cost, seconds_or_none
+from kbsearch.search.actions import Navigate, SenseViewCone, search_action
 from kbsearch.search.inspection import InspectionSettings, inspection_points
-from kbsearch.search.problem import build_search_problem, write_problem
-from kbsearch.search.tours import shorten_tails
+from kbsearch.search.problem import write_problem
+from kbsearch.search.round import (
+    compile_problem,
+    plan_term,
+    plan_tree,
+    price,
+    search_domain,
+    search_problem,
+    write_plan,
+)
 
 REACTIVE = InspectionSettings(known_object_weight=0.0, disambiguating_weight=0.0)
 PLANNING_SCENES = 24  # at most this many scenes (the fewest objects first) go to the planner
-PLAN_CALLS = 16  # planner calls for one round's branching plan; past them, branches replan
 
 
 def _visit_greedily(ctx: MissionContext, points) -> None:
@@ -162,13 +163,13 @@ class RobotEnvironment:
         self.candidates = self._target_candidates()
 
     def act(self, action) -> bool:
-        words = action.name.split()
-        if words[0] == "navigate":
-            return self.go_to(int(words[3][1:]))
-        if words[0] == "sense-view-cone":
+        step = search_action(action.schema, action.args)
+        if isinstance(step, Navigate):
+            return self.go_to(step.end)
+        if isinstance(step, SenseViewCone):
             self.ctx.sense()
             return True
-        raise PlannerError(f"the search plan has an unknown action {action.name!r}")
+        raise PlannerError(f"the search plan cannot act with {action.name!r}")
 
     def go_to(self, waypoint: int) -> bool:
         """Drive to a waypoint of the problem; a move that fails ends the round."""
@@ -181,7 +182,7 @@ class RobotEnvironment:
         return True
 
     def observe(self, action) -> bool:
-        token = self.tokens[action.name.split()[1]]
+        token = self.tokens[search_action(action.schema, action.args).token]
         here = self.ctx.robot.pose()
         self.ctx.turn_to(float(np.arctan2(token.centre[1] - here.y, token.centre[0] - here.x)))
         faces = self.ctx.sense()
@@ -219,7 +220,7 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
     Args:
         pddl: the folder that keeps each round's generated problem.
     """
-    domain = read_domain(pddl_dir() / "object-search" / "domain.pddl")
+    domain = search_domain()
     first, rounds = _nothing_known(ctx), 0
     while True:
         ctx.check_time()
@@ -239,25 +240,22 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
             ctx.record.planning_s += time.perf_counter() - start
             look_around(ctx)
             continue
-        grid = ctx.voxels.navigation_grid(ctx.spec.radius + 0.04)
         geometry = belief.kb.geometry
-        problem = build_search_problem(
+        problem = search_problem(
             f"search-{rounds}",
             ctx.robot.pose(),
             [p.pose for p in points],
             scenes,
             library,
             geometry.collider,
-            grid,
-            ctx.voxels.resolution,
+            ctx.voxels,
             geometry.intrinsics,
             ctx.spec,
-            occluders=ctx.voxels.voxel_centres(ctx.voxels.states() == OCCUPIED),
             first=tuple(i for i, p in enumerate(points) if p.telling),
         )
         path = pddl / f"search-{rounds}.pddl"
         write_text_atomically(path, write_problem(problem))
-        translation = translate(ground(domain, read_problem(path, domain)))
+        translation = compile_problem(problem, domain)
         ctx.record.planning_s += time.perf_counter() - start
         ctx.log(
             f"round {rounds}: {len(points)} inspection points ({len(problem.dropped)} "
@@ -271,8 +269,7 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
             continue
         start = time.perf_counter()
         try:
-            planned_tree = build_plan_tree(translation, planner, max_calls=PLAN_CALLS)
-            tree = shorten_tails(planned_tree, problem)
+            planner_tree, tree = plan_tree(translation, problem, planner)
         except PlannerMissing:
             raise
         except PlannerError as error:
@@ -286,7 +283,7 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
             ctx.log(f"round {rounds}: the planner failed ({reason}); the reactive choice instead")
             _visit_greedily(ctx, points)
             continue
-        _keep_plan(ctx, rounds, problem, tree, translation, path, planned_tree)
+        _keep_plan(ctx, rounds, problem, translation, path, planner_tree, tree)
         environment = RobotEnvironment(ctx, problem)
         run = run_tree(tree, translation, environment)
         if run.reached == "replan":
@@ -294,40 +291,24 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
 
 
 def _keep_plan(
-    ctx: MissionContext, rounds: int, problem, tree, translation, path: Path, planned_tree
-):
+    ctx: MissionContext, rounds: int, problem, translation, path: Path, planner_tree, tree
+) -> None:
     """Price the round's plan (and the planner's own, before its tails were shortened),
     store it in the KB, write it beside its problem, log it."""
     start = time.perf_counter()
-    cost = plan_cost(tree, translation, problem)
-    planner_cost = plan_cost(planned_tree, translation, problem)
+    plan = price(planner_tree, tree, translation, problem)
     ctx.record.planning_s += time.perf_counter() - start
-    if cost.expected_s < planner_cost.expected_s - 1e-6:
+    if plan.tails_shortened():
         ctx.record.tails_shortened += 1
     start = time.perf_counter()
-    queries.store_plan(ctx.belief.kb, problem, tree, cost.expected_s, cost.fixed_order_s)
+    queries.store_plan(ctx.belief.kb, plan_term(problem, plan))
     ctx.record.kb_s += time.perf_counter() - start
-    summary = {
-        "round": rounds,
-        "scenes": sum(map(len, problem.classes)) or problem.scenes,
-        "planner_scenes": problem.scenes,
-        "steps": len(tree.nodes),
-        "observations": tree.count("observe"),
-        "expected_s": seconds_or_none(cost.expected_s),
-        "planner_expected_s": seconds_or_none(planner_cost.expected_s),
-        "per_scene_s": [seconds_or_none(c) for c in cost.per_scene_s],
-        "fixed_order_s": seconds_or_none(cost.fixed_order_s),
-        "fixed_order": list(cost.fixed_order),
-    }
+    summary = plan.summary(rounds, problem)
     ctx.record.plans.append(summary)
-    document = {**summary, "problem": problem.to_dict(), "plan": json.loads(tree.to_json())}
-    write_text_atomically(
-        path.with_suffix(".plan.json"), json.dumps(document, indent=1, default=str) + "\n"
-    )
-    write_text_atomically(path.with_suffix(".plan.dot"), tree.to_dot())
+    write_plan(path, problem, plan, rounds)
     ctx.log(
         f"round {rounds}: a plan of {len(tree.nodes)} steps, {summary['observations']} "
-        f"observations; expected travel {cost.expected_s:.1f} s (the planner's "
-        f"{planner_cost.expected_s:.1f} s before its tails were shortened), the best fixed "
-        f"order {cost.fixed_order_s:.1f} s"
+        f"observations; expected travel {plan.cost.expected_s:.1f} s (the planner's "
+        f"{plan.planner_cost.expected_s:.1f} s before its tails were shortened), the best fixed "
+        f"order {plan.cost.fixed_order_s:.1f} s"
     )

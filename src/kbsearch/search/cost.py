@@ -57,7 +57,7 @@ def travel_in(tree: PlanTree, translation: Translation, state) -> float:
             if not execution.applicable(state, action):
                 return math.inf
             state = execution.apply(state, action)
-            total += action.cost if action.name.startswith("navigate") else 0.0
+            total += action.cost if action.schema == "navigate" else 0.0
             node = tree.nodes[node.next]
         else:
             node = tree.nodes[node.if_true if action.observe in state else node.if_false]

@@ -6,8 +6,9 @@ swept along it hits no object of that scene (FCL). A *token* stands for a
 face that some scenes have and others lack, as seen from a waypoint: it is
 seen in the scenes that hold the face unoccluded there (a z-buffer over
 that scene's objects). Scenes that every edge and token treats alike are
-one scene to the planner. The problem is written in the object-search
-domain's contingent PDDL, with the true scene as the hidden state.
+one scene to the planner. The problem is handed to the contingent planner as
+data in the object-search domain's contingent PDDL, with the true scene as
+the hidden state, and written to a file only as a record.
 """
 
 import logging
@@ -17,9 +18,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from kbsearch.collision import ShapeCollider
+from kbsearch.contingent import pddl, writer
 from kbsearch.geometry import Pose, Pose2D, matrix_to_quaternion, pose_from_2d
 from kbsearch.grid import path_length, plan_path
-from kbsearch.resources import pddl_dir
 from kbsearch.robot import DEFAULT_ROBOT, Intrinsics, RobotSpec
 from kbsearch.shapes import Shape, ShapeLibrary
 from kbsearch.visibility import in_sight, in_view_cone, predicted_faces
@@ -72,9 +73,6 @@ class SearchProblem:
         and the connecting ones."""
         skip = set(self.dropped) | set(self.connecting)
         return [k for k in range(1, len(self.waypoints)) if k not in skip]
-
-    def domain_file(self):
-        return pddl_dir() / "object-search" / "domain.pddl"
 
     def to_dict(self) -> dict:
         """The problem's geometry, for pictures and for readers of a mission's output."""
@@ -419,55 +417,62 @@ def _clean(name: str) -> str:
     return re.sub(r"[^a-z0-9-]+", "-", name.lower()).strip("-") or "search"
 
 
-def write_problem(problem: SearchProblem) -> str:
-    """Return the problem in the object-search domain's contingent PDDL."""
-    w = [f"w{i}" for i in range(len(problem.waypoints))]
-    s = [f"s{k}" for k in range(problem.scenes)]
-    everywhere = frozenset(range(problem.scenes))
-    lines = [
-        f"; the search problem {problem.name}, written by kbsearch",
-        *(
-            f"; scene s{k} stands for the belief's scenes {' '.join(map(str, c))}"
-            for k, c in enumerate(problem.classes)
-            if len(c) > 1
-        ),
-        f"(define (problem {_clean(problem.name)})",
-        "  (:domain object-search)",
-        "  (:objects " + " ".join(w) + " - waypoint",
-        "    " + " ".join(e.name for e in problem.edges) + " - edge" if problem.edges else "",
-        "    " + " ".join(t.name for t in problem.tokens) + " - token" if problem.tokens else "",
-        "    " + " ".join(s) + " - scene)",
-        "  (:init",
-        "    (at w0)",
-    ]
+def _atom(predicate: str, *args: str) -> pddl.Atom:
+    return pddl.Atom(predicate, args)
+
+
+def _tie(scene: int, atom: pddl.Atom, holds: bool) -> pddl.Or:
+    """(or (not (scene sK)) ATOM): in scene K the atom holds (or, with ``holds`` false,
+    does not)."""
+    return pddl.Or((pddl.Not(_atom("scene", f"s{scene}")), atom if holds else pddl.Not(atom)))
+
+
+def to_pddl(problem: SearchProblem) -> pddl.Problem:
+    """Return the problem in the object-search domain's contingent PDDL, as data."""
+    everywhere = range(problem.scenes)
+    objects = {f"w{i}": "waypoint" for i in range(len(problem.waypoints))}
+    objects |= {e.name: "edge" for e in problem.edges}
+    objects |= {t.name: "token" for t in problem.tokens}
+    objects |= {f"s{k}": "scene" for k in everywhere}
     goal = [f"w{k}" for k in problem.goal_points()]
-    lines += [f"    (inspection-point {x})" for x in goal]
+    init: list[pddl.Formula] = [_atom("at", "w0")]
+    init += [_atom("inspection-point", x) for x in goal]
     for e in problem.edges:
-        a, b = e.ends
-        lines += [
-            f"    (connects {e.name} w{a} w{b}) (connects {e.name} w{b} w{a})",
-            f"    (= (travel-time {e.name}) {e.seconds:.2f})",
+        a, b = (f"w{k}" for k in e.ends)
+        init += [
+            _atom("connects", e.name, a, b),
+            _atom("connects", e.name, b, a),
+            pddl.Assign(_atom("travel-time", e.name), float(f"{e.seconds:.2f}")),
         ]
-        if e.open_in == everywhere:
-            lines.append(f"    (open {e.name})")
-    for t in problem.tokens:
-        lines.append(f"    (visible-from {t.name} w{t.waypoint})")
+        if len(e.open_in) == problem.scenes:
+            init.append(_atom("open", e.name))
+    init += [_atom("visible-from", t.name, f"w{t.waypoint}") for t in problem.tokens]
     if problem.scenes > 1:
-        lines.append("    (oneof " + " ".join(f"(scene {x})" for x in s) + ")")
+        init.append(pddl.OneOf(tuple(_atom("scene", f"s{k}") for k in everywhere)))
         for e in problem.edges:
-            if e.open_in != everywhere:
-                lines += [_tie(k, f"(open {e.name})", k in e.open_in) for k in everywhere]
+            if len(e.open_in) != problem.scenes:
+                init += [_tie(k, _atom("open", e.name), k in e.open_in) for k in everywhere]
         for t in problem.tokens:
-            lines += [_tie(k, f"(seen {t.name})", k in t.seen_in) for k in everywhere]
+            init += [_tie(k, _atom("seen", t.name), k in t.seen_in) for k in everywhere]
     else:
-        lines.append("    (scene s0)")
-    lines += [
-        "    (= (total-cost) 0))",
-        "  (:goal (and " + " ".join(f"(sensed {x})" for x in goal) + "))",
-        "  (:metric minimize (total-cost)))",
+        init.append(_atom("scene", "s0"))
+    init.append(pddl.Assign(_atom("total-cost"), 0.0))
+    return pddl.Problem(
+        _clean(problem.name),
+        "object-search",
+        objects,
+        tuple(init),
+        pddl.And(tuple(_atom("sensed", x) for x in goal)),
+        metric="minimize (total-cost)",
+    )
+
+
+def write_problem(problem: SearchProblem) -> str:
+    """Return the problem as a contingent PDDL file, a record for people and other planners."""
+    comments = [f"the search problem {problem.name}, written by kbsearch"]
+    comments += [
+        f"scene s{k} stands for the belief's scenes {' '.join(map(str, c))}"
+        for k, c in enumerate(problem.classes)
+        if len(c) > 1
     ]
-    return "\n".join(line for line in lines if line) + "\n"
-
-
-def _tie(scene: int, atom: str, holds: bool) -> str:
-    return f"    (or (not (scene s{scene})) {atom if holds else f'(not {atom})'})"
+    return writer.write_problem(to_pddl(problem), tuple(comments))

@@ -16,6 +16,7 @@ import math
 from dataclasses import dataclass
 
 from kbsearch.contingent.plantree import PlanNode, PlanTree
+from kbsearch.search.actions import Navigate, SenseViewCone, action_named
 from kbsearch.search.problem import SearchProblem
 
 EXACT_ORDERS_UP_TO = 7  # points; past this, the tour is the nearest point next
@@ -30,8 +31,8 @@ class Tour:
         """The tour as ground actions of the object-search domain."""
         out = []
         for point, moves in self.legs:
-            out += [f"navigate {e} w{a} w{b}" for e, a, b in moves]
-            out.append(f"sense-view-cone w{point}")
+            out += [Navigate(e, a, b).name for e, a, b in moves]
+            out.append(SenseViewCone(point).name)
         return out
 
 
@@ -128,7 +129,7 @@ def shorten_tails(tree: PlanTree, problem: SearchProblem) -> PlanTree:
         if node.kind == "replan":
             return new("replan", reason=node.reason)
         if node.kind == "observe":
-            token = tokens[node.action.split()[1]]
+            token = tokens[action_named(node.action).token]
             yes = walk(node.if_true, at, sensed, scenes & token.seen_in)
             no = walk(node.if_false, at, sensed, scenes - token.seen_in)
             return new("observe", action=node.action, atom=node.atom, if_true=yes, if_false=no)
@@ -136,11 +137,11 @@ def shorten_tails(tree: PlanTree, problem: SearchProblem) -> PlanTree:
             tour = shortest_tour(problem, at, sorted(goal_points - sensed), scenes, problem.first)
             if tour is not None:
                 return emit(tour)
-        words = node.action.split()
-        if words[0] == "navigate":
-            at = int(words[3][1:])
-        elif words[0] == "sense-view-cone":
-            sensed |= {int(words[1][1:])}
+        action = action_named(node.action)
+        if isinstance(action, Navigate):
+            at = action.end
+        elif isinstance(action, SenseViewCone):
+            sensed |= {action.waypoint}
         return new("act", action=node.action, next=walk(node.next, at, sensed, scenes))
 
     root = walk(tree.root, 0, frozenset(), frozenset(range(problem.scenes)))
