@@ -11,6 +11,7 @@ from kbsearch.errors import CallbackError
 from kbsearch.geometry import Pose, Pose2D, matrix_to_quaternion, pose_from_2d
 from kbsearch.kb import KnowledgeBase, queries
 from kbsearch.kb.belief import Belief
+from kbsearch.kb.callbacks import GeometryContext
 from kbsearch.observations import ObservedFace
 
 
@@ -165,8 +166,9 @@ def test_the_cap_drops_scenes_and_says_so(kb, library):
     assert belief.scene_count() == 5 and not belief.exact()
 
 
-def test_a_callback_exception_names_the_callback(kb, library, belief):
-    kb.geometry.collider = None  # break the collision callback on purpose
+def test_a_callback_exception_names_the_callback(kb, library):
+    broken = dataclasses.replace(GeometryContext.of(library), collider=None)  # no collision test
+    belief = Belief(kb, library, "TargetBox", (9.0, 7.0), geometry=broken)
     belief.add_view(
         [seen(library, "TargetBox", Pose2D(4.0, 3.0, 0.0), "left")],
         camera_looking_at([4, 3, 0.2], [4.0, 5.0]),
@@ -212,7 +214,7 @@ def test_the_true_world_survives_noisy_observations_and_no_scene_collides(seed):
             [ObservedFace.from_corners(face.colour, noisy)],
             camera_looking_at(corners.mean(axis=0), eye),
         )
-    collider = kb.geometry.collider
+    collider = belief.geometry.collider
     truth_kept = False
     for scene in belief.scenes():
         posed = [(library[n].iri, pose_from_2d(p)) for n, p in scene]

@@ -8,7 +8,7 @@ import yaml
 from conftest import run_cli
 from kbsearch.errors import KbsearchError
 from kbsearch.experiment import bench_missions
-from kbsearch.experiment.bench_missions import read_results
+from kbsearch.mission.output import MissionResult, read_results
 from test_mission import ONE_OBJECT
 
 
@@ -43,8 +43,8 @@ def test_a_tiny_suite_runs_and_resume_does_no_work(tmp_path):
     assert first.returncode == 0, first.stderr
     assert json.loads(first.stdout)["ran"] == 4
     rows = read_results(tmp_path / "missions.jsonl")
-    assert len(rows) == 4 and {r["strategy"] for r in rows} == {"planned", "reactive"}
-    assert {r["seed"] for r in rows} == {0}  # paired: the strategies share the seed
+    assert len(rows) == 4 and {r.strategy for r in rows} == {"planned", "reactive"}
+    assert {r.seed for r in rows} == {0}  # paired: the strategies share the seed
     again = run_cli(*args, "--resume", timeout=900)
     assert again.returncode == 0, again.stderr
     assert json.loads(again.stdout)["ran"] == 0
@@ -56,14 +56,21 @@ def test_a_tiny_suite_runs_and_resume_does_no_work(tmp_path):
 
 def test_a_truncated_last_line_is_skipped(tmp_path, caplog):
     path = tmp_path / "missions.jsonl"
+    row = {"scenario": "s1.yaml", "strategy": "planned", "seed": 0, "outcome": "found"}
     path.write_text(
-        json.dumps({"strategy": "planned", "outcome": "found"})
-        + "\n"
-        + '{"strategy": "reactive", "outc'
+        json.dumps({**row, "mission_time_s": 12.5}) + "\n" + '{"strategy": "reactive", "outc'
     )
     rows = read_results(path)
-    assert rows == [{"strategy": "planned", "outcome": "found"}]
+    assert rows == [MissionResult(**row, mission_time_s=12.5)]
     assert "missions.jsonl:2: skipped" in caplog.text
+
+
+def test_a_line_that_holds_no_result_is_skipped_and_named(tmp_path, caplog):
+    path = tmp_path / "missions.jsonl"
+    path.write_text("{}\n[1, 2]\n")
+    assert read_results(path) == []
+    assert "missions.jsonl:1: no scenario" in caplog.text
+    assert "missions.jsonl:2: expected a JSON object" in caplog.text
 
 
 @pytest.mark.slow
@@ -88,8 +95,8 @@ def test_the_dask_path_runs_on_a_local_cluster(tmp_path):
         )
     assert summary["ran"] == 1
     (row,) = read_results(tmp_path / "missions.jsonl")
-    assert row["strategy"] == "reactive" and row["outcome"] in {"found", "timeout"}
-    assert row["mission_time_s"] > 0
+    assert row.strategy == "reactive" and row.outcome in {"found", "timeout"}
+    assert row.mission_time_s > 0
 
 
 def test_a_dask_cluster_with_threaded_workers_is_refused(tmp_path):
@@ -119,4 +126,4 @@ def test_resuming_after_a_cut_line_keeps_the_new_trials_apart(tmp_path):
     bench_missions.run(path, str(suite), ("planned",), resume=True, progress=False)
     with open(path, "a") as stream:
         stream.write(json.dumps({**row, "strategy": "reactive"}) + "\n")
-    assert [r["strategy"] for r in read_results(path)] == ["planned", "reactive"]
+    assert [r.strategy for r in read_results(path)] == ["planned", "reactive"]

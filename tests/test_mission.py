@@ -15,6 +15,7 @@ import yaml
 from conftest import ROOT, run_cli
 from kbsearch.geometry import Pose2D
 from kbsearch.mission import MissionConfig, run_mission
+from kbsearch.mission.output import MissionResult
 
 # One TargetBox; from the start the robot sees its yellow right face and red front:
 # only the target has both, so the first capture can settle it.
@@ -55,8 +56,8 @@ def test_a_one_object_scenario_is_found(one_object, tmp_path, strategy):
             one_object, strategy, seed=1, out=out, time_limit=300, pictures=strategy == "planned"
         )
     )
-    assert result["outcome"] == "found", result["error"]
-    found = result["target_found_at"]
+    assert result.outcome == "found", result.error
+    found = result.target_found_at
     assert np.hypot(found[0] - 4.5, found[1] - 3.5) < 0.25
     saved = json.loads((out / "result.json").read_text())
     for key in (
@@ -167,6 +168,7 @@ def _mission_context(path, scenario: dict):
     """A mission's context in ``scenario`` (written to ``path``): the simulated world,
     an empty map and a belief of only the shape library, as a mission starts."""
     from kbsearch.kb.belief import Belief
+    from kbsearch.kb.callbacks import GeometryContext
     from kbsearch.loading import open_scenario
     from kbsearch.mapping import VoxelMap
     from kbsearch.mission.context import MissionContext
@@ -180,7 +182,10 @@ def _mission_context(path, scenario: dict):
     target = Pose2D(*scenario["objects"][0]["pose"])
     with SimulatedWorld(loaded.scenario, loaded.library, loaded.palette, rng) as world:
         voxels = VoxelMap(loaded.scenario.aoi)
-        belief = Belief(loaded.kb, loaded.library, "TargetBox", loaded.scenario.aoi, voxels=voxels)
+        geometry = GeometryContext.of(loaded.library, voxels)
+        belief = Belief(
+            loaded.kb, loaded.library, "TargetBox", loaded.scenario.aoi, geometry=geometry
+        )
         detector = FaceDetector(loaded.palette, rng)
         yield MissionContext(world, DEFAULT_ROBOT, belief, voxels, detector, target, 600, True, rng)
 
@@ -248,8 +253,8 @@ def test_the_planned_run_sees_the_telling_faces_before_it_settles(tmp_path):
     path.write_text(yaml.safe_dump(TWINS))
     out = tmp_path / "run"
     result = run_mission(MissionConfig(path, "planned", seed=2, out=out, time_limit=900))
-    assert result["outcome"] == "found", result["error"]
-    assert result["plans"], "no round was planned"
+    assert result.outcome == "found", result.error
+    assert result.plans, "no round was planned"
     kb = KnowledgeBase()
     kb.load_snapshot(out / "kb.ttl")
     rows = kb.ask("is_observed_face(F), observed_face_colour(F, C), observed_face_centre(F, P, _)")
@@ -264,3 +269,27 @@ def test_the_planned_run_sees_the_telling_faces_before_it_settles(tmp_path):
     assert (tmp_path / "plan.png").read_bytes()[:4] == b"\x89PNG"
     missing = run_cli("draw-plan", str(tmp_path / "nowhere"))
     assert missing.returncode == 2 and "no result.json" in missing.stderr
+
+
+def test_a_mission_folder_reads_back_as_the_result_and_events_it_was_written_with(tmp_path):
+    from kbsearch.mission.output import ResultsError, read_mission, write_mission
+
+    result = MissionResult(
+        scenario="sim/scenarios/paper/s1.yaml",
+        strategy="planned",
+        seed=3,
+        objects=2,
+        outcome="found",
+        mission_time_s=123.5,
+        target_truth=[1.0, 2.0, 0.5],
+        target_found_at=[1.01, 2.0, 0.5],
+        scenes_over_time=[[0.0, 1], [50.0, 3]],
+        plans=[{"round": 1, "steps": 7, "expected_s": 30.0}],
+    )
+    write_mission(tmp_path / "m", result, ["     0.0 s  start", "     1.0 s  capture 1"])
+    assert read_mission(tmp_path / "m") == (result, ["     0.0 s  start", "     1.0 s  capture 1"])
+    (tmp_path / "m" / "result.json").write_text('{"scenario": "s1.yaml", "outcome": "lost"}')
+    with pytest.raises(ResultsError, match="no strategy, seed, mission_time_s"):
+        read_mission(tmp_path / "m")
+    with pytest.raises(ResultsError, match="no result.json"):
+        read_mission(tmp_path / "none")

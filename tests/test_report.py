@@ -1,16 +1,25 @@
 """The sweep report, rebuilt from a fixture results file, and the oracle's lower bound."""
 
+import dataclasses
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from conftest import run_cli
 from kbsearch.experiment.report import cells, markdown, paired_ratio
+from kbsearch.mission.output import MissionResult
 from kbsearch.resources import sim_dir
 
 
 def _row(scenario, strategy, seed, outcome, time, replans=2, objects=2):
+    return MissionResult.from_dict(
+        _fields(scenario, strategy, seed, outcome, time, replans, objects)
+    )
+
+
+def _fields(scenario, strategy, seed, outcome, time, replans, objects):
     return {
         "scenario": f"sim/scenarios/paper/{scenario}.yaml",
         "strategy": strategy,
@@ -83,7 +92,7 @@ def test_markdown_lists_every_cell_and_the_oracle():
 def test_kbsearch_report_writes_tables_and_figures(tmp_path):
     results = tmp_path / "missions.jsonl"
     rows = [
-        dict(r, scenario=str(sim_dir() / "scenarios" / "paper" / r["scenario"].split("/")[-1]))
+        dict(r.as_dict(), scenario=str(sim_dir() / "scenarios" / "paper" / Path(r.scenario).name))
         for r in ROWS
     ]
     results.write_text("".join(json.dumps(r) + "\n" for r in rows) + '{"scenario": "s1", "str')
@@ -150,7 +159,7 @@ def test_the_plans_are_counted_against_the_fixed_order():
             "observations": observations,
         }
 
-    row = _row("s1", "planned", 2, "found", 100.0)
-    row["plans"] = [plan(40.0, 55.0, 40.0), plan(30.0, 30.0, 35.0, 1), plan(50.0, 60.0, 45.0, 2)]
+    plans = [plan(40.0, 55.0, 40.0), plan(30.0, 30.0, 35.0, 1), plan(50.0, 60.0, 45.0, 2)]
+    row = dataclasses.replace(_row("s1", "planned", 2, "found", 100.0), plans=plans)
     text = markdown([row])
     assert "| 3 | 2 | 1 | 1 | 2 |" in text  # rounds, observing, dearer, cheaper, planner's

@@ -130,7 +130,7 @@ def cmd_scenario_generate(args: argparse.Namespace) -> int:
 
 def cmd_run(args: argparse.Namespace) -> int:
     """Run one search mission; exit 0 when the target is found, 1 when not."""
-    from kbsearch.mission.executive import MissionConfig, run_mission, summary_line
+    from kbsearch.mission.executive import MissionConfig, run_mission
     from kbsearch.resources import sim_dir
 
     scenario = args.scenario or sim_dir() / "scenarios" / "paper" / "s4.yaml"
@@ -148,11 +148,11 @@ def cmd_run(args: argparse.Namespace) -> int:
             pictures=not args.no_pictures,
         )
     )
-    print(("\n" if sys.stderr.isatty() else "") + summary_line(result))
+    print(("\n" if sys.stderr.isatty() else "") + result.summary_line())
     print(f"wrote {out}/result.json")
-    if result["outcome"] == "error":
-        print(f"kbsearch: mission failed: {result['error']}", file=sys.stderr)
-    return 0 if result["outcome"] == "found" else 1
+    if result.outcome == "error":
+        print(f"kbsearch: mission failed: {result.error}", file=sys.stderr)
+    return 0 if result.outcome == "found" else 1
 
 
 BENCHMARKS = ("kb", "world", "perception", "belief", "planner", "search")
@@ -217,10 +217,9 @@ def cmd_draw_plan(args: argparse.Namespace) -> int:
 
     from kbsearch.loading import open_scenario
     from kbsearch.mission import pictures
+    from kbsearch.mission.output import read_mission
 
-    result_file = args.mission / "result.json"
-    if not result_file.is_file():
-        raise KbsearchError(f"{args.mission}: no result.json; give a mission's --out folder")
+    result, _ = read_mission(args.mission)
     rounds = sorted(
         (args.mission / "pddl").glob("search-*.plan.json"),
         key=lambda p: int(p.name.split("-")[1].split(".")[0]),
@@ -234,7 +233,7 @@ def cmd_draw_plan(args: argparse.Namespace) -> int:
     )
     if not chosen:
         raise KbsearchError(f"{args.mission}: no plan of round {args.round}")
-    loaded = open_scenario(Path(json.loads(result_file.read_text())["scenario"]))
+    loaded = open_scenario(Path(result.scenario))
     document = json.loads(chosen[0].read_text())
     out = args.out or chosen[0].with_suffix(".png")
     pictures.save_plan_map(out, loaded.scenario, loaded.library, loaded.palette, document)

@@ -7,17 +7,17 @@ running; ``resume`` skips the trials already there. A truncated last line,
 as left by a machine that died mid-write, is skipped and reported.
 """
 
-import json
 import logging
-import os
 import statistics
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import replace
 from pathlib import Path
 
 from kbsearch.errors import KbsearchError
 from kbsearch.mission.executive import MissionConfig, run_mission
+from kbsearch.mission.output import MissionResult, append_result, read_results
 from kbsearch.resources import sim_dir
 
 _log = logging.getLogger(__name__)
@@ -35,25 +35,9 @@ def suite_files(suite: str) -> list[Path]:
     return [Path(line.strip()) for line in Path(suite).read_text().splitlines() if line.strip()]
 
 
-def read_results(path: Path) -> list[dict]:
-    """Read a JSON lines results file; skip (and log) lines that do not parse."""
-    rows = []
-    if not path.exists():
-        return rows
-    for number, line in enumerate(path.read_text().splitlines(), start=1):
-        if not line.strip():
-            continue
-        try:
-            rows.append(json.loads(line))
-        except json.JSONDecodeError:
-            _log.warning("%s:%d: skipped a truncated or broken line", path, number)
-    return rows
-
-
-def _trial(scenario: Path, strategy: str, seed: int, time_limit: float) -> dict:
+def _trial(scenario: Path, strategy: str, seed: int, time_limit: float) -> MissionResult:
     result = run_mission(MissionConfig(scenario, strategy, seed, None, time_limit, pictures=False))
-    result.pop("scenes_over_time", None)
-    return result
+    return replace(result, scenes_over_time=None)
 
 
 def _pending(out: Path, suite: str, strategies, trials: int, resume: bool) -> list[tuple]:
@@ -63,7 +47,7 @@ def _pending(out: Path, suite: str, strategies, trials: int, resume: bool) -> li
             f"{out} already holds {len(rows)} trials: pass --resume to go on with them, "
             "or choose another --out"
         )
-    done = {(Path(r["scenario"]).name, r["strategy"], r["seed"]) for r in rows}
+    done = {(Path(r.scenario).name, r.strategy, r.seed) for r in rows}
     return [
         (f, s, seed)
         for f in suite_files(suite)
@@ -110,7 +94,7 @@ class Progress:
 
     def update(self, result: dict) -> None:
         self.done += 1
-        self.found += result["outcome"] == "found"
+        self.found += result.outcome == "found"
         elapsed = time.monotonic() - self.started
         left = elapsed / self.done * (self.total - self.done)
         width = 30
@@ -156,26 +140,22 @@ def run(
         if stream.tell() and not out.read_bytes().endswith(b"\n"):
             stream.write("\n")  # end a line cut short, so that it stays one bad line
         for result in _completed(tasks, jobs, time_limit, scheduler):
-            stream.write(json.dumps(result) + "\n")
-            stream.flush()
-            os.fsync(stream.fileno())
+            append_result(stream, result)
             if bar:
                 bar.update(result)
     rows = read_results(out)
     summary = {}
     for strategy in strategies:
-        mine = [r for r in rows if r["strategy"] == strategy]
-        found = [r for r in mine if r["outcome"] == "found"]
+        mine = [r for r in rows if r.strategy == strategy]
+        found = [r for r in mine if r.outcome == "found"]
         summary[strategy] = {
             "trials": len(mine),
             "found": len(found),
-            "false_finds": sum(r["outcome"] == "false_find" for r in mine),
-            "mean_time_found_s": statistics.mean(r["mission_time_s"] for r in found)
+            "false_finds": sum(r.outcome == "false_find" for r in mine),
+            "mean_time_found_s": statistics.mean(r.mission_time_s for r in found)
             if found
             else None,
-            "mean_compute_share": statistics.mean(r["compute_share"] for r in mine)
-            if mine
-            else None,
+            "mean_compute_share": statistics.mean(r.compute_share for r in mine) if mine else None,
         }
     return {
         "results_file": str(out),

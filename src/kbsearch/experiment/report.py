@@ -17,10 +17,8 @@ from pathlib import Path
 import numpy as np
 
 from kbsearch.errors import KbsearchError
-from kbsearch.experiment.bench_missions import read_results
 from kbsearch.files import write_text_atomically
-
-DEFAULT_TIME_LIMIT = 1800.0
+from kbsearch.mission.output import MissionResult, read_results
 
 
 @dataclass(frozen=True)
@@ -45,14 +43,14 @@ class Cell:
     scenes_max: float
 
 
-def scenario_name(row: dict) -> str:
-    return Path(row["scenario"]).stem
+def scenario_name(row: MissionResult) -> str:
+    return Path(row.scenario).stem
 
 
-def _time_or_limit(row: dict) -> float:
-    if row["outcome"] == "found":
-        return row["mission_time_s"]
-    return row.get("time_limit_s", DEFAULT_TIME_LIMIT)
+def _time_or_limit(row: MissionResult) -> float:
+    if row.outcome == "found":
+        return row.mission_time_s
+    return row.time_limit_s
 
 
 def _mean(values) -> float | None:
@@ -60,33 +58,33 @@ def _mean(values) -> float | None:
     return statistics.mean(values) if values else None
 
 
-def cells(rows: list[dict]) -> list[Cell]:
+def cells(rows: list[MissionResult]) -> list[Cell]:
     """Summarise the rows per (scenario, strategy), in the order first seen."""
-    groups: dict[tuple[str, str], list[dict]] = {}
+    groups: dict[tuple[str, str], list[MissionResult]] = {}
     for row in rows:
-        groups.setdefault((scenario_name(row), row["strategy"]), []).append(row)
+        groups.setdefault((scenario_name(row), row.strategy), []).append(row)
     out = []
     for (scenario, strategy), mine in groups.items():
-        found = [r for r in mine if r["outcome"] == "found"]
-        times = [r["mission_time_s"] for r in found]
+        found = [r for r in mine if r.outcome == "found"]
+        times = [r.mission_time_s for r in found]
         out.append(
             Cell(
                 scenario,
                 strategy,
-                mine[0].get("objects"),
+                mine[0].objects,
                 len(mine),
                 len(found),
-                sum(r["outcome"] == "false_find" for r in mine),
-                sum(r["outcome"] == "error" for r in mine),
+                sum(r.outcome == "false_find" for r in mine),
+                sum(r.outcome == "error" for r in mine),
                 _mean(times),
                 statistics.median(times) if times else None,
                 statistics.mean(_time_or_limit(r) for r in mine),
-                statistics.mean(r["replans"] for r in mine),
-                statistics.mean(r["planning_s"] for r in mine),
-                statistics.mean(r["perception_s"] + r["kb_s"] for r in mine),
-                statistics.mean(r["motion_s"] for r in mine),
-                statistics.mean(r.get("compute_share", 0.0) for r in mine),
-                statistics.mean(r["scenes_max"] for r in mine),
+                statistics.mean(r.replans for r in mine),
+                statistics.mean(r.planning_s for r in mine),
+                statistics.mean(r.perception_s + r.kb_s for r in mine),
+                statistics.mean(r.motion_s for r in mine),
+                statistics.mean(r.compute_share for r in mine),
+                statistics.mean(r.scenes_max for r in mine),
             )
         )
     return out
@@ -106,17 +104,17 @@ class PairedRatio:
 
 
 def paired_ratio(
-    rows: list[dict], a: str, b: str, rng: np.random.Generator, resamples: int = 10_000
+    rows: list[MissionResult], a: str, b: str, rng: np.random.Generator, resamples: int = 10_000
 ) -> PairedRatio:
     """Pair the trials of strategies ``a`` and ``b`` by (scenario, seed)."""
-    by_key: dict[tuple, dict[str, dict]] = {}
+    by_key: dict[tuple, dict[str, MissionResult]] = {}
     for row in rows:
-        by_key.setdefault((scenario_name(row), row["seed"]), {})[row["strategy"]] = row
+        by_key.setdefault((scenario_name(row), row.seed), {})[row.strategy] = row
     shared = [v for v in by_key.values() if a in v and b in v]
     both = [
-        (v[a]["mission_time_s"], v[b]["mission_time_s"])
+        (v[a].mission_time_s, v[b].mission_time_s)
         for v in shared
-        if v[a]["outcome"] == "found" and v[b]["outcome"] == "found"
+        if v[a].outcome == "found" and v[b].outcome == "found"
     ]
     weighted = (
         sum(_time_or_limit(v[a]) for v in shared) / sum(_time_or_limit(v[b]) for v in shared)
@@ -137,7 +135,7 @@ def _fmt(value, digits: int = 1) -> str:
     return "-" if value is None else f"{value:.{digits}f}"
 
 
-def markdown(rows: list[dict], oracle: dict[str, float | None] | None = None) -> str:
+def markdown(rows: list[MissionResult], oracle: dict[str, float | None] | None = None) -> str:
     """The report's tables, as markdown."""
     oracle = oracle or {}
     lines = [
@@ -156,18 +154,18 @@ def markdown(rows: list[dict], oracle: dict[str, float | None] | None = None) ->
             f"| {c.mean_replans:.1f} | {c.planning_s:.1f} | {c.perception_kb_s:.1f} "
             f"| {c.motion_s:.1f} | {100 * c.compute_share:.1f} % | {c.scenes_max:.0f} |"
         )
-    strategies = sorted({r["strategy"] for r in rows})
+    strategies = sorted({r.strategy for r in rows})
     lines += [
         "",
         "| strategy | found | false finds | mean time of successes (s) | weighted mean (s) |",
         "|---|---|---|---|---|",
     ]
     for s in strategies:
-        mine = [r for r in rows if r["strategy"] == s]
-        found = [r["mission_time_s"] for r in mine if r["outcome"] == "found"]
+        mine = [r for r in rows if r.strategy == s]
+        found = [r.mission_time_s for r in mine if r.outcome == "found"]
         lines.append(
             f"| {s} | {len(found)}/{len(mine)} "
-            f"| {sum(r['outcome'] == 'false_find' for r in mine)} | {_fmt(_mean(found))} "
+            f"| {sum(r.outcome == 'false_find' for r in mine)} | {_fmt(_mean(found))} "
             f"| {_fmt(statistics.mean(_time_or_limit(r) for r in mine))} |"
         )
     if oracle:
@@ -217,9 +215,9 @@ def against_fixed_order(plans: list[dict]) -> dict[str, int]:
     }
 
 
-def _plan_quality(rows: list[dict]) -> list[str]:
+def _plan_quality(rows: list[MissionResult]) -> list[str]:
     """The planned rounds' plans against the best fixed order of the same points."""
-    c = against_fixed_order([p for r in rows for p in r.get("plans") or []])
+    c = against_fixed_order([p for r in rows for p in r.plans])
     if not c["priced"]:
         return []
     return [
@@ -232,13 +230,13 @@ def _plan_quality(rows: list[dict]) -> list[str]:
     ]
 
 
-def oracle_times(rows: list[dict]) -> dict[str, float | None]:
+def oracle_times(rows: list[MissionResult]) -> dict[str, float | None]:
     """The oracle time of each scenario the rows name (None where no view tells apart)."""
     from kbsearch.experiment.truth import oracle_view
     from kbsearch.loading import open_scenario
 
     out = {}
-    for path in dict.fromkeys(r["scenario"] for r in rows):
+    for path in dict.fromkeys(r.scenario for r in rows):
         loaded = open_scenario(Path(path))
         view = oracle_view(loaded.scenario, loaded.library)
         out[Path(path).stem] = view.time_s if view else None

@@ -13,8 +13,8 @@ import numpy as np
 from kbsearch.errors import KbError
 from kbsearch.geometry import Pose, Pose2D
 from kbsearch.kb import Compound, KnowledgeBase, queries
+from kbsearch.kb.callbacks import GeometryContext
 from kbsearch.observations import ObservedFace
-from kbsearch.robot import Intrinsics
 from kbsearch.shapes import ShapeLibrary
 
 _log = logging.getLogger(__name__)
@@ -50,15 +50,19 @@ class Belief:
         target: str,
         aoi: tuple[float, float],
         max_scenes: int = 500,
-        voxels=None,
-        intrinsics: Intrinsics | None = None,
+        geometry: GeometryContext | None = None,
     ):
-        self.kb, self.library, self.target = kb, library, target
+        """The belief of a mission over ``kb``.
+
+        Args:
+            geometry: what the KB's callbacks compute with (the library's solids, the
+                map, the camera); by default the library's, with no map and the default
+                robot's camera.
+        """
+        self.geometry = geometry or GeometryContext.of(library)
+        self.kb = kb = kb.with_geometry(self.geometry)
+        self.library, self.target = library, target
         self.target_iri = library[target].iri
-        kb.geometry.use_library(library)
-        kb.geometry.voxels = voxels
-        if intrinsics is not None:
-            kb.geometry.intrinsics = intrinsics
         kb.tell("belief_reset")
         kb.tell(
             "belief_configure(%p)",

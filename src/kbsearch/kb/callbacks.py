@@ -6,9 +6,12 @@ and raised in Python after the query instead of being swallowed. The Prolog
 wrappers with their documentation are in kb/prolog/callbacks.pl.
 
 The geometry callbacks read a :class:`GeometryContext`: the shape library,
-its FCL solids, the voxel map and the camera model of the mission.
+its FCL solids, the voxel map and the camera model of the mission. Prolog is
+one per process and so are its registered callbacks; each query sets the
+context of the KB handle that runs it, and the callbacks read that one.
 """
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -17,25 +20,28 @@ from pyswip.easy import Atom
 from kbsearch.collision import ShapeCollider, shape_columns
 from kbsearch.geometry import Pose, quaternion_to_matrix, rigid_fit
 from kbsearch.mapping import OCCUPIED
-from kbsearch.robot import Intrinsics
+from kbsearch.robot import DEFAULT_ROBOT, Intrinsics
 from kbsearch.shapes import Shape
 from kbsearch.visibility import in_view_cone, predicted_faces
 
 
-@dataclass
+@dataclass(frozen=True)
 class GeometryContext:
-    """What the geometry callbacks need; one per process, like Prolog itself."""
+    """What the geometry callbacks need: the shapes by IRI, their FCL solids, the voxel
+    map (None before any) and the camera model. A mission builds one and hands it to its
+    KB handle (:meth:`KnowledgeBase.with_geometry`)."""
 
-    shapes: dict[str, Shape] = field(default_factory=dict)  # by IRI
+    shapes: dict[str, Shape] = field(default_factory=dict)
     collider: ShapeCollider | None = None
-    voxels: object | None = None  # a kbsearch.mapping.VoxelMap, or None before any map
-    intrinsics: Intrinsics = field(
-        default_factory=lambda: Intrinsics(290.0, 290.0, 160.0, 120.0, 320, 240)
-    )
+    voxels: object | None = None  # a kbsearch.mapping.VoxelMap
+    intrinsics: Intrinsics = field(default_factory=DEFAULT_ROBOT.intrinsics)
 
-    def use_library(self, library: dict[str, Shape]) -> None:
-        self.shapes = {shape.iri: shape for shape in library.values()}
-        self.collider = ShapeCollider({shape.iri: shape for shape in library.values()})
+    @classmethod
+    def of(cls, library: dict[str, Shape], voxels=None, intrinsics: Intrinsics | None = None):
+        """The context of a shape library (by name), a map and a camera (default: the
+        default robot's)."""
+        shapes = {shape.iri: shape for shape in library.values()}
+        return cls(shapes, ShapeCollider(shapes), voxels, intrinsics or DEFAULT_ROBOT.intrinsics())
 
 
 def _text(term) -> str:
@@ -54,12 +60,13 @@ def py_pose_fit(model, observed, pose_out, residual_out) -> bool:
     return True
 
 
-def make_callbacks(context: GeometryContext) -> dict:
-    """Return name -> (function, arity) of every callback, bound to ``context``."""
+def make_callbacks(current: Callable[[], GeometryContext]) -> dict:
+    """Return name -> (function, arity) of every callback; each reads the geometry of the
+    query it serves from ``current()``."""
 
     def py_collide(shape_a, position_a, quaternion_a, shape_b, position_b, quaternion_b):
         """Succeed when the two posed shapes overlap (FCL)."""
-        return context.collider.collide(
+        return current().collider.collide(
             _text(shape_a),
             _pose(position_a, quaternion_a),
             _text(shape_b),
@@ -68,12 +75,13 @@ def make_callbacks(context: GeometryContext) -> dict:
 
     def py_disc_collides(shape, position, quaternion, x, y, radius):
         """Succeed when a robot disc of ``radius`` at (x, y) overlaps the posed shape."""
-        return context.collider.disc_collides(
+        return current().collider.disc_collides(
             _text(shape), _pose(position, quaternion), np.array([float(x), float(y)]), float(radius)
         )
 
     def py_free_overlap(shape, position, quaternion, fraction_out):
         """Unify the share of the shape's volume that the map has seen to be free."""
+        context = current()
         voxels = context.voxels
         if voxels is None:
             fraction_out.unify(0.0)
@@ -86,7 +94,7 @@ def make_callbacks(context: GeometryContext) -> dict:
 
     def py_visible_faces(position, quaternion, objects, faces_out):
         """Unify [[Object, Face], ...]: the faces the camera at the pose must see whole."""
-        camera = _pose(position, quaternion)
+        context, camera = current(), _pose(position, quaternion)
         posed, names = [], []
         for obj, shape, obj_position, obj_quaternion in objects:
             s = context.shapes[_text(shape)]
@@ -101,7 +109,7 @@ def make_callbacks(context: GeometryContext) -> dict:
 
     def py_in_view(position, quaternion, objects, out):
         """Unify the list of those objects that may be in the camera's view."""
-        camera = _pose(position, quaternion)
+        context, camera = current(), _pose(position, quaternion)
         inside = []
         for obj, shape, obj_position, obj_quaternion in objects:
             s = context.shapes[_text(shape)]

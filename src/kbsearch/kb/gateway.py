@@ -37,21 +37,38 @@ class KnowledgeBase:
     """The kbsearch KB: the ontology, the shape library and the mission's instances."""
 
     # Prolog is process-wide, so this state is too: whether kbsearch.pl is
-    # loaded, the query lock, and the thread inside a query, if any.
+    # loaded, the query lock, the thread inside a query, if any, and the
+    # geometry of the handle whose query is running (what the callbacks read).
     _loaded = False
     _lock = threading.Lock()
     _querying_thread: int | None = None
+    _querying_geometry: callbacks.GeometryContext | None = None
     _callback_errors: list[tuple[str, BaseException]] = []
-    #: what the geometry callbacks read: the shapes, their solids, the map, the camera
-    geometry = callbacks.GeometryContext()
 
-    def __init__(self) -> None:
+    def __init__(self, geometry: callbacks.GeometryContext | None = None) -> None:
+        """A handle on the process's KB.
+
+        Args:
+            geometry: what the geometry callbacks of this handle's queries read (the
+                shapes, their solids, the map, the camera); by default none of a
+                mission's, and the default robot's camera.
+        """
+        self.geometry = geometry or callbacks.GeometryContext()
         with KnowledgeBase._lock:
             if not KnowledgeBase._loaded:
                 _consult(resources.kb_entry())
-                for name, (function, arity) in callbacks.make_callbacks(self.geometry).items():
+                current = KnowledgeBase._current_geometry
+                for name, (function, arity) in callbacks.make_callbacks(current).items():
                     self.register(name, arity, function)
                 KnowledgeBase._loaded = True
+
+    def with_geometry(self, geometry: callbacks.GeometryContext) -> "KnowledgeBase":
+        """Return a handle on the same KB whose queries' callbacks read ``geometry``."""
+        return KnowledgeBase(geometry)
+
+    @staticmethod
+    def _current_geometry() -> callbacks.GeometryContext:
+        return KnowledgeBase._querying_geometry or callbacks.GeometryContext()
 
     # ---- asking and telling -------------------------------------------------
 
@@ -71,6 +88,7 @@ class KnowledgeBase:
             raise KbError(goal, "a callback cannot query the KB")
         with KnowledgeBase._lock:
             KnowledgeBase._querying_thread = threading.get_ident()
+            KnowledgeBase._querying_geometry = self.geometry
             KnowledgeBase._callback_errors = []
             try:
                 raw = list(
@@ -82,6 +100,7 @@ class KnowledgeBase:
                 raise KbError(goal, _pyswip_message(error)) from None
             finally:
                 KnowledgeBase._querying_thread = None
+                KnowledgeBase._querying_geometry = None
             if KnowledgeBase._callback_errors:
                 name, error = KnowledgeBase._callback_errors[0]
                 if isinstance(error, KeyboardInterrupt):

@@ -7,7 +7,6 @@ map.png and mission.gif. The result is written even when the mission
 fails or is interrupted, and every file is written atomically.
 """
 
-import json
 import sys
 import tempfile
 import time
@@ -19,12 +18,13 @@ import numpy as np
 
 from kbsearch.contingent.planners import make_planner
 from kbsearch.errors import KbsearchError
-from kbsearch.files import write_text_atomically
 from kbsearch.kb.belief import Belief
+from kbsearch.kb.callbacks import GeometryContext
 from kbsearch.loading import open_scenario
 from kbsearch.mapping import VoxelMap
 from kbsearch.mission import strategies
 from kbsearch.mission.context import MissionContext, MissionOver
+from kbsearch.mission.output import MissionResult, write_mission
 from kbsearch.perception import FaceDetector
 from kbsearch.robot import DEFAULT_ROBOT
 from kbsearch.world.sim import SimulatedWorld
@@ -61,9 +61,9 @@ class Mission:
                 f"unknown strategy {config.strategy!r}; use one of {', '.join(STRATEGIES)}"
             )
         self.config = config
-        self.result: dict = {}
+        self.result: MissionResult | None = None
 
-    def run(self) -> dict:
+    def run(self) -> MissionResult:
         c = self.config
         world_rng, detector_rng, strategy_rng = np.random.default_rng(c.seed).spawn(3)
         loaded = open_scenario(c.scenario)
@@ -78,8 +78,7 @@ class Mission:
                 scenario.target,
                 scenario.aoi,
                 c.max_scenes,
-                voxels,
-                world.intrinsics(),
+                GeometryContext.of(loaded.library, voxels, world.intrinsics()),
             )
             ctx = MissionContext(
                 world,
@@ -116,52 +115,52 @@ class Mission:
                 self._write(ctx, loaded)
         return self.result
 
-    def _result(self, ctx: MissionContext, error: str | None, wall: float, objects: int) -> dict:
+    def _result(
+        self, ctx: MissionContext, error: str | None, wall: float, objects: int
+    ) -> MissionResult:
         r, c = ctx.record, self.config
         outcome = "error" if error else (ctx.outcome or "timeout")
         compute = ctx.compute_s()
         mission_time = ctx.mission_time()
         found = ctx.found_at
-        return {
-            "scenario": str(c.scenario),
-            "strategy": c.strategy,
-            "seed": c.seed,
-            "objects": objects,
-            "outcome": outcome,
-            "error": error,
-            "mission_time_s": mission_time,
-            "time_limit_s": c.time_limit,
-            "motion_s": r.motion_s,
-            "dwell_s": ctx.robot.clock() - r.motion_s,
-            "planning_s": r.planning_s,
-            "perception_s": r.perception_s,
-            "kb_s": r.kb_s,
-            "compute_counted": c.count_compute,
-            "compute_share": compute / mission_time if mission_time and c.count_compute else 0.0,
-            "replans": r.replans,
-            "planner_calls": r.planner_calls,
-            "planner_fallbacks": r.planner_fallbacks,
-            "scenes_max": r.scenes_max,
-            "scenes_final": ctx.belief.scene_count(),
-            "belief_exact": ctx.belief.exact(),
-            "belief_rebuilds": ctx.belief.revisions,
-            "captures": r.captures,
-            "observations": r.observations,
-            "unexplained_faces": r.unexplained,
-            "path_length_m": r.path_length_m,
-            "target_truth": list(ctx.truth),
-            "target_found_at": list(found) if found else None,
-            "scenes_over_time": r.scenes_over_time,
-            "plans": r.plans,
-            "tails_shortened": r.tails_shortened,
-            "wall_s": wall,
-        }
+        return MissionResult(
+            scenario=str(c.scenario),
+            strategy=c.strategy,
+            seed=c.seed,
+            objects=objects,
+            outcome=outcome,
+            error=error,
+            mission_time_s=mission_time,
+            time_limit_s=c.time_limit,
+            motion_s=r.motion_s,
+            dwell_s=ctx.robot.clock() - r.motion_s,
+            planning_s=r.planning_s,
+            perception_s=r.perception_s,
+            kb_s=r.kb_s,
+            compute_counted=c.count_compute,
+            compute_share=compute / mission_time if mission_time and c.count_compute else 0.0,
+            replans=r.replans,
+            planner_calls=r.planner_calls,
+            planner_fallbacks=r.planner_fallbacks,
+            scenes_max=r.scenes_max,
+            scenes_final=ctx.belief.scene_count(),
+            belief_exact=ctx.belief.exact(),
+            belief_rebuilds=ctx.belief.revisions,
+            captures=r.captures,
+            observations=r.observations,
+            unexplained_faces=r.unexplained,
+            path_length_m=r.path_length_m,
+            target_truth=list(ctx.truth),
+            target_found_at=list(found) if found else None,
+            scenes_over_time=r.scenes_over_time,
+            plans=r.plans,
+            tails_shortened=r.tails_shortened,
+            wall_s=wall,
+        )
 
     def _write(self, ctx: MissionContext, loaded) -> None:
         out = self.config.out
-        out.mkdir(parents=True, exist_ok=True)
-        write_text_atomically(out / "result.json", json.dumps(self.result, indent=1) + "\n")
-        write_text_atomically(out / "events.log", "\n".join(ctx.record.events) + "\n")
+        write_mission(out, self.result, ctx.record.events)
         try:
             ctx.belief.kb.save_snapshot(out / "kb.ttl")
         except KbsearchError as error:
@@ -194,17 +193,6 @@ def _progress(ctx: MissionContext) -> None:
     )
 
 
-def run_mission(config: MissionConfig) -> dict:
+def run_mission(config: MissionConfig) -> MissionResult:
     """Run one mission and return its result (also written to ``config.out``)."""
     return Mission(config).run()
-
-
-def summary_line(result: dict) -> str:
-    return (
-        f"{result['strategy']} in {Path(result['scenario']).stem} (seed {result['seed']}): "
-        f"{result['outcome']} after {result['mission_time_s']:.1f} s "
-        f"({result['motion_s']:.1f} s motion, {result['planning_s']:.1f} s planning, "
-        f"{result['perception_s']:.1f} s perception, {result['kb_s']:.1f} s KB), "
-        f"{result['captures']} captures, {result['replans']} replans, "
-        f"up to {result['scenes_max']} scenes, {result['path_length_m']:.1f} m"
-    )

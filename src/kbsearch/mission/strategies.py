@@ -240,7 +240,7 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
             ctx.record.planning_s += time.perf_counter() - start
             look_around(ctx)
             continue
-        geometry = belief.kb.geometry
+        geometry = belief.geometry
         problem = search_problem(
             f"search-{rounds}",
             ctx.robot.pose(),
