@@ -16,6 +16,7 @@
 :- use_module(kbsearch(prolog/shapes)).
 :- use_module(kbsearch(prolog/objects)).
 :- use_module(kbsearch(prolog/observations)).
+:- use_module(kbsearch(prolog/belief)).
 :- use_module(kbsearch(prolog/disambiguation)).
 :- use_module(kbsearch(prolog/matching)).
 :- use_module(kbsearch(prolog/scenes)).

@@ -1,12 +1,9 @@
 :- module(kb_matching,
           [ face_candidate/2,           % +ObservedFace, -Candidate
             shape_contradicted/3,       % +Shape, +Pose, +ObservedFaces
-            matching_reset/0,
             same_pose/2,                % +PoseA, +PoseB
             same_placement/3,           % +Shape, +PoseA, +PoseB
-            shape_turn/2,               % +Shape, -Turn
-            belief_configure/1,         % +Options
-            belief_option/1             % ?Option
+            shape_turn/2                % +Shape, -Turn
           ]).
 
 /** <module> Matching observed faces to shape faces
@@ -32,7 +29,6 @@ object frame in the world, snapped to the floor (yaw only).
 */
 
 :- use_module(library(semweb/rdf11)).
-:- use_module(library(error), [must_be/2]).
 :- use_module(library(lists), [member/2, nth0/3]).
 :- use_module(shapes, [shape_face/2, face_colour/2, face_size/3, face_corners/2,
                         face_placement/2]).
@@ -42,52 +38,11 @@ object frame in the world, snapped to the floor (yaw only).
                              observed_face_size/3, observed_face_corners/2,
                              observed_face_centre/3, is_observed_face/1]).
 :- use_module(callbacks, [pose_fit/4, free_space_overlap/3]).
-
-:- dynamic option_value/2.
+:- use_module(belief, [belief_option/1]).
 
 :- rdf_meta
     shape_contradicted(r, +, +).
 :- dynamic seen_plane_memo/5.           % Face, Colour, Centre, Normal, ShorterSide
-
-%   Defaults; belief_configure/1 changes them.
-default(size_tolerance, 0.05).          % m, observed against shape face sides
-default(residual_tolerance, 0.04).      % m, RMS of the corner fit
-default(upright_tolerance, 0.2).        % rad, tilt of the fitted object
-default(floor_tolerance, 0.08).         % m, height of the fitted object frame
-default(free_space_limit, 0.25).        % share of a candidate the map saw free
-default(same_position, 0.12).           % m, two poses are the same pose
-default(same_yaw, 0.26).                % rad (15 degrees)
-default(aoi, [9.0, 7.0]).               % m
-default(aoi_margin, 0.1).               % m
-default(max_scenes, 500).
-default(contradiction_tolerance, 0.05). % m, off a shape face's plane; in from its edges
-
-%!  belief_configure(+Options) is det.
-%
-%   Set options of the belief: aoi([W,H]), max_scenes(N), and the
-%   tolerances named in default/2 (size_tolerance(M), ...).
-
-belief_configure(Options) :-
-    must_be(list, Options),
-    forall(member(Option, Options),
-           ( Option =.. [Name, Value],
-             (   default(Name, _)
-             ->  retractall(option_value(Name, _)),
-                 assertz(option_value(Name, Value))
-             ;   throw(error(domain_error(belief_option, Option), belief_configure/1))
-             ) )).
-
-%!  belief_option(?Option) is nondet.
-%
-%   Option is Name(Value), as configured or by default.
-
-belief_option(Option) :-
-    default(Name, Default),
-    (   option_value(Name, Value)
-    ->  true
-    ;   Value = Default
-    ),
-    Option =.. [Name, Value].
 
 option_(Name, Value) :-
     Option =.. [Name, Value],
@@ -164,11 +119,8 @@ lies_on(pose([TX,TY,TZ], [W,X,Y,Z]), Face, [PX,PY,PZ], Normal, Tol) :-
     abs(LX) =< FW/2 - Tol,
     abs(LY) =< FH/2 - Tol.
 
-%!  matching_reset is det.
-%
-%   Forget the memo of seen faces' planes (they go with the ABox).
-
-matching_reset :-
+%   The memo of seen faces' planes goes with the ABox.
+kb_belief:belief_reset_hook :-
     retractall(seen_plane_memo(_, _, _, _, _)).
 
 %   Seen corner I goes with model corner (I + Shift) mod 4: shifts 0 and 2

@@ -16,6 +16,11 @@ An ObservedFace is a coloured rectangle that perception found in one view:
 four world corners (metres), counter-clockwise as seen from the visible
 side, its size, and whether all four edges were seen. An object that
 explains an observed face is recorded with kbs:usedBy.
+
+The corners are kept as a term beside the store, where matching reads
+them; the store holds them as a literal (twelve numbers in one string) for
+snapshots and the OWL export, read again only for a face loaded from a
+snapshot.
 */
 
 :- use_module(library(semweb/rdf11)).
@@ -27,6 +32,14 @@ explains an observed face is recorded with kbs:usedBy.
                             kb_number/3, kb_assert_number/3]).
 :- use_module(poses, [point_distance/3]).
 :- use_module(shapes, [colour_iri/2]).
+
+:- use_module(belief, []).
+
+:- dynamic corners_term/3.              % Face, Literal text, Corners
+
+%   The corners kept as terms go with the ABox.
+kb_belief:belief_reset_hook :-
+    retractall(corners_term(_, _, _)).
 
 %!  observed_face_create(+Colour, +Corners, +Options, -Face) is det.
 %
@@ -55,6 +68,8 @@ observed_face_create(Colour, Corners, Options, Face) :-
     rdf_assert(Face, kbs:hasColour, ColourIRI, Graph),
     corners_text(Corners, Text),
     rdf_assert(Face, kbs:corners, Text^^xsd:string, Graph),
+    retractall(corners_term(Face, _, _)),
+    assertz(corners_term(Face, Text, Corners)),
     rdf_assert(Face, kbs:complete, Complete^^xsd:boolean, Graph),
     corners_size(Corners, Width, Height),
     kb_assert_number(Face, kbs:width, Width),
@@ -101,9 +116,15 @@ observed_face_colour(Face, Colour) :-
 observed_face_corners(Face, Corners) :-
     is_observed_face(Face),
     rdf(Face, kbs:corners, Text^^_),
-    split_string(Text, " ", " ", Parts),
-    maplist(number_string, Numbers, Parts),
-    triples(Numbers, Corners).
+    (   corners_term(Face, Text, Corners0)
+    ->  true
+    ;   split_string(Text, " ", " ", Parts),        % a face from a snapshot
+        maplist(number_string, Numbers, Parts),
+        triples(Numbers, Corners0),
+        retractall(corners_term(Face, _, _)),
+        assertz(corners_term(Face, Text, Corners0))
+    ),
+    Corners = Corners0.
 
 triples([], []).
 triples([X,Y,Z|Numbers], [[X,Y,Z]|Points]) :-

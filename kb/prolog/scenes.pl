@@ -3,15 +3,11 @@
             scene_object/2,             % ?Scene, ?Object
             scene_objects/2,            % +Scene, -Objects
             scene_count/1,              % -Count
+            belief_add_view/3,          % +Faces, +CameraPose, -Update
             scene_update/2,             % +ObservedFace, -Outcome
             scene_prune_view/3,         % +CameraPose, +ObservedFaces, -Pruned
-            belief_exact/0,
-            belief_reset/0,
             belief_replay/2,            % +ObservedFaces, -Unexplained
-            unexplained_face/1,         % ?ObservedFace
-            target_location/2,          % +TargetShape, -Pose
-            scene_point_free/3,         % +Scene, +Point, +Radius
-            uncertain_object/1          % ?Object
+            target_location/2           % +TargetShape, -Pose
           ]).
 
 /** <module> Candidate scenes: the belief state (Algorithm 1 of the paper)
@@ -32,12 +28,15 @@ when it predicts that the camera must have seen a face completely (a
 z-buffer, in Python) and no face of that colour was observed there. The number of scenes is capped; past the cap
 the scenes with the most objects (the least economical explanations) are
 dropped and the belief is marked as no longer exact.
+
+A view comes from Python as one call of belief_add_view/3, with its faces
+as terms. The belief's options and flags are in kb_belief.
 */
 
 :- use_module(library(semweb/rdf11)).
 :- use_module(library(error), [must_be/2]).
 :- use_module(library(lists), [member/2, append/3]).
-:- use_module(library(pairs), [group_pairs_by_key/2]).
+:- use_module(library(pairs), [group_pairs_by_key/2, pairs_keys/2]).
 :- use_module(library(ordsets), [ord_intersection/3]).
 :- use_module(library(apply), [maplist/2, maplist/3, partition/4, exclude/3]).
 :- use_module(library(aggregate), [aggregate_all/3]).
@@ -46,19 +45,24 @@ dropped and the belief is marked as no longer exact.
 :- use_module(shapes, [face_colour/2]).
 :- use_module(objects, [object_create/3, object_shape/2, object_pose/2,
                         object_face_centre/4]).
-:- use_module(observations, [observed_face_use/2, observed_face_colour/2,
-                             observed_face_centre/3, observed_face_complete/1]).
-:- use_module(matching, [face_candidate/2, same_pose/2, same_placement/3, belief_option/1,
-                         shape_contradicted/3, matching_reset/0]).
-:- use_module(callbacks, [shapes_collide/4, disc_collides/4, objects_in_view/3,
-                          predicted_visible_faces/3]).
+:- use_module(observations, [observed_face_create/4, observed_face_use/2,
+                             observed_face_colour/2, observed_face_centre/3,
+                             observed_face_complete/1]).
+:- use_module(matching, [face_candidate/2, same_pose/2, same_placement/3,
+                         shape_contradicted/3]).
+:- use_module(callbacks, [shapes_collide/4, objects_in_view/3, predicted_visible_faces/3]).
+:- use_module(belief, [belief_option/1, belief_mark_inexact/0, belief_mark_unexplained/1,
+                       unexplained_face/1, belief_forget_unexplained/0]).
 
 :- dynamic collision_memo/3.            % ObjectA, ObjectB, collide | apart | same
-:- dynamic inexact/0.
-:- dynamic unexplained/1.
+
+%   The memo of collisions goes with the ABox.
+kb_belief:belief_reset_hook :-
+    retractall(collision_memo(_, _, _)).
 
 :- rdf_meta
-    scene_object(r, r).
+    scene_object(r, r),
+    target_location(r, -).
 
 %!  is_scene(?Scene) is nondet.
 
@@ -83,30 +87,50 @@ scene_objects(Scene, Objects) :-
 scene_count(Count) :-
     aggregate_all(count, is_scene(_), Count).
 
-%!  belief_exact is semidet.
+%!  belief_add_view(+Faces, +CameraPose, -Update) is det.
 %
-%   No scene has been dropped by the cap.
+%   Add the faces seen in one view and update the scenes: assert each
+%   face, update the scenes with each complete one (Algorithm 1), then
+%   prune the scenes by what the camera at CameraPose saw and did not see.
+%   Faces is a list of face(Colour, Corners, Options), as
+%   observed_face_create/4 takes them. Update is
+%   view(Asserted, Refused, Unexplained, Pruned, Count): the observed face
+%   individuals asserted, in order; the messages of the faces refused
+%   (such as an unknown colour); how many complete faces no scene could
+%   take in; the scenes pruned; and the scenes left.
 
-belief_exact :-
-    \+ inexact.
+belief_add_view(Faces, Camera, view(Asserted, Refused, Unexplained, Pruned, Count)) :-
+    must_be(list, Faces),
+    add_faces(Faces, Added, Refused),
+    pairs_keys(Added, Asserted),
+    aggregate_all(count, member(_-unexplained, Added), Unexplained),
+    (   is_scene(_)
+    ->  scene_prune_view(Camera, Asserted, Pruned)
+    ;   Pruned = 0
+    ),
+    scene_count(Count).
 
-%!  unexplained_face(?ObservedFace) is nondet.
-%
-%   A complete observed face that no scene could take in.
+%   add_faces(+Faces, -Added, -Refused): Added are Face-Outcome pairs, in order.
+add_faces([], [], []).
+add_faces([face(Colour, Corners, Options)|Faces], Added, Refused) :-
+    catch(observed_face_create(Colour, Corners, Options, Face), error(Formal, Context), true),
+    (   var(Formal)
+    ->  scene_update(Face, Outcome),
+        Added = [Face-Outcome|Added1],
+        Refused = Refused1
+    ;   message_to_string(error(Formal, Context), Message),
+        Added = Added1,
+        Refused = [Message|Refused1]
+    ),
+    add_faces(Faces, Added1, Refused1).
 
-unexplained_face(Face) :-
-    unexplained(Face).
-
-%!  belief_reset is det.
-%
-%   Forget the memo of collisions and the belief's flags (the scenes
-%   themselves go with the ABox).
-
-belief_reset :-
-    matching_reset,
-    retractall(collision_memo(_, _, _)),
-    retractall(inexact),
-    retractall(unexplained(_)).
+message_to_string(Error, Text) :-
+    (   catch(phrase(prolog:translate_message(Error), Lines), _, fail)
+    ->  true
+    ;   Lines = ['~q'-[Error]]
+    ),
+    with_output_to(string(Text0), print_message_lines(current_output, '', Lines)),
+    split_string(Text0, "", "\n ", [Text]).
 
 %!  belief_replay(+ObservedFaces, -Unexplained) is det.
 %
@@ -123,10 +147,9 @@ belief_replay(Faces, Unexplained) :-
     forall(is_scene(S), scene_delete(S)),
     findall(O, rdf(O, rdf:type, kbs:'ObjectInScene'), Objects),
     maplist(object_forget, Objects),
-    retractall(unexplained(_)),
-    retractall(inexact),
+    belief_forget_unexplained,
     forall(member(F, Faces), scene_update(F, _)),
-    aggregate_all(count, ( member(F, Faces), unexplained(F) ), Unexplained).
+    aggregate_all(count, ( member(F, Faces), unexplained_face(F) ), Unexplained).
 
 %!  scene_update(+ObservedFace, -Outcome) is det.
 %
@@ -142,7 +165,7 @@ scene_update(Face, Outcome) :-
         sort(Candidates0, Candidates1),
         distinct_candidates(Candidates1, Candidates),
         (   Candidates == []
-        ->  assertz(unexplained(Face)),
+        ->  belief_mark_unexplained(Face),
             Outcome = unexplained
         ;   update(Face, Candidates, Outcome)
         )
@@ -172,7 +195,7 @@ update(Face, Candidates, Outcome) :-
                 Results)
     ),
     (   Results == []
-    ->  assertz(unexplained(Face)),
+    ->  belief_mark_unexplained(Face),
         forget_unused(New),
         Outcome = unexplained
     ;   forall(member(_-Users, Results), forall(member(U, Users), observed_face_use(Face, U))),
@@ -257,7 +280,7 @@ cap :-
         length(Keep, Max),
         append(Keep, Drop, Sorted),
         forall(member(_-S, Drop), scene_delete(S)),
-        ( inexact -> true ; assertz(inexact) )
+        belief_mark_inexact
     ).
 
 %!  scene_prune_view(+CameraPose, +ObservedFaces, -Pruned) is det.
@@ -313,7 +336,8 @@ face_seen(Object, Face, Observed) :-
     observed_face_colour(Seen, Colour),
     observed_face_centre(Seen, SeenCentre, _),
     point_distance(Centre, SeenCentre, D),
-    D =< 0.25,
+    belief_option(seen_face_distance(Near)),
+    D =< Near,
     !.
 
 %!  target_location(+TargetShape, -Pose) is semidet.
@@ -331,24 +355,3 @@ target_location(Shape, Pose) :-
            ( scene_object(S, Other), object_shape(Other, Shape),
              object_pose(Other, P), same_pose(P, Pose) )),
     !.
-
-%!  scene_point_free(+Scene, +Point, +Radius) is semidet.
-%
-%   A robot footprint of Radius at Point = [X,Y] overlaps no object of Scene.
-
-scene_point_free(Scene, Point, Radius) :-
-    \+ ( scene_object(Scene, O), object_shape(O, Shape), object_pose(O, Pose),
-         disc_collides(Shape, Pose, Point, Radius) ).
-
-%!  uncertain_object(?Object) is nondet.
-%
-%   Object is in some scenes but not all: seeing its faces, or not, tells
-%   scenes apart.
-
-uncertain_object(Object) :-
-    scene_count(N),
-    N > 1,
-    setof(O, S^scene_object(S, O), Objects),
-    member(Object, Objects),
-    aggregate_all(count, scene_object(_, Object), K),
-    K < N.

@@ -4,7 +4,7 @@ The package is built in floors. A module imports only from its own floor or
 below, never from above, and packages on one floor do not import each other in
 a cycle. ``tests/test_layers.py`` walks every import and holds the code to this.
 
-0. ``errors``, ``files``, ``geometry``, ``resources``, ``plotting``: plain
+0. ``errors``, ``files``, ``geometry``, ``resources``, ``plotting``, ``tolerances``: plain
    values, atomic files and where the data lives. No other kbsearch import.
 1. ``robot`` (the robot's description, its camera model and the Robot protocol),
    ``shapes``, ``observations``: the domain's values. ``contingent``: a general
@@ -31,7 +31,7 @@ __version__ = "0.1.0"
 
 #: The floors above, lowest first: (floor, top-level modules and packages).
 FLOORS = (
-    (0, ("errors", "files", "geometry", "resources", "plotting")),
+    (0, ("errors", "files", "geometry", "resources", "plotting", "tolerances")),
     (1, ("robot", "shapes", "observations", "contingent")),
     (2, ("grid", "collision", "visibility", "mapping", "perception", "world")),
     (3, ("kb",)),

@@ -10,16 +10,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kbsearch.errors import KbError
 from kbsearch.geometry import Pose, Pose2D
 from kbsearch.kb import Compound, KnowledgeBase, queries
 from kbsearch.kb.callbacks import GeometryContext
 from kbsearch.observations import ObservedFace
 from kbsearch.shapes import ShapeLibrary
+from kbsearch.tolerances import KB, SAME_OBSERVED_FACE_M
 
 _log = logging.getLogger(__name__)
 
-SAME_FACE_M = 0.08  # m: two complete faces this close in centre and size are one face
 REVISE_AFTER = 3  # times one face is unexplained before the scenes are rebuilt
 
 
@@ -69,6 +68,7 @@ class Belief:
             [
                 Compound("aoi", ([float(aoi[0]), float(aoi[1])],)),
                 Compound("max_scenes", (int(max_scenes),)),
+                *(Compound(name, (value,)) for name, value in KB.items()),
             ],
         )
         self.names = {shape.iri: name for name, shape in library.items()}
@@ -76,37 +76,33 @@ class Belief:
         self.revisions = 0  # rebuilds of the scenes (see _revise_if_wedged)
 
     def add_view(self, faces: list[ObservedFace], camera: Pose) -> ViewUpdate:
-        """Add the faces seen in one view, update the scenes, and prune by visibility."""
+        """Add the faces seen in one view, update the scenes, and prune by visibility:
+        one KB query (``belief_add_view/3``), with the faces as terms."""
         start = time.perf_counter()
-        asserted, ignored, unexplained = [], 0, 0
+        finite = [f for f in faces if np.isfinite(f.corners).all()]
         for face in faces:
             if not np.isfinite(face.corners).all():
                 _log.warning("ignored a %s face with non-finite corners", face.colour)
-                ignored += 1
-                continue
-            try:
-                iri = queries.add_observed_face(self.kb, face)
-            except KbError as error:
-                _log.warning("ignored a face: %s", error.prolog_message)
-                ignored += 1
-                continue
-            asserted.append(iri)
-            if face.complete:
-                outcome = self.kb.tell("scene_update(%p, R)", iri)["R"]
-                unexplained += outcome == "unexplained"
-        pruned = (
-            self.kb.tell("scene_prune_view(%p, %p, N)", queries.pose_term(camera), asserted)["N"]
-            if asserted or self.scene_count()
-            else 0
+        terms = [
+            Compound("face", (f.colour, f.corners, [Compound("complete", (bool(f.complete),))]))
+            for f in finite
+        ]
+        update = self.kb.tell(
+            "belief_add_view(%p, %p, view(A, R, U, P, N))", terms, queries.pose_term(camera)
         )
-        if unexplained:
+        for message in update["R"]:
+            _log.warning("ignored a face: %s", message)
+        if update["U"]:
             self._revise_if_wedged()
+            scenes = self.scene_count()
+        else:
+            scenes = update["N"]
         return ViewUpdate(
-            len(asserted),
-            ignored,
-            unexplained,
-            pruned,
-            self.scene_count(),
+            len(update["A"]),
+            len(faces) - len(update["A"]),
+            update["U"],
+            update["P"],
+            scenes,
             time.perf_counter() - start,
         )
 
@@ -131,9 +127,9 @@ class Belief:
         colour = np.array([r["C"] for r in rows])
         same = (
             (colour[:, None] == colour[None])
-            & (np.linalg.norm(centre[:, None] - centre[None], axis=2) < SAME_FACE_M)
+            & (np.linalg.norm(centre[:, None] - centre[None], axis=2) < SAME_OBSERVED_FACE_M)
             & (normal @ normal.T > 0.95)
-            & (np.abs(size[:, None] - size[None]).max(axis=2) < SAME_FACE_M)
+            & (np.abs(size[:, None] - size[None]).max(axis=2) < SAME_OBSERVED_FACE_M)
         )
         support = same.sum(axis=1)
         unexplained = np.array([r["U"] == "true" for r in rows])

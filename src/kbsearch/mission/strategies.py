@@ -40,6 +40,7 @@ from kbsearch.search.round import (
     search_problem,
     write_plan,
 )
+from kbsearch.tolerances import NEW_CANDIDATE_M, SEEN_AS_TOKEN_M
 
 REACTIVE = InspectionSettings(known_object_weight=0.0, disambiguating_weight=0.0)
 PLANNING_SCENES = 24  # at most this many scenes (the fewest objects first) go to the planner
@@ -156,7 +157,7 @@ class RobotEnvironment:
     plan did not know of: the plan no longer matches the scenes.
     """
 
-    def __init__(self, ctx: MissionContext, problem, apart: float = 0.3):
+    def __init__(self, ctx: MissionContext, problem, apart: float = NEW_CANDIDATE_M):
         self.ctx, self.problem, self.apart = ctx, problem, apart
         self.tokens = {t.name: t for t in problem.tokens}
         self.rebuild = False  # the round ends and the problem is built anew
@@ -187,7 +188,8 @@ class RobotEnvironment:
         self.ctx.turn_to(float(np.arctan2(token.centre[1] - here.y, token.centre[0] - here.x)))
         faces = self.ctx.sense()
         return any(
-            f.colour == token.colour and np.linalg.norm(f.corners.mean(axis=0) - token.centre) < 0.3
+            f.colour == token.colour
+            and np.linalg.norm(f.corners.mean(axis=0) - token.centre) < SEEN_AS_TOKEN_M
             for f in faces
         )
 

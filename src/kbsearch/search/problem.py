@@ -23,12 +23,12 @@ from kbsearch.geometry import Pose, Pose2D, matrix_to_quaternion, pose_from_2d
 from kbsearch.grid import path_length, plan_path
 from kbsearch.robot import DEFAULT_ROBOT, Intrinsics, RobotSpec
 from kbsearch.shapes import Shape, ShapeLibrary
+from kbsearch.tolerances import SAME_TOKEN_FACE_M
 from kbsearch.visibility import in_sight, in_view_cone, predicted_faces
 
 _log = logging.getLogger(__name__)
 
 Scene = list[tuple[str, Pose2D]]  # (shape name, floor pose) of each object
-SAME_FACE_M = 0.15  # faces of one colour whose centres are this near are the same face
 
 
 @dataclass(frozen=True)
@@ -390,7 +390,7 @@ def _face_at(face, pose: Pose, colour: str, centre: np.ndarray) -> bool:
     """Whether ``face`` posed at ``pose`` is a face of ``colour`` centred at ``centre``."""
     return (
         face.colour == colour
-        and np.linalg.norm(pose.apply(face.corners()).mean(axis=0) - centre) < SAME_FACE_M
+        and np.linalg.norm(pose.apply(face.corners()).mean(axis=0) - centre) < SAME_TOKEN_FACE_M
     )
 
 

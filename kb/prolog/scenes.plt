@@ -1,0 +1,127 @@
+:- use_module(ontology, [kb_reset_abox/0]).
+:- use_module(belief, [belief_reset/0, belief_configure/1, belief_option/1,
+                       belief_exact/0, unexplained_face/1]).
+:- use_module(observations, [face_used_by/2, is_observed_face/1]).
+:- use_module(shapes, [face_corners/2, shape_face/2]).
+:- use_module(poses, [pose2d_pose/2, pose_apply/3]).
+:- use_module(callbacks, [callbacks_registered/0]).
+
+/*  Algorithm 1, one view at a time, through belief_add_view/3. The tests
+    that match faces to shapes need the pose fit and the collision test,
+    which only Python provides: they run in-process under pytest.
+*/
+
+fresh :-
+    kb_reset_abox,
+    belief_reset.
+
+%   A camera at (0.5, 0.5) that looks out of the AoI (towards -x): it sees
+%   no object, so visibility prunes nothing.
+away(pose([0.5,0.5,0.55], [0.5,-0.5,-0.5,0.5])).
+
+%   The world corners of Shape's Face (its local name) with the object at
+%   (X, Y, Yaw).
+seen(Shape, Local, X-Y-Yaw, Options, face(Colour, Corners, Options)) :-
+    once(seen_(Shape, Local, X-Y-Yaw, Colour, Corners)).
+
+seen_(Shape, Local, X-Y-Yaw, Colour, Corners) :-
+    atom_concat(Shape, '_', Prefix),
+    atom_concat(Prefix, Local, Name),
+    rdf_global_id(shape:Name, Face),
+    rdf_global_id(shape:Shape, ShapeIRI),
+    shape_face(ShapeIRI, Face),
+    face_colour(Face, Colour),
+    face_corners(Face, Model),
+    pose2d_pose(pose2d(X, Y, Yaw), Pose),
+    maplist(pose_apply(Pose), Model, Corners).
+
+view(Faces, Update) :-
+    away(Camera),
+    belief_add_view(Faces, Camera, Update0),
+    Update = Update0.
+
+:- begin_tests(kb_scenes, [setup(fresh), cleanup(fresh)]).
+
+test(a_face_of_an_unknown_colour_is_refused_and_the_others_kept,
+     [ setup(fresh), Asserted-Refused == 1-1 ]) :-
+    Corners = [[1.0,1.0,0.0], [1.5,1.0,0.0], [1.5,1.0,0.4], [1.0,1.0,0.4]],
+    view([ face(ultraviolet, Corners, [complete(false)]),
+           face(red, Corners, [complete(false)]) ],
+         view(Faces, Messages, 0, 0, 0)),
+    length(Faces, Asserted),
+    length(Messages, Refused).
+
+test(faces_seen_in_part_make_no_scene, [ setup(fresh), N == 0 ]) :-
+    seen('TargetBox', left, 2.0-3.0-0.0, [complete(false)], F),
+    view([F], view([_], [], 0, 0, N)).
+
+test(a_shared_face_gives_one_scene_per_shape,
+     [ condition(callbacks_registered), setup(fresh), N == 3 ]) :-
+    %   TargetBox's green side is also TwinOrange's and TwinBlueFront's.
+    seen('TargetBox', left, 2.0-3.0-0.0, [complete(true)], F),
+    view([F], view([_], [], 0, _, N)).
+
+test(the_same_face_again_joins_the_object_it_is_of,
+     [ condition(callbacks_registered), setup(fresh), Users == 3 ]) :-
+    seen('TargetBox', left, 2.0-3.0-0.0, [complete(true)], F),
+    view([F], view(_, _, 0, _, 3)),
+    view([F], view([Second], _, 0, _, 3)),
+    aggregate_all(count, face_used_by(Second, _), Users).
+
+test(a_telling_face_leaves_one_scene,
+     [ condition(callbacks_registered), setup(fresh), Located == yes ]) :-
+    %   TwinOrange shares the red front too; only TargetBox has the yellow right.
+    seen('TargetBox', left, 2.0-3.0-0.0, [complete(true)], Left),
+    seen('TargetBox', front, 2.0-3.0-0.0, [complete(true)], Front),
+    seen('TargetBox', right, 2.0-3.0-0.0, [complete(true)], Right),
+    view([Left], _),
+    view([Front], view(_, _, 0, _, 2)),
+    view([Right], view(_, _, 0, _, 1)),
+    (   target_location(shape:'TargetBox', _)
+    ->  Located = yes
+    ;   Located = no
+    ).
+
+test(a_face_no_shape_has_is_unexplained_and_keeps_the_scenes,
+     [ condition(callbacks_registered), setup(fresh), N == 3 ]) :-
+    seen('TargetBox', left, 2.0-3.0-0.0, [complete(true)], F),
+    view([F], _),
+    Odd = [[6.0,1.0,0.0], [6.9,1.0,0.0], [6.9,1.0,0.1], [6.0,1.0,0.1]],
+    view([face(red, Odd, [complete(true)])], view([Seen], [], 1, _, N)),
+    unexplained_face(Seen).
+
+test(two_objects_in_one_place_are_no_scene,
+     [ condition(callbacks_registered), setup(fresh), N == 3 ]) :-
+    %   A second TargetBox half a width beside the first overlaps it in every
+    %   scene: no scene takes it in.
+    seen('TargetBox', left, 2.0-3.0-0.0, [complete(true)], F),
+    seen('TargetBox', left, 2.25-3.0-0.0, [complete(true)], G),
+    view([F], _),
+    view([G], view(_, _, 1, _, N)).
+
+test(the_cap_drops_scenes_and_says_so,
+     [ condition(callbacks_registered), setup(fresh),
+       cleanup(belief_configure([max_scenes(500)])) ]) :-
+    belief_configure([max_scenes(2)]),
+    seen('TargetBox', left, 2.0-3.0-0.0, [complete(true)], F),
+    view([F], view(_, _, 0, _, 2)),
+    \+ belief_exact.
+
+test(reset_forgets_the_flags, [ condition(callbacks_registered), setup(fresh) ]) :-
+    Odd = [[6.0,1.0,0.0], [6.9,1.0,0.0], [6.9,1.0,0.1], [6.0,1.0,0.1]],
+    view([face(red, Odd, [complete(true)])], view(_, _, 1, _, _)),
+    belief_reset,
+    \+ unexplained_face(_),
+    belief_exact.
+
+test(an_unknown_option_is_refused, error(domain_error(belief_option, wobble(1)))) :-
+    belief_configure([wobble(1)]).
+
+test(every_option_has_a_value, Missing == []) :-
+    findall(Name, ( member(Name, [size_tolerance, same_position, max_scenes,
+                                  seen_face_distance, aoi]),
+                    Option =.. [Name, _],
+                    \+ belief_option(Option) ),
+            Missing).
+
+:- end_tests(kb_scenes).
