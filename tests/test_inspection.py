@@ -9,8 +9,10 @@ from kbsearch.geometry import Pose2D
 from kbsearch.kb import KnowledgeBase, queries
 from kbsearch.mapping import VoxelMap
 from kbsearch.robot import DEFAULT_ROBOT, Intrinsics
-from kbsearch.search.inspection import inspection_points, sees_whole
-from kbsearch.search.problem import build_search_problem, write_problem
+from kbsearch.search.build import build_search_problem
+from kbsearch.search.inspection import inspection_points
+from kbsearch.search.problem import write_problem
+from kbsearch.visibility import sees_whole
 
 K = Intrinsics(290.0, 290.0, 160.0, 120.0, 320, 240)
 # A 0.3 x 0.4 m face at x = 6, facing -x (towards the start).

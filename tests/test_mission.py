@@ -194,7 +194,8 @@ def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
     from types import SimpleNamespace
 
     from kbsearch.mapping import OCCUPIED
-    from kbsearch.mission.strategies import RobotEnvironment, look_around
+    from kbsearch.mission.environment import RobotEnvironment
+    from kbsearch.mission.strategies import look_around
     from kbsearch.search.problem import SearchProblem
 
     corridor = {
@@ -227,7 +228,7 @@ def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
 def test_a_target_candidate_the_plan_did_not_know_ends_the_round(tmp_path):
     """The round's plan was made before the target could be anywhere; a capture that
     shows the twins' shared blue back (the target may be there) ends it."""
-    from kbsearch.mission.strategies import RobotEnvironment
+    from kbsearch.mission.environment import RobotEnvironment
     from kbsearch.search.problem import SearchProblem
 
     with _mission_context(tmp_path / "twins.yaml", TWINS) as ctx:

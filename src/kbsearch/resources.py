@@ -29,11 +29,6 @@ def kb_entry() -> Path:
     return kb_dir() / "kbsearch.pl"
 
 
-def tbox_file() -> Path:
-    """Return the OWL file of the TBox."""
-    return kb_dir() / "owl" / "kbsearch.owl"
-
-
 def sim_dir() -> Path:
     """Return the folder of the robot model and the scenarios."""
     return data_root() / "sim"

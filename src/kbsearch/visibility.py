@@ -1,4 +1,5 @@
-"""Which faces of a hypothesised scene the camera must see completely: a z-buffer.
+"""What the camera can see: which faces of a hypothesised scene it must see completely
+(a z-buffer), and whether a face is whole in its view and clear of the map.
 
 Faces are rasterised by dense point sampling into a low-resolution depth
 buffer (a quarter of the camera's resolution by default), together with
@@ -12,8 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kbsearch.geometry import Pose
-from kbsearch.robot import Intrinsics
+from kbsearch.geometry import Pose, Pose2D
+from kbsearch.robot import Intrinsics, RobotSpec
 from kbsearch.shapes import Shape, inside_boxes, posed_boxes
 
 
@@ -134,3 +135,77 @@ def _splat(zbuffer: np.ndarray, uv: np.ndarray, z: np.ndarray) -> None:
     inside = (px[:, 0] >= 0) & (px[:, 0] < w) & (px[:, 1] >= 0) & (px[:, 1] < h)
     px, depth = px[inside], z[ok][inside]
     np.minimum.at(zbuffer, (px[:, 1], px[:, 0]), depth)
+
+
+def clear_view(
+    pose: Pose2D,
+    corners: np.ndarray,
+    spec: RobotSpec,
+    occupied: np.ndarray | None,
+    resolution: float,
+    near_face: float = 0.15,
+) -> bool:
+    """Whether nothing the map holds stands between the camera and the face's corners.
+
+    The floor hides nothing, and neither do occupied voxels within ``near_face`` of the
+    face (in front of it or behind, over the face grown by as much): they are the face's
+    own object, and seen obliquely, a ray to a far corner runs close along the face.
+    """
+    if occupied is None:
+        return True
+    eye = np.array([pose.x, pose.y, spec.camera_height])
+    origin, u, v = corners[0], corners[1] - corners[0], corners[3] - corners[0]
+    normal = np.cross(u, v)
+    normal /= np.linalg.norm(normal)
+    for target in np.vstack([corners, corners.mean(axis=0)]):
+        n = int(float(np.linalg.norm(target - eye)) / (resolution / 2))
+        if n < 2:
+            continue
+        samples = eye + np.outer(np.linspace(0.0, 1.0, n), target - eye)
+        index = (samples / resolution).astype(int)
+        # Layer 0 is the floor, which rays to a face's lower corners graze.
+        index = index[((index >= 0) & (index < occupied.shape)).all(axis=1) & (index[:, 2] > 0)]
+        offset = (index + 0.5) * resolution - origin
+        a = offset @ u / np.dot(u, u)
+        b = offset @ v / np.dot(v, v)
+        grow_u, grow_v = near_face / np.linalg.norm(u), near_face / np.linalg.norm(v)
+        own = (
+            (np.abs(offset @ normal) <= near_face)
+            & (a >= -grow_u)
+            & (a <= 1 + grow_u)
+            & (b >= -grow_v)
+            & (b <= 1 + grow_v)
+        )
+        if occupied[tuple(index[~own].T)].any():
+            return False
+    return True
+
+
+def sees_whole(
+    pose: Pose2D,
+    corners: np.ndarray,
+    spec: RobotSpec,
+    margin_deg: float = 3.0,
+    max_angle_deg: float = 60.0,
+) -> bool:
+    """Whether a camera at ``pose`` would see the face with these world corners whole."""
+    eye = np.array([pose.x, pose.y, spec.camera_height])
+    rel = corners - eye
+    c, s = np.cos(pose.yaw), np.sin(pose.yaw)
+    forward = rel[:, 0] * c + rel[:, 1] * s
+    left = -rel[:, 0] * s + rel[:, 1] * c
+    if (forward < 0.9).any() or (np.linalg.norm(rel, axis=1) > spec.max_range - 0.6).any():
+        return False
+    half_v = np.radians(spec.fov_vertical_deg / 2 - margin_deg)
+    half_h = np.arctan(
+        np.tan(np.radians(spec.fov_vertical_deg / 2)) * spec.width / spec.height_px
+    ) - np.radians(margin_deg)
+    if (np.abs(np.arctan2(left, forward)) > half_h).any() or (
+        np.abs(np.arctan2(rel[:, 2], forward)) > half_v
+    ).any():
+        return False
+    normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])
+    view = eye - corners.mean(axis=0)
+    return float(np.dot(normal, view)) >= np.cos(np.radians(max_angle_deg)) * np.linalg.norm(
+        normal
+    ) * np.linalg.norm(view)

@@ -6,7 +6,8 @@ share doubles them. The order below walks 3, 9, 27, 54, 108, 324, 972 and
 1,944 scenes, so the updates "near 100" and "near 1,000" start from 108
 and 972 scenes. The figure is the wall time of one more face observation
 against the number of scenes it updates, callbacks included, the median
-over a few repeats of the whole walk, and how the scene count grows.
+over a few repeats of the whole walk, how the scene count grows, and how
+many queries (round trips to Prolog) one view takes.
 """
 
 import statistics
@@ -51,6 +52,7 @@ def _walk(kb: KnowledgeBase, library) -> list[dict]:
         x, y = 0.8 + 1.1 * (k % 7), 2.5 + 3.0 * (k // 7)
         face, camera = _side_face(library, side, x, y)
         before = belief.scene_count()
+        asked = KnowledgeBase.query_count
         start = time.perf_counter()
         update = belief.add_view([face], camera)
         rows.append(
@@ -59,6 +61,7 @@ def _walk(kb: KnowledgeBase, library) -> list[dict]:
                 "scenes_before": before,
                 "scenes_after": update.scenes,
                 "update_s": time.perf_counter() - start,
+                "queries": KnowledgeBase.query_count - asked,
             }
         )
     return rows
@@ -86,6 +89,7 @@ def run(out=None, repeats: int = REPEATS) -> dict:
         "scenes_near_100": s100,
         "update_s_near_1000_scenes": t1000,
         "scenes_near_1000": s1000,
+        "queries_per_view": max(row["queries"] for row in rows),
         "repeats": repeats,
         "rows": rows,
     }

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from scipy import stats
 
 from kbsearch.errors import KbsearchError
 from kbsearch.files import write_text_atomically
@@ -125,10 +126,17 @@ def paired_ratio(
         return PairedRatio(a, b, 0, None, None, None, weighted)
     times = np.array(both)
     ratio = float(times[:, 0].sum() / times[:, 1].sum())
-    picks = rng.integers(len(times), size=(resamples, len(times)))
-    boot = times[picks, 0].sum(axis=1) / times[picks, 1].sum(axis=1)
-    low, high = np.percentile(boot, [2.5, 97.5])
-    return PairedRatio(a, b, len(times), ratio, float(low), float(high), weighted)
+    if len(times) == 1:  # one pair: every resample is that pair
+        return PairedRatio(a, b, 1, ratio, ratio, ratio, weighted)
+    interval = stats.bootstrap(
+        (times[:, 0], times[:, 1]),
+        lambda x, y, axis=-1: x.sum(axis=axis) / y.sum(axis=axis),
+        paired=True,
+        n_resamples=resamples,
+        method="percentile",
+        rng=rng,
+    ).confidence_interval
+    return PairedRatio(a, b, len(times), ratio, float(interval.low), float(interval.high), weighted)
 
 
 def _fmt(value, digits: int = 1) -> str:

@@ -21,8 +21,8 @@ import numpy as np
 from kbsearch.geometry import Pose2D, pose_from_2d
 from kbsearch.grid import cell_centre, dilate, distances, to_cell
 from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
-from kbsearch.search.inspection import clear_view, sees_whole
 from kbsearch.shapes import ShapeLibrary
+from kbsearch.visibility import clear_view, sees_whole
 from kbsearch.world.scenario import Scenario, object_footprint, obstacle_footprint
 
 CLEARANCE = 0.05  # m kept between the robot and anything, as the mission's navigation does

@@ -44,6 +44,8 @@ class KnowledgeBase:
     _querying_thread: int | None = None
     _querying_geometry: callbacks.GeometryContext | None = None
     _callback_errors: list[tuple[str, BaseException]] = []
+    #: queries run in this process: what a benchmark counts as round trips to Prolog
+    query_count = 0
 
     def __init__(self, geometry: callbacks.GeometryContext | None = None) -> None:
         """A handle on the process's KB.
@@ -89,6 +91,7 @@ class KnowledgeBase:
         with KnowledgeBase._lock:
             KnowledgeBase._querying_thread = threading.get_ident()
             KnowledgeBase._querying_geometry = self.geometry
+            KnowledgeBase.query_count += 1
             KnowledgeBase._callback_errors = []
             try:
                 raw = list(

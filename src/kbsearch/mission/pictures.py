@@ -182,17 +182,6 @@ def draw_voxel_map(
     ax.set_ylabel("y (m)")
 
 
-def save_voxel_map(path, voxels, track=(), views=(), title: str = "") -> None:
-    """Write the voxel map with the robot's track and its views to a PNG."""
-    fig, ax = plt.subplots(figsize=(9, 7.4), dpi=110)
-    draw_voxel_map(ax, voxels, track, views)
-    if track:
-        draw_robot(ax, track[-1])
-    ax.set_title(title or "voxel map: dark occupied, light free, grey unknown")
-    fig.tight_layout()
-    save_figure(fig, path)
-
-
 def draw_belief(ax, scenes, library: ShapeLibrary) -> None:
     """Outline every object of every scene (dashed), so the ambiguity shows."""
     for scene in scenes:

@@ -22,6 +22,7 @@ from kbsearch.grid import cell_centre, reachable_cells, with_way_out
 from kbsearch.mapping import OCCUPIED, UNKNOWN, VoxelMap
 from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
 from kbsearch.shapes import Shape, inside_boxes, posed_boxes
+from kbsearch.visibility import clear_view, sees_whole
 
 
 @dataclass(frozen=True)
@@ -116,80 +117,6 @@ def weigh(
 def _sees_target(pose: Pose2D, corners, spec: RobotSpec, occupied, resolution: float) -> bool:
     """Whether a camera at ``pose`` sees the target face whole, with nothing between."""
     return sees_whole(pose, corners, spec) and clear_view(pose, corners, spec, occupied, resolution)
-
-
-def clear_view(
-    pose: Pose2D,
-    corners: np.ndarray,
-    spec: RobotSpec,
-    occupied: np.ndarray | None,
-    resolution: float,
-    near_face: float = 0.15,
-) -> bool:
-    """Whether nothing the map holds stands between the camera and the face's corners.
-
-    The floor hides nothing, and neither do occupied voxels within ``near_face`` of the
-    face (in front of it or behind, over the face grown by as much): they are the face's
-    own object, and seen obliquely, a ray to a far corner runs close along the face.
-    """
-    if occupied is None:
-        return True
-    eye = np.array([pose.x, pose.y, spec.camera_height])
-    origin, u, v = corners[0], corners[1] - corners[0], corners[3] - corners[0]
-    normal = np.cross(u, v)
-    normal /= np.linalg.norm(normal)
-    for target in np.vstack([corners, corners.mean(axis=0)]):
-        n = int(float(np.linalg.norm(target - eye)) / (resolution / 2))
-        if n < 2:
-            continue
-        samples = eye + np.outer(np.linspace(0.0, 1.0, n), target - eye)
-        index = (samples / resolution).astype(int)
-        # Layer 0 is the floor, which rays to a face's lower corners graze.
-        index = index[((index >= 0) & (index < occupied.shape)).all(axis=1) & (index[:, 2] > 0)]
-        offset = (index + 0.5) * resolution - origin
-        a = offset @ u / np.dot(u, u)
-        b = offset @ v / np.dot(v, v)
-        grow_u, grow_v = near_face / np.linalg.norm(u), near_face / np.linalg.norm(v)
-        own = (
-            (np.abs(offset @ normal) <= near_face)
-            & (a >= -grow_u)
-            & (a <= 1 + grow_u)
-            & (b >= -grow_v)
-            & (b <= 1 + grow_v)
-        )
-        if occupied[tuple(index[~own].T)].any():
-            return False
-    return True
-
-
-def sees_whole(
-    pose: Pose2D,
-    corners: np.ndarray,
-    spec: RobotSpec,
-    margin_deg: float = 3.0,
-    max_angle_deg: float = 60.0,
-) -> bool:
-    """Whether a camera at ``pose`` would see the face with these world corners whole."""
-    eye = np.array([pose.x, pose.y, spec.camera_height])
-    rel = corners - eye
-    c, s = np.cos(pose.yaw), np.sin(pose.yaw)
-    forward = rel[:, 0] * c + rel[:, 1] * s
-    left = -rel[:, 0] * s + rel[:, 1] * c
-    if (forward < 0.9).any() or (np.linalg.norm(rel, axis=1) > spec.max_range - 0.6).any():
-        return False
-    half_v = np.radians(spec.fov_vertical_deg / 2 - margin_deg)
-    half_h = np.arctan(
-        np.tan(np.radians(spec.fov_vertical_deg / 2)) * spec.width / spec.height_px
-    ) - np.radians(margin_deg)
-    if (np.abs(np.arctan2(left, forward)) > half_h).any() or (
-        np.abs(np.arctan2(rel[:, 2], forward)) > half_v
-    ).any():
-        return False
-    normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])
-    view = eye - corners.mean(axis=0)
-    return float(np.dot(normal, view)) >= np.cos(np.radians(max_angle_deg)) * np.linalg.norm(
-        normal
-    ) * np.linalg.norm(view)
 
 
 def _viewpoints(

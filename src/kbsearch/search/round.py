@@ -27,8 +27,9 @@ from kbsearch.mapping import OCCUPIED, VoxelMap
 from kbsearch.resources import pddl_dir
 from kbsearch.robot import Intrinsics, RobotSpec
 from kbsearch.search.actions import Navigate, ObserveFace, SenseViewCone, action_named
+from kbsearch.search.build import build_search_problem
 from kbsearch.search.cost import PlanCost, plan_cost, seconds_or_none
-from kbsearch.search.problem import Scene, SearchProblem, build_search_problem, to_pddl
+from kbsearch.search.problem import Scene, SearchProblem, to_pddl
 from kbsearch.search.tours import shorten_tails
 from kbsearch.shapes import ShapeLibrary
 

@@ -1,0 +1,77 @@
+"""The search plan's actions carried out on the robot: the Environment a plan tree runs in."""
+
+import time
+
+import numpy as np
+
+from kbsearch.errors import PlannerError
+from kbsearch.geometry import Pose2D
+from kbsearch.mission.context import MissionContext
+from kbsearch.search.actions import Navigate, SenseViewCone, search_action
+from kbsearch.tolerances import NEW_CANDIDATE_M, SEEN_AS_TOKEN_M
+
+
+class RobotEnvironment:
+    """Carries out the search plan's actions on the robot (an Environment).
+
+    The round ends when a move fails, and when the target may be somewhere the round's
+    plan did not know of: the plan no longer matches the scenes.
+    """
+
+    def __init__(self, ctx: MissionContext, problem, apart: float = NEW_CANDIDATE_M):
+        self.ctx, self.problem, self.apart = ctx, problem, apart
+        self.tokens = {t.name: t for t in problem.tokens}
+        self.rebuild = False  # the round ends and the problem is built anew
+        self.candidates = self._target_candidates()
+
+    def act(self, action) -> bool:
+        step = search_action(action.schema, action.args)
+        if isinstance(step, Navigate):
+            return self.go_to(step.end)
+        if isinstance(step, SenseViewCone):
+            self.ctx.sense()
+            return True
+        raise PlannerError(f"the search plan cannot act with {action.name!r}")
+
+    def go_to(self, waypoint: int) -> bool:
+        """Drive to a waypoint of the problem; a move that fails ends the round."""
+        goal = self.problem.waypoints[waypoint]
+        # A blocked move has marked the map; one new path around it may still get there.
+        if not (self.ctx.go_to(goal) or self.ctx.go_to(goal)):
+            self.ctx.record.replans += 1
+            self.rebuild = True
+            return False
+        return True
+
+    def observe(self, action) -> bool:
+        token = self.tokens[search_action(action.schema, action.args).token]
+        here = self.ctx.robot.pose()
+        self.ctx.turn_to(float(np.arctan2(token.centre[1] - here.y, token.centre[0] - here.x)))
+        faces = self.ctx.sense()
+        return any(
+            f.colour == token.colour
+            and np.linalg.norm(f.corners.mean(axis=0) - token.centre) < SEEN_AS_TOKEN_M
+            for f in faces
+        )
+
+    def _target_candidates(self) -> list[Pose2D]:
+        start = time.perf_counter()
+        candidates = self.ctx.belief.target_candidates()
+        self.ctx.record.kb_s += time.perf_counter() - start
+        return candidates
+
+    def finished(self) -> bool:
+        if self.ctx.outcome is not None or self.rebuild:
+            return True
+        new = [
+            p
+            for p in self._target_candidates()
+            if all(np.hypot(p.x - q.x, p.y - q.y) > self.apart for q in self.candidates)
+        ]
+        if new:
+            self.ctx.log(
+                f"the target may be at ({new[0].x:.2f}, {new[0].y:.2f}), which the round's "
+                "plan did not know: replan"
+            )
+            self.rebuild = True
+        return self.rebuild
