@@ -1,6 +1,6 @@
 """The command line: the REPL, and one-line errors with exit status 2."""
 
-from conftest import run_cli
+from conftest import ROOT, run_cli
 from kbsearch.kb import queries
 
 
@@ -45,3 +45,23 @@ def test_bad_snapshot_is_one_line_and_status_2(tmp_path):
     assert done.stderr.startswith("kbsearch: error: cannot load snapshot")
     assert done.stderr.count("\n") == 1
     assert "Traceback" not in done.stderr
+
+
+def test_a_refused_shape_library_exits_2_every_time(tmp_path):
+    """semweb's collector, busy with the refused library's triples, used to crash the process
+    as pyswip cleaned Prolog up at exit (a segfault in about half the runs)."""
+    (tmp_path / "odd.ttl").write_text(
+        "@prefix kbs: <http://kbsearch.org/ontology#> .\n"
+        "@prefix shape: <http://kbsearch.org/shapes#> .\n"
+        "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n"
+        'shape:Odd a kbs:Shape ; rdfs:label "Odd" ; kbs:hasFace shape:Odd_front .\n'
+        "shape:Odd_front a kbs:ShapeFace ; kbs:width 0.3 ; kbs:height 0.4 .\n"
+    )
+    scenario = (ROOT / "sim/scenarios/paper/s1.yaml").read_text() + "shapes: [odd.ttl]\n"
+    (tmp_path / "s.yaml").write_text(scenario)
+    for _ in range(20):
+        done = run_cli("render", str(tmp_path / "s.yaml"), "--top", "--out", str(tmp_path / "m.png"))
+        assert done.returncode == 2, done.stderr
+        assert done.stderr.splitlines() == [
+            f"kbsearch: error: {tmp_path / 'odd.ttl'}: shape Odd: face Odd_front has no colour"
+        ]

@@ -1,5 +1,6 @@
 :- module(kb_gateway,
-          [ gateway_call/2              % :Goal, -Error
+          [ gateway_call/2,             % :Goal, -Error
+            gateway_stop_threads/0
           ]).
 
 /** <module> Calls from Python
@@ -9,6 +10,13 @@ arrives in Python as the text Prolog would print, not as a raw term.
 */
 
 :- meta_predicate gateway_call(0, -).
+
+:- dynamic stopping/0.
+:- multifile user:message_hook/3.
+
+%   The threads stopped as the process exits end without a word.
+user:message_hook(abnormal_thread_completion(_, exception(_)), warning, _) :-
+    stopping.
 
 %!  gateway_call(:Goal, -Error) is nondet.
 %
@@ -36,3 +44,28 @@ message_text(Exception, Text) :-
     with_output_to(string(Text0),
                    print_message_lines(current_output, '', Lines)),
     split_string(Text0, "", "\n ", [Text]).
+
+%!  gateway_stop_threads is det.
+%
+%   Stop every thread but this one, such as semweb's garbage collector
+%   (`__rdf_GC`), and wait for them to end. Python calls it as its process
+%   exits, before pyswip cleans Prolog up: a collector still at work then
+%   (after a graph was unloaded, as when a shape library is refused) makes
+%   that cleanup crash.
+
+gateway_stop_threads :-
+    assertz(stopping),
+    thread_self(Me),
+    findall(T, ( thread_property(T, status(running)), T \== Me, T \== main ), Threads),
+    forall(member(T, Threads), catch(thread_signal(T, abort), _, true)),
+    wait_for_threads(Threads, 50).
+
+wait_for_threads(Threads, Tries) :-
+    (   Tries =:= 0
+    ->  true
+    ;   \+ ( member(T, Threads), catch(thread_property(T, status(running)), _, fail) )
+    ->  true
+    ;   sleep(0.02),
+        Left is Tries - 1,
+        wait_for_threads(Threads, Left)
+    ).

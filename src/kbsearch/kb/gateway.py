@@ -13,8 +13,12 @@ pyswip's sharp edges, and what this module does about each:
 - A callback cannot query Prolog: such a call raises :class:`KbError`.
 - Strings come back as bytes: results are converted by ``to_python``.
 - Queries from two threads corrupt each other: one lock serialises them.
+- pyswip cleans Prolog up at exit while Prolog's own threads (semweb's
+  garbage collector) may still run, which can crash the process: they are
+  stopped first.
 """
 
+import atexit
 import os
 import threading
 from collections.abc import Callable
@@ -59,6 +63,8 @@ class KnowledgeBase:
         with KnowledgeBase._lock:
             if not KnowledgeBase._loaded:
                 _consult(resources.kb_entry())
+                # atexit runs this before pyswip's own cleanup, registered at its import.
+                atexit.register(_stop_prolog_threads)
                 current = KnowledgeBase._current_geometry
                 for name, (function, arity) in callbacks.make_callbacks(current).items():
                     self.register(name, arity, function)
@@ -213,6 +219,15 @@ class KnowledgeBase:
 
         guarded.__name__ = name
         Prolog.register_foreign(guarded, name=name, arity=arity, module="kb_callbacks")
+
+
+def _stop_prolog_threads() -> None:
+    """Stop Prolog's other threads (semweb's collector) before pyswip cleans Prolog up."""
+    with KnowledgeBase._lock:
+        try:
+            list(Prolog.query("kb_gateway:gateway_stop_threads"))
+        except PrologError:
+            pass
 
 
 def _consult(path: Path) -> None:
