@@ -11,6 +11,19 @@ from kbsearch.kb import KnowledgeBase
 ROOT = Path(__file__).resolve().parents[1]
 
 
+@pytest.fixture(scope="session")
+def own():
+    """The project's own contingent instances (kbsearch.contingent.families), written once:
+    the tests need nothing beside the checkout."""
+    import tempfile
+
+    from kbsearch.contingent.families import write_small
+
+    root = Path(tempfile.mkdtemp(prefix="kbsearch-instances-"))
+    write_small(root)
+    return root
+
+
 @pytest.fixture
 def kb():
     """The process's KB with an empty ABox."""

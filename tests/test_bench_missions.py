@@ -1,6 +1,12 @@
 """The mission sweep: a tiny suite, resuming, Dask, and a results file cut mid-line."""
 
 import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
 
 import pytest
 import yaml
@@ -127,3 +133,75 @@ def test_resuming_after_a_cut_line_keeps_the_new_trials_apart(tmp_path):
     with open(path, "a") as stream:
         stream.write(json.dumps({**row, "strategy": "reactive"}) + "\n")
     assert [r.strategy for r in read_results(path)] == ["planned", "reactive"]
+
+
+def _children(pid: int) -> list[int]:
+    path = Path(f"/proc/{pid}/task/{pid}/children")
+    return [int(c) for c in path.read_text().split()] if path.exists() else []
+
+
+@pytest.mark.slow
+def test_a_sweep_survives_a_worker_killed_with_sigkill(tmp_path):
+    """kill -9 of a pool child used to abort the sweep with BrokenProcessPool; now the
+    trials it took down run again, and the file holds one line for each trial."""
+    files = []
+    for k, yaw in enumerate((2.385, -0.756, 0.5)):
+        path = tmp_path / f"tiny{k}.yaml"
+        path.write_text(
+            yaml.safe_dump({**ONE_OBJECT, "name": f"tiny{k}", "robot": [6.3, 1.8, yaw]})
+        )
+        files.append(str(path))
+    suite = tmp_path / "suite.txt"
+    suite.write_text("\n".join(files) + "\n")
+    process = subprocess.Popen(
+        [sys.executable, "-m", "kbsearch", "bench", "missions", "--suite", str(suite)]
+        + ["--strategies", "reactive", "--trials", "1", "--jobs", "2", "--time-limit", "120"]
+        + ["--out", str(tmp_path)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    deadline = time.monotonic() + 60
+    while len(_children(process.pid)) < 2 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    workers = _children(process.pid)
+    assert workers, "the sweep started no worker"
+    time.sleep(1.0)  # let the worker take its trial
+    os.kill(workers[0], signal.SIGKILL)
+    out, err = process.communicate(timeout=600)
+    assert process.returncode == 0, err[-2000:]
+    rows = read_results(tmp_path / "missions.jsonl")
+    assert sorted(Path(r.scenario).name for r in rows) == ["tiny0.yaml", "tiny1.yaml", "tiny2.yaml"]
+
+
+def test_resuming_with_other_options_is_refused_and_says_which(tmp_path):
+    path = tmp_path / "missions.jsonl"
+    row = {"scenario": "s1.yaml", "strategy": "planned", "seed": 0, "outcome": "found"}
+    path.write_text(json.dumps({**row, "mission_time_s": 10.0, "time_limit_s": 1800.0}) + "\n")
+    suite = tmp_path / "suite.txt"
+    suite.write_text("")
+    with pytest.raises(KbsearchError, match="--time-limit 60.0"):
+        bench_missions.run(path, str(suite), ("planned",), time_limit=60.0, progress=False)
+    with pytest.raises(KbsearchError, match="--max-scenes 50"):
+        bench_missions.run(path, str(suite), ("planned",), max_scenes=50, progress=False)
+
+
+def test_a_bad_scenario_in_a_suite_is_an_error_trial_and_the_rest_run(tmp_path):
+    good = tmp_path / "good.yaml"
+    good.write_text(yaml.safe_dump({**ONE_OBJECT, "name": "good"}))
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("- not a scenario\n")
+    suite = tmp_path / "suite.txt"
+    suite.write_text(f"{bad}\n{good}\n")
+    bench_missions.run(
+        tmp_path / "missions.jsonl",
+        str(suite),
+        ("reactive",),
+        jobs=1,
+        time_limit=120,
+        resume=False,
+        progress=False,
+    )
+    rows = {Path(r.scenario).name: r for r in read_results(tmp_path / "missions.jsonl")}
+    assert rows["bad.yaml"].outcome == "error" and "expected a mapping" in rows["bad.yaml"].error
+    assert rows["good.yaml"].outcome in {"found", "timeout"}

@@ -60,7 +60,9 @@ def test_a_refused_shape_library_exits_2_every_time(tmp_path):
     scenario = (ROOT / "sim/scenarios/paper/s1.yaml").read_text() + "shapes: [odd.ttl]\n"
     (tmp_path / "s.yaml").write_text(scenario)
     for _ in range(20):
-        done = run_cli("render", str(tmp_path / "s.yaml"), "--top", "--out", str(tmp_path / "m.png"))
+        done = run_cli(
+            "render", str(tmp_path / "s.yaml"), "--top", "--out", str(tmp_path / "m.png")
+        )
         assert done.returncode == 2, done.stderr
         assert done.stderr.splitlines() == [
             f"kbsearch: error: {tmp_path / 'odd.ttl'}: shape Odd: face Odd_front has no colour"

@@ -22,7 +22,6 @@ from kbsearch.contingent.translation import (
 )
 from kbsearch.contingent.worlds import WorldsTranslation, needs_worlds
 from kbsearch.errors import PlannerMissing, PlannerOutOfMemory, PlannerTimeout, PlannerUnsolvable
-from test_pddl_reader import CLG
 
 # Two rooms joined by a door that may be shut; the robot can look at the door.
 TINY_DOMAIN = """(define (domain tiny)
@@ -51,8 +50,17 @@ def tiny(tmp_path, domain=TINY_DOMAIN, problem=TINY_PROBLEM):
     return ground(d, read_problem(tmp_path / "p.pddl", d))
 
 
-def load(instance: str):
-    folder = CLG / instance
+@pytest.fixture(scope="module")
+def load(own):
+    """Read and ground one of the project's own instances ("family/name")."""
+
+    def loader(instance: str):
+        return _load(own / instance)
+
+    return loader
+
+
+def _load(folder):
     domain = read_domain(folder / "d.pddl")
     hidden = folder / "hidden.pddl"
     problem = read_problem(folder / "p.pddl", domain, hidden if hidden.exists() else None)
@@ -83,8 +91,8 @@ def test_translation_of_the_tiny_problem(tmp_path):
     assert (open_, True) not in knowledge and (open_, False) not in knowledge
 
 
-def test_compiled_domain_has_no_quantifiers_or_axioms(tmp_path):
-    text = write_domain(translate(load("wumpus/wumpus05")))
+def test_compiled_domain_has_no_quantifiers_or_axioms(load):
+    text = write_domain(translate(load("diagnosis/diagnosis-4")))  # treat has a forall
     assert "forall" not in text and "exists" not in text and ":derived" not in text
 
 
@@ -102,15 +110,15 @@ def test_online_branches_on_the_door(tmp_path):
 @pytest.mark.parametrize(
     "instance",
     [
-        "doors/doors5",
-        "colorballs/colorballs-02-2",
-        "wumpus/wumpus05",
-        "clog/clog5",
-        "localize/localize3",
-        "localize/localize5",
+        "doors/doors-5",
+        "colorballs/colorballs-3-2",
+        "wumpus/wumpus-7",
+        "clog/clog-3",
+        "localize/localize-3",
+        "localize/localize-2",
     ],
 )
-def test_online_reaches_the_goal(instance):
+def test_online_reaches_the_goal(load, instance):
     import numpy as np
 
     g = load(instance)
@@ -132,9 +140,10 @@ def test_online_reaches_the_goal(instance):
 
 
 @pytest.mark.parametrize(
-    "instance, states", [("doors/doors5", 25), ("clog/clog5", 8), ("localize/localize5", 19)]
+    "instance, states",
+    [("doors/doors-5", 25), ("clog/clog-3", 8), ("localize/localize-3", 8), ("wumpus/wumpus-7", 8)],
 )
-def test_offline_plan_validates_in_every_initial_state(instance, states):
+def test_offline_plan_validates_in_every_initial_state(load, instance, states):
     g = load(instance)
     t = compile_problem(g)
     tree = build_plan_tree(t, FastDownward())
@@ -144,22 +153,22 @@ def test_offline_plan_validates_in_every_initial_state(instance, states):
     assert tree.count("observe") > 0
 
 
-def test_localize_needs_one_copy_per_world_and_doors_does_not():
-    assert needs_worlds(load("localize/localize3"))
-    assert not needs_worlds(load("doors/doors5"))
-    t = compile_problem(load("localize/localize3"))
+def test_localize_needs_one_copy_per_world_and_doors_does_not(load):
+    assert needs_worlds(load("localize/localize-3"))
+    assert not needs_worlds(load("doors/doors-5"))
+    t = compile_problem(load("localize/localize-3"))
     assert isinstance(t, WorldsTranslation) and len(t.worlds) == 8
     # K(P) alone cannot localize: it proves the task unsolvable.
     with pytest.raises(PlannerUnsolvable):
-        k = translate(load("localize/localize3"))
+        k = translate(load("localize/localize-3"))
         FastDownward().solve_sas(SasTask(k).text(k.initial()))
 
 
-def test_sensing_kills_the_worlds_that_disagree_and_moves_the_assumed_one():
-    t = compile_problem(load("localize/localize3"))
+def test_sensing_kills_the_worlds_that_disagree_and_moves_the_assumed_one(load):
+    t = compile_problem(load("localize/localize-3"))
     actions = t.classical(t.initial())[0].by_name()
-    belief = t.after(t.initial(), actions["act_checking"])  # sets the walls around
-    sense = actions["sense_sense-up"]
+    belief = t.after(t.initial(), actions["act_check"])  # sets the walls around
+    sense = actions["sense_sense-north"]
     expected = t.expects(belief, sense)
     kept = t.sensed(belief, sense, expected)
     other = t.sensed(belief, sense, not expected)
@@ -169,10 +178,12 @@ def test_sensing_kills_the_worlds_that_disagree_and_moves_the_assumed_one():
     assert all((atom in s) != expected for s in other.states)
 
 
-def test_hidden_states_are_drawn_where_rejection_starved():
+def test_hidden_states_are_drawn_from_the_clauses_where_none_are_listed(own):
     import numpy as np
 
-    g = load("wumpus/wumpus07")
+    folder = own / "wumpus" / "wumpus-7"
+    domain = read_domain(folder / "d.pddl")
+    g = ground(domain, read_problem(folder / "p.pddl", domain))  # no hidden file
     states = execution.sample_initial_states(g, np.random.default_rng(0), 20)
     assert len(states) == 20 and len(set(states)) > 1
     for state in states:
@@ -230,8 +241,8 @@ def test_missing_ff_is_a_clear_error(tmp_path, monkeypatch):
         FF().solve("(define (domain d))", "(define (problem p))")
 
 
-def test_cli_missing_planner_exits_2(tmp_path):
-    folder = CLG / "doors" / "doors5"
+def test_cli_missing_planner_exits_2(own, tmp_path):
+    folder = own / "doors" / "doors-5"
     done = run_cli(
         "plan",
         str(folder / "d.pddl"),
@@ -258,8 +269,8 @@ time spent:    0.00 seconds instantiating 4 easy, 0 hard action templates
         parse_ff_output("ff: goal can be simplified to FALSE. No plan will solve it", 0)
 
 
-def test_cli_json_summary():
-    folder = CLG / "colorballs" / "colorballs-02-2"
+def test_cli_json_summary(own):
+    folder = own / "colorballs" / "colorballs-3-2"
     done = run_cli(
         "plan",
         str(folder / "d.pddl"),
@@ -394,12 +405,12 @@ def test_unit_propagation_follows_a_chain_from_what_was_learnt():
     assert propagate(t, frozenset({(c, False)})) >= {(b, False), (a, False)}
 
 
-def test_online_runs_in_two_processes_reach_the_goal_in_every_hidden_state(tmp_path):
+def test_online_runs_in_two_processes_reach_the_goal_in_every_hidden_state(load, own):
     """Hidden states shared out among forked processes: each run comes back, in order,
     as it would in one process (the runs are deterministic: the same trace each)."""
     from kbsearch.contingent.solve import run_hidden_states
 
-    problem = load("doors/doors5")
+    problem = load("doors/doors-5")
     states = problem.hidden[:6]
     t = compile_problem(problem)
     one = run_hidden_states(t, problem, states, FastDownward(), jobs=1)
@@ -408,8 +419,8 @@ def test_online_runs_in_two_processes_reach_the_goal_in_every_hidden_state(tmp_p
     assert [r.trace for r in two] == [r.trace for r in one]
     done = run_cli(
         "plan",
-        str(CLG / "doors" / "doors5" / "d.pddl"),
-        str(CLG / "doors" / "doors5" / "p.pddl"),
+        str(own / "doors" / "doors-5" / "d.pddl"),
+        str(own / "doors" / "doors-5" / "p.pddl"),
         "--max-hidden",
         "4",
         "--jobs",

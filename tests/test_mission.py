@@ -7,6 +7,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -109,33 +110,68 @@ def test_the_same_seed_without_compute_time_gives_the_same_result(tmp_path):
     assert results[0]["captures"] > 1
 
 
-@pytest.mark.slow
-def test_an_interrupted_mission_still_writes_its_result(tmp_path):
-    out = tmp_path / "interrupted"
+def _started_mission(out: Path) -> subprocess.Popen:
+    """A long mission in its own process (frontier never finds s5's target), returned once
+    its progress line shows it has made a capture."""
     process = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "kbsearch",
-            "run",
-            str(ROOT / "sim/scenarios/paper/s5.yaml"),  # frontier never finds it: a long run
-            "--strategy",
-            "frontier",
-            "--no-pictures",
-            "--out",
-            str(out),
-        ],
-        stdout=subprocess.PIPE,
+        [sys.executable, "-m", "kbsearch", "run", str(ROOT / "sim/scenarios/paper/s5.yaml")]
+        + ["--strategy", "frontier", "--no-pictures", "--progress", "--out", str(out)],
+        stdout=subprocess.DEVNULL,
         stderr=subprocess.PIPE,
-        text=True,
     )
-    time.sleep(12)
-    process.send_signal(signal.SIGINT)
+    seen = b""
+    deadline = time.monotonic() + 120
+    while b"step" not in seen and time.monotonic() < deadline:
+        seen += os.read(process.stderr.fileno(), 256)
+    assert b"step" in seen, seen[-500:]
+    return process
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "signum, reason",
+    [(signal.SIGINT, "interrupted by the user"), (signal.SIGTERM, "terminated (SIGTERM)")],
+)
+def test_a_signalled_mission_still_writes_its_result_and_log(tmp_path, signum, reason):
+    out = tmp_path / "signalled"
+    process = _started_mission(out)
+    process.send_signal(signum)
     process.communicate(timeout=120)
+    assert process.returncode == 1
     result = json.loads((out / "result.json").read_text())
-    assert result["outcome"] == "error" and result["error"] == "interrupted by the user"
+    assert result["outcome"] == "error" and result["error"] == reason
     assert result["captures"] >= 1
+    events = (out / "events.log").read_text().splitlines()
+    assert events[-1].endswith(f"stopped: {reason}")
     assert not list(out.glob(".*.tmp"))
+
+
+@pytest.mark.slow
+def test_a_mission_stops_at_its_time_limit_within_a_step(tmp_path):
+    result = run_mission(
+        MissionConfig(
+            ROOT / "sim/scenarios/paper/s5.yaml", "frontier", 0, None, 60.0, False, pictures=False
+        )
+    )
+    assert result.outcome == "timeout"
+    # A step is a 0.5 m piece of a move (1.7 s at 0.3 m/s) and its turn, or a capture.
+    assert 60.0 <= result.mission_time_s < 60.0 + 0.5 / 0.3 + np.pi / 0.8 + 1.5
+
+
+def test_a_reused_out_folder_is_refused_unless_forced(tmp_path):
+    out = tmp_path / "out"
+    (out / "pddl").mkdir(parents=True)
+    for name in ("result.json", "map.png", "mission.gif"):
+        (out / name).write_text("old")
+    (out / "pddl" / "search-1.plan.json").write_text("{}")
+    (out / "notes.txt").write_text("the user's own")
+    refused = run_cli("run", str(ROOT / "sim/scenarios/paper/s1.yaml"), "--out", str(out))
+    assert refused.returncode == 2 and "--force" in refused.stderr
+    assert (out / "map.png").read_text() == "old"
+    from kbsearch.mission.output import clear_mission
+
+    clear_mission(out, force=True)
+    assert sorted(p.name for p in out.iterdir()) == ["notes.txt"]
 
 
 def test_a_failing_part_ends_the_mission_with_a_written_failure(tmp_path):

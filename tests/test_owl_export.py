@@ -1,5 +1,6 @@
 """OWL export: rdflib parses it, owlready2 loads it, HermiT finds it consistent."""
 
+import numpy as np
 import owlready2
 import pytest
 import rdflib
@@ -92,3 +93,42 @@ def test_export_from_a_snapshot(kb, tmp_path):
 def test_export_reparses(kb, fmt):
     text = export_owl(kb, fmt)
     assert len(rdflib.Graph().parse(data=text, format=fmt)) > 500
+
+
+@pytest.mark.parametrize("fmt", ["xml", "turtle"])
+def test_the_export_of_a_snapshot_is_exactly_the_kb(kb, tmp_path, fmt):
+    """Load, export, parse, compare: the file holds the KB's triples and no others."""
+    from rdflib.compare import isomorphic
+
+    from kbsearch.observations import ObservedFace
+    from kbsearch.owl import ontology_graph
+
+    box = queries.shape_named(kb, "TargetBox")
+    obj = queries.create_object(kb, box, pose_from_2d(Pose2D(1.0, 2.0, 0.3)))
+    corners = np.array([[1.0, 1.0, 0.0], [1.5, 1.0, 0.0], [1.5, 1.0, 0.4], [1.0, 1.0, 0.4]])
+    face = queries.add_observed_face(kb, ObservedFace.from_corners("red", corners, False))
+    queries.use_face(kb, face, obj)
+    kb.save_snapshot(tmp_path / "kb.ttl")
+    kb.reset()
+    kb.load_snapshot(tmp_path / "kb.ttl")
+    exported = rdflib.Graph().parse(data=export_owl(kb, fmt), format=fmt)
+    assert isomorphic(exported, ontology_graph(kb))
+    assert len(exported) == len(kb.ask("rdf_db:rdf(_, _, _)"))
+
+
+def test_an_ill_typed_literal_in_a_snapshot_is_refused_with_its_line(kb, tmp_path):
+    """Turtle text in an xsd:double used to be written unquoted by the export, which then
+    held a triple that was never in the KB."""
+    snapshot = tmp_path / "kb.ttl"
+    snapshot.write_text(
+        "@prefix kbs: <http://kbsearch.org/ontology#> .\n"
+        "@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .\n"
+        '<http://kbsearch.org/abox#P_1> kbs:x "1.0 . <http://a> <http://b> <http://c>"'
+        "^^xsd:double .\n"
+    )
+    done = run_cli("export-owl", "--load", str(snapshot), "--format", "turtle")
+    assert done.returncode == 2 and done.stdout == ""
+    assert done.stderr.strip().splitlines() == [
+        f"kbsearch: error: cannot load snapshot: {snapshot}:3: the literal "
+        '"1.0 . <http://a> <http://b> <http://c>" is not an xsd:double'
+    ]

@@ -1,16 +1,16 @@
-"""The contingent PDDL reader, on every CLG benchmark file and on malformed files."""
+"""The contingent PDDL reader, on every instance of the project's own families and on
+malformed files (the CLG benchmarks are read by ``kbsearch bench planner``)."""
 
 from pathlib import Path
 
 import pytest
 
 from kbsearch.contingent import pddl
+from kbsearch.contingent.families import SMALL
 from kbsearch.contingent.reader import read_domain, read_hidden, read_problem
 from kbsearch.errors import PddlError
-from kbsearch.resources import clg_dir
 
-CLG = clg_dir()  # ../shared/benchmarks/contingent/clg, or $KBSEARCH_CLG
-INSTANCES = sorted(p.parent for p in CLG.glob("*/*/p.pddl"))
+INSTANCES = ["/".join([spec[0], "-".join(map(str, spec))]) for spec in SMALL]
 
 DOMAIN = """(define (domain tiny)
   (:requirements :strips :typing)
@@ -33,12 +33,21 @@ def write(tmp_path: Path, name: str, text: str) -> Path:
     return path
 
 
-def test_the_benchmarks_are_there():
-    assert len(INSTANCES) >= 50, f"expected the CLG benchmarks in {CLG} (set KBSEARCH_CLG)"
+def test_every_family_has_instances(own):
+    assert {p.parent.parent.name for p in own.glob("*/*/p.pddl")} == {
+        "doors",
+        "localize",
+        "colorballs",
+        "wumpus",
+        "clog",
+        "diagnosis",
+    }
+    assert len(list(own.glob("*/*/p.pddl"))) == len(INSTANCES)
 
 
-@pytest.mark.parametrize("instance", INSTANCES, ids=lambda p: p.name)
-def test_every_benchmark_reads(instance):
+@pytest.mark.parametrize("name", INSTANCES)
+def test_every_instance_reads(own, name):
+    instance = own / name
     domain = read_domain(instance / "d.pddl")
     assert domain.actions
     hidden = instance / "hidden.pddl"
@@ -52,21 +61,27 @@ def test_every_benchmark_reads(instance):
     assert uncertain, "a contingent problem has something unknown initially"
 
 
-def test_sensing_and_conditional_effects_are_read():
-    domain = read_domain(CLG / "colorballs" / "colorballs-02-2" / "d.pddl")
+def test_sensing_and_conditional_effects_are_read(own):
+    domain = read_domain(own / "colorballs" / "colorballs-3-2" / "d.pddl")
     actions = {a.name: a for a in domain.actions}
-    assert actions["observe-color"].observe == pddl.Atom("color", ("?o", "?c"))
-    assert isinstance(actions["trash"].effect, pddl.When)
-    assert domain.types == {"pos": "object", "obj": "object", "col": "object", "gar": "object"}
+    assert actions["inspect"].observe == pddl.Atom("colour", ("?b", "?k"))
+    assert domain.types == {"cell": "object", "ball": "object", "colour": "object"}
+    localize = read_domain(own / "localize" / "localize-3" / "d.pddl")
+    check = next(a for a in localize.actions if a.name == "check")
+    assert all(isinstance(e, pddl.When) for e in check.effect.args[1:])
 
 
-def test_oneof_and_hidden_states():
-    domain = read_domain(CLG / "doors" / "doors5" / "d.pddl")
-    problem = read_problem(
-        CLG / "doors" / "doors5" / "p.pddl", domain, CLG / "doors" / "doors5" / "hidden.pddl"
-    )
-    assert pddl.Atom("at", ("p1-3",)) in problem.init
-    assert problem.hidden[0] == {pddl.Atom("opened", ("p2-1",)), pddl.Atom("opened", ("p4-1",))}
+def test_oneof_and_hidden_states(own):
+    folder = own / "doors" / "doors-5"
+    domain = read_domain(folder / "d.pddl")
+    problem = read_problem(folder / "p.pddl", domain, folder / "hidden.pddl")
+    assert pddl.Atom("at", ("p1-1",)) in problem.init
+    assert any(isinstance(f, pddl.OneOf) for f in problem.init)
+    assert len(problem.hidden) == 25
+    assert problem.hidden[0] == {
+        pddl.Atom("passable", ("p2-1",)),
+        pddl.Atom("passable", ("p4-1",)),
+    }
 
 
 def test_costs_are_read(tmp_path):
@@ -135,8 +150,8 @@ def test_missing_file(tmp_path):
         read_domain(tmp_path / "nope.pddl")
 
 
-def test_hidden_file_alone():
-    states = read_hidden(CLG / "wumpus" / "wumpus05" / "hidden.pddl")
+def test_hidden_file_alone(own):
+    states = read_hidden(own / "wumpus" / "wumpus-7" / "hidden.pddl")
     assert len(states) == 8 and all(isinstance(s, frozenset) for s in states)
 
 

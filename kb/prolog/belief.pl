@@ -25,6 +25,12 @@ holds the two to the same values.
 :- use_module(library(error), [must_be/2]).
 :- use_module(library(lists), [member/2]).
 
+:- use_module(library(semweb/rdf11)).
+
+:- rdf_meta
+    unexplained_face(r),
+    belief_mark_unexplained(r).
+
 :- dynamic option_value/2.
 :- dynamic inexact/0.
 :- dynamic unexplained/1.

@@ -39,6 +39,9 @@ tolerance(normal_cosine, 0.90).
 tolerance(size, 0.05).
 
 :- rdf_meta
+    disambiguating_face(t, t, r, -),
+    disambiguating_face(t, t, r, -, -),
+    disambiguating_faces(t, t, -),
     face_observed_on(r, r),
     object_lacks_face(r, r, r).
 

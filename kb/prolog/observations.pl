@@ -35,6 +35,16 @@ snapshot.
 
 :- use_module(belief, []).
 
+:- rdf_meta
+    is_observed_face(r),
+    observed_face_colour(r, ?),
+    observed_face_corners(r, -),
+    observed_face_size(r, -, -),
+    observed_face_complete(r),
+    observed_face_centre(r, -, -),
+    observed_face_use(r, r),
+    face_used_by(r, r).
+
 :- dynamic corners_term/3.              % Face, Literal text, Corners
 
 %   The corners kept as terms go with the ABox.

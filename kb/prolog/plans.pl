@@ -34,9 +34,16 @@ looking. Python builds the plan and hands it over as one term
                          kb_abox_graph/1]).
 
 :- rdf_meta
+    is_plan(r),
+    plan_step(r, r),
+    plan_first_step(r, r),
     step_class(?, r),
     step_kind(r, r),
-    step_waypoint(r, r).
+    step_next(r, r),
+    step_branch(r, ?, r),
+    step_waypoint(r, r),
+    waypoint_pose(r, -),
+    plan_print(r).
 
 %!  plan_assert(+PlanTerm, -Plan) is det.
 %

@@ -61,7 +61,10 @@ kb_belief:belief_reset_hook :-
     retractall(collision_memo(_, _, _)).
 
 :- rdf_meta
+    is_scene(r),
     scene_object(r, r),
+    scene_objects(r, -),
+    scene_update(r, -),
     target_location(r, -).
 
 %!  is_scene(?Scene) is nondet.

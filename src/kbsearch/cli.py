@@ -5,6 +5,7 @@ on stderr with exit status 2, never as a traceback.
 """
 
 import argparse
+import math
 import sys
 from pathlib import Path
 
@@ -72,9 +73,56 @@ def _pose(text: str):
         x, y, yaw = (float(v) for v in text.split(","))
     except ValueError:
         raise argparse.ArgumentTypeError(
-            f"expected X,Y,YAW (metres, radians), found {text!r}"
+            f"expected X,Y,YAW (metres, radians), found {text[:40]!r}"
         ) from None
+    if not all(math.isfinite(v) and abs(v) <= 1e4 for v in (x, y, yaw)):
+        raise argparse.ArgumentTypeError(f"expected finite X,Y,YAW, found {text[:40]!r}")
     return Pose2D(x, y, yaw)
+
+
+def _whole(low: int, high: int):
+    """An argument type: a whole number from ``low`` to ``high``."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"expected a whole number, found {text[:40]!r}"
+            ) from None
+        if not low <= value <= high:
+            raise argparse.ArgumentTypeError(f"expected {low} to {high}, found {value}")
+        return value
+
+    return parse
+
+
+def _seconds(high: float):
+    """An argument type: a positive, finite number of seconds, at most ``high``."""
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected seconds, found {text[:40]!r}") from None
+        if not (math.isfinite(value) and 0 < value <= high):
+            raise argparse.ArgumentTypeError(
+                f"expected more than 0 and at most {high:g} s, found {text[:40]}"
+            )
+        return value
+
+    return parse
+
+
+SEED = _whole(0, 2**63 - 1)
+JOBS = _whole(1, 64)
+
+
+class _Parser(argparse.ArgumentParser):
+    """Usage errors as one line and exit status 2, like every other error."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message}\n")
 
 
 def cmd_render(args: argparse.Namespace) -> int:
@@ -131,10 +179,12 @@ def cmd_scenario_generate(args: argparse.Namespace) -> int:
 def cmd_run(args: argparse.Namespace) -> int:
     """Run one search mission; exit 0 when the target is found, 1 when not."""
     from kbsearch.mission.executive import MissionConfig, run_mission
+    from kbsearch.mission.output import clear_mission
     from kbsearch.resources import sim_dir
 
     scenario = args.scenario or sim_dir() / "scenarios" / "paper" / "s4.yaml"
     out = args.out or Path("results") / f"run-{scenario.stem}-{args.strategy}-{args.seed}"
+    clear_mission(out, args.force)
     result = run_mission(
         MissionConfig(
             scenario,
@@ -143,6 +193,7 @@ def cmd_run(args: argparse.Namespace) -> int:
             out,
             args.time_limit,
             not args.no_compute_time,
+            max_scenes=args.max_scenes,
             planner=args.planner,
             progress=sys.stderr.isatty() or args.progress,
             pictures=not args.no_pictures,
@@ -165,14 +216,14 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
     from kbsearch.experiment.results import write_results
 
+    strategies = tuple(args.strategies.split(","))
+    unknown = set(strategies) - {"planned", "reactive", "frontier"}
+    if unknown:
+        raise KbsearchError(f"unknown strategies {', '.join(sorted(unknown))[:80]}")
     target = args.target or ("missions" if args.suite else "all")
     if target == "missions":
         from kbsearch.experiment import bench_missions
 
-        strategies = tuple(args.strategies.split(","))
-        unknown = set(strategies) - {"planned", "reactive", "frontier"}
-        if unknown:
-            raise KbsearchError(f"unknown strategies {', '.join(sorted(unknown))}")
         summary = bench_missions.run(
             args.out / "missions.jsonl",
             args.suite or "paper",
@@ -182,6 +233,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
             args.time_limit,
             args.resume,
             args.scheduler,
+            max_scenes=args.max_scenes,
         )
         print(json.dumps(summary, indent=1))
         return 0
@@ -243,7 +295,7 @@ def cmd_draw_plan(args: argparse.Namespace) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     """Return the argument parser of every subcommand."""
-    parser = argparse.ArgumentParser(prog="kbsearch", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="kbsearch", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     repl = sub.add_parser("repl", help="the Prolog toplevel over the KB")
@@ -259,9 +311,15 @@ def build_parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run one search mission")
     run.add_argument("scenario", type=Path, nargs="?", help="default: sim/scenarios/paper/s4.yaml")
     run.add_argument("--strategy", choices=["planned", "reactive", "frontier"], default="planned")
-    run.add_argument("--seed", type=int, default=0)
+    run.add_argument("--seed", type=SEED, default=0)
     run.add_argument("--out", type=Path, metavar="DIR")
-    run.add_argument("--time-limit", type=float, default=1800.0, metavar="S")
+    run.add_argument(
+        "--force", action="store_true", help="replace the mission an --out folder holds"
+    )
+    run.add_argument("--time-limit", type=_seconds(864_000), default=1800.0, metavar="S")
+    run.add_argument(
+        "--max-scenes", type=_whole(1, 100_000), default=500, metavar="N", help="the scene cap"
+    )
     run.add_argument(
         "--no-compute-time",
         action="store_true",
@@ -278,14 +336,14 @@ def build_parser() -> argparse.ArgumentParser:
     view.add_argument("--pose", type=_pose, metavar="X,Y,YAW")
     view.add_argument("--top", action="store_true", help="a top-down overview")
     render.add_argument("--out", type=Path, required=True, metavar="FILE.png")
-    render.add_argument("--seed", type=int, default=0, help="depth noise")
+    render.add_argument("--seed", type=SEED, default=0, help="depth noise")
     render.set_defaults(run=cmd_render)
 
     scenario = sub.add_parser("scenario", help="make scenarios")
     scenario_sub = scenario.add_subparsers(dest="action", required=True, metavar="ACTION")
     generate = scenario_sub.add_parser("generate", help="write a random valid scenario")
-    generate.add_argument("--objects", type=int, required=True, metavar="N")
-    generate.add_argument("--seed", type=int, required=True, metavar="S")
+    generate.add_argument("--objects", type=_whole(1, 60), required=True, metavar="N")
+    generate.add_argument("--seed", type=SEED, required=True, metavar="S")
     generate.add_argument("--name")
     generate.add_argument("--out", type=Path, metavar="FILE")
     generate.set_defaults(run=cmd_scenario_generate)
@@ -294,14 +352,14 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("domain", type=Path)
     plan.add_argument("problem", type=Path)
     plan.add_argument("--hidden", type=Path, metavar="FILE", help="hidden initial states")
-    plan.add_argument("--max-hidden", type=int, default=20, metavar="N")
+    plan.add_argument("--max-hidden", type=_whole(1, 100_000), default=20, metavar="N")
     plan.add_argument("--mode", choices=["online", "offline"], default="online")
     plan.add_argument("--planner", choices=["fd", "ff"], default="fd")
     plan.add_argument(
-        "--time-limit", type=float, default=60.0, metavar="S", help="per planner call"
+        "--time-limit", type=_seconds(86_400), default=60.0, metavar="S", help="per planner call"
     )
     plan.add_argument(
-        "--jobs", type=int, default=1, metavar="N", help="processes for the online runs"
+        "--jobs", type=JOBS, default=1, metavar="N", help="processes for the online runs"
     )
     plan.add_argument("--out", type=Path, metavar="DIR")
     plan.add_argument("--json", action="store_true", help="print one JSON object")
@@ -316,10 +374,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     bench.add_argument("--suite", help="missions: paper (the default), scaling or a FILE")
     bench.add_argument("--strategies", default="planned,reactive")
-    bench.add_argument("--trials", type=int, default=5)
-    bench.add_argument("--jobs", type=int, default=2, help="local processes")
+    bench.add_argument("--trials", type=_whole(1, 1000), default=5)
+    bench.add_argument("--jobs", type=JOBS, default=2, help="local processes")
     bench.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="a Dask scheduler")
-    bench.add_argument("--time-limit", type=float, default=1800.0, metavar="S")
+    bench.add_argument("--time-limit", type=_seconds(864_000), default=1800.0, metavar="S")
+    bench.add_argument(
+        "--max-scenes", type=_whole(1, 100_000), default=500, metavar="N", help="the scene cap"
+    )
     bench.add_argument(
         "--resume", action="store_true", help="go on with the trials the results file holds"
     )
@@ -347,6 +408,10 @@ def main(argv: list[str] | None = None) -> int:
         return args.run(args)
     except KbsearchError as error:
         print(f"kbsearch: error: {error}", file=sys.stderr)
+        return 2
+    except OSError as error:  # a folder that cannot be written, a full disk, ...
+        where = f"{error.filename}: " if error.filename else ""
+        print(f"kbsearch: error: {where}{error.strerror or error}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("kbsearch: interrupted", file=sys.stderr)

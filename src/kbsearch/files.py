@@ -10,15 +10,21 @@ def write_atomically(path: Path, write: Callable[[Path], object]) -> None:
     """Call ``write`` on a temporary file beside ``path``, then rename it into place.
 
     Raises:
-        OSError: the folder cannot be written; no file is left behind.
+        OSError: the folder cannot be written or the disk is full, naming ``path``; no
+            file is left behind.
     """
     path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    except OSError as error:
+        raise OSError(error.errno, error.strerror, str(path)) from None
     os.close(fd)
     try:
         write(Path(tmp))
         os.chmod(tmp, 0o666 & ~_umask())
         os.replace(tmp, path)
+    except OSError as error:  # a full disk, most often: name the file meant, not the temporary
+        raise OSError(error.errno, error.strerror, str(path)) from None
     finally:
         if os.path.exists(tmp):
             os.unlink(tmp)

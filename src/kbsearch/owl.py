@@ -1,13 +1,12 @@
 """Export the ontology, TBox and ABox, as OWL in RDF/XML or Turtle: the only rdflib import."""
 
-import tempfile
 from pathlib import Path
 
 import rdflib
 
 from kbsearch.errors import ExportError
 from kbsearch.files import write_text_atomically
-from kbsearch.kb import KnowledgeBase
+from kbsearch.kb import Compound, KnowledgeBase
 
 FORMATS = {"xml": "xml", "turtle": "turtle"}
 
@@ -19,15 +18,41 @@ PREFIXES = {
 
 
 def ontology_graph(kb: KnowledgeBase) -> rdflib.Graph:
-    """Return every triple of the KB (TBox, shapes and instances) as an rdflib graph."""
-    with tempfile.TemporaryDirectory(prefix="kbsearch-export-") as tmp:
-        dump = Path(tmp) / "kb.ttl"
-        kb.save_turtle(dump)
-        graph = rdflib.Graph()
-        graph.parse(dump, format="turtle")
+    """Return every triple of the KB (TBox, shapes and instances) as an rdflib graph, each
+    literal made by rdflib with its datatype checked.
+
+    Raises:
+        ExportError: a literal's text is not of its datatype (the KB would say one thing
+            and the file another).
+    """
+    graph = rdflib.Graph()
+    for row in kb.ask("rdf_db:rdf(S, P, O)"):
+        graph.add((_resource(row["S"]), _resource(row["P"]), _object(row["O"], row)))
     for prefix, iri in PREFIXES.items():
         graph.bind(prefix, rdflib.Namespace(iri))
     return graph
+
+
+def _resource(name: str):
+    return rdflib.BNode(name[2:]) if name.startswith("_:") else rdflib.URIRef(name)
+
+
+def _object(value, row: dict):
+    if isinstance(value, str):
+        return _resource(value)
+    (inner,) = value.args  # literal(Text), literal(type(Datatype, Lexical)), literal(lang(L, Text))
+    if not isinstance(inner, Compound):
+        return rdflib.Literal(str(inner))
+    if inner.name == "lang":
+        language, text = inner.args
+        return rdflib.Literal(str(text), lang=str(language))
+    datatype, lexical = inner.args
+    literal = rdflib.Literal(str(lexical), datatype=rdflib.URIRef(datatype))
+    if literal.ill_typed:
+        raise ExportError(
+            f"{row['S']} {row['P']}: {str(lexical)[:60]!r} is not an {datatype.split('#')[-1]}"
+        )
+    return literal
 
 
 def export_owl(kb: KnowledgeBase, fmt: str = "xml", out: Path | None = None) -> str:

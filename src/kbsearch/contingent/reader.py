@@ -13,6 +13,17 @@ from kbsearch.errors import PddlError
 
 _log = logging.getLogger(__name__)
 
+#: PDDL's requirement flags (PDDL 3.1, and the CLG dialect's, which adds none)
+REQUIREMENTS = frozenset(
+    {
+        ":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions",
+        ":equality", ":existential-preconditions", ":universal-preconditions",
+        ":quantified-preconditions", ":conditional-effects", ":fluents", ":numeric-fluents",
+        ":object-fluents", ":adl", ":durative-actions", ":duration-inequalities",
+        ":continuous-effects", ":derived-predicates", ":timed-initial-literals",
+        ":preferences", ":constraints", ":action-costs", ":non-deterministic",
+    }
+)  # fmt: skip
 _DOMAIN_SECTIONS = (":requirements", ":types", ":constants", ":predicates", ":functions", ":action")
 _PROBLEM_SECTIONS = (":domain", ":objects", ":init", ":goal", ":hidden", ":metric", ":requirements")
 
@@ -148,7 +159,11 @@ class _Reader:
             section = self.slist(section, "a domain section in parentheses")
             key = section[0] if section else None
             if key == ":requirements":
-                requirements |= {str(self.symbol(r, "a :requirement")) for r in section[1:]}
+                for item in section[1:]:
+                    flag = self.symbol(item, "a :requirement")
+                    if flag not in REQUIREMENTS:
+                        self.fail(item, "a PDDL requirement such as :strips or :typing")
+                    requirements.add(str(flag))
             elif key == ":types":
                 types.update(self.typed_list(section[1:], "a type name"))
             elif key == ":constants":
@@ -299,6 +314,14 @@ def _read(path: Path) -> tuple[str, SList]:
         text = Path(path).read_text(encoding="utf-8")
     except OSError as error:
         raise PddlError(str(path), 0, 0, "a readable file", error.strerror or str(error)) from None
+    except UnicodeDecodeError as error:
+        raise PddlError(
+            str(path),
+            0,
+            0,
+            "a text file",
+            f"a byte {error.object[error.start]:#x} that is not UTF-8",
+        ) from None
     return str(path), parse(text, str(path))
 
 

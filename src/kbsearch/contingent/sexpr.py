@@ -11,6 +11,7 @@ from bisect import bisect_right
 
 from kbsearch.errors import PddlError
 
+MAX_DEPTH = 100  # lists nested deeper than this are refused (the CLG benchmarks reach 7)
 _TOKEN = re.compile(r"\s*(?:(;[^\n]*)|(\()|(\))|([^\s();]+))")
 
 
@@ -62,6 +63,10 @@ def parse(text: str, source: str) -> SList:
         if top is not None and not stack:
             raise PddlError(source, line, column, "end of file", text[start : start + 20])
         if opening:
+            if len(stack) >= MAX_DEPTH:
+                raise PddlError(
+                    source, line, column, f"lists nested at most {MAX_DEPTH} deep", "'('"
+                )
             stack.append(SList(line=line, column=column))
         elif closing:
             if not stack:

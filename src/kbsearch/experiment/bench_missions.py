@@ -3,8 +3,12 @@
 Each trial is a (scenario, strategy, seed); strategies share seeds, so the
 comparison is paired. Each finished trial is appended at once to a JSON
 lines file and flushed, so an interrupted sweep loses only the trials
-running; ``resume`` skips the trials already there. A truncated last line,
-as left by a machine that died mid-write, is skipped and reported.
+running; ``resume`` skips the trials already there, and refuses to mix
+trials run under other options (the time limit, compute counting, the
+planner, the scene cap). A truncated last line, as left by a machine that
+died mid-write, is skipped and reported. A scenario that cannot be loaded
+is a trial with outcome ``error``; so is a trial whose worker process died
+twice (it is run once more first), and the sweep goes on.
 """
 
 import logging
@@ -12,7 +16,8 @@ import statistics
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import replace
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from kbsearch.errors import KbsearchError
@@ -29,24 +34,97 @@ SUITES = {
 }
 
 
+@dataclass(frozen=True)
+class TrialOptions:
+    """The options that change a trial's outcome; a results file holds trials of one set."""
+
+    time_limit_s: float = 1800.0
+    compute_counted: bool = True
+    planner: str = "fd"
+    max_scenes: int = 500
+
+    def differences(self, result: MissionResult) -> list[str]:
+        """How ``result`` was run otherwise, as the options to say so."""
+        return [
+            f"{flag} {mine!r} (the file's trials: {getattr(result, name)!r})"
+            for name, flag, mine in (
+                ("time_limit_s", "--time-limit", self.time_limit_s),
+                ("compute_counted", "compute counted", self.compute_counted),
+                ("planner", "--planner", self.planner),
+                ("max_scenes", "--max-scenes", self.max_scenes),
+            )
+            if getattr(result, name) != mine
+        ]
+
+
 def suite_files(suite: str) -> list[Path]:
+    """The scenarios of a named suite, or of a file that lists one path a line.
+
+    Raises:
+        KbsearchError: neither a suite's name nor a readable file.
+    """
     if suite in SUITES:
         return [sim_dir() / "scenarios" / name for name in SUITES[suite]]
-    return [Path(line.strip()) for line in Path(suite).read_text().splitlines() if line.strip()]
+    path = Path(suite)
+    if not path.is_file():
+        raise KbsearchError(
+            f"unknown suite {suite[:60]!r}: use {', '.join(SUITES)} or a file of scenario paths"
+        )
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except (OSError, UnicodeDecodeError) as error:
+        raise KbsearchError(f"{path}: cannot read the suite: {error}") from None
+    return [Path(line.strip()) for line in lines if line.strip()]
 
 
-def _trial(scenario: Path, strategy: str, seed: int, time_limit: float) -> MissionResult:
-    result = run_mission(MissionConfig(scenario, strategy, seed, None, time_limit, pictures=False))
+def _trial(scenario: Path, strategy: str, seed: int, options: TrialOptions) -> MissionResult:
+    config = MissionConfig(
+        scenario,
+        strategy,
+        seed,
+        None,
+        options.time_limit_s,
+        options.compute_counted,
+        options.max_scenes,
+        options.planner,
+        pictures=False,
+    )
+    try:
+        result = run_mission(config)
+    except KbsearchError as error:  # a scenario that cannot be loaded: a trial that failed
+        return _failed(scenario, strategy, seed, options, str(error))
     return replace(result, scenes_over_time=None)
 
 
-def _pending(out: Path, suite: str, strategies, trials: int, resume: bool) -> list[tuple]:
+def _failed(scenario, strategy, seed, options: TrialOptions, error: str) -> MissionResult:
+    return MissionResult(
+        scenario=str(scenario),
+        strategy=strategy,
+        seed=seed,
+        outcome="error",
+        error=error,
+        mission_time_s=0.0,
+        time_limit_s=options.time_limit_s,
+        compute_counted=options.compute_counted,
+        planner=options.planner,
+        max_scenes=options.max_scenes,
+    )
+
+
+def _pending(out: Path, suite: str, strategies, trials: int, resume: bool, options) -> list:
     rows = read_results(out)
     if rows and not resume:
         raise KbsearchError(
             f"{out} already holds {len(rows)} trials: pass --resume to go on with them, "
             "or choose another --out"
         )
+    for row in rows:
+        differ = options.differences(row)
+        if differ:
+            raise KbsearchError(
+                f"{out} holds trials run with other options; this sweep's {', '.join(differ)}: "
+                "use the same options, or another --out"
+            )
     done = {(Path(r.scenario).name, r.strategy, r.seed) for r in rows}
     return [
         (f, s, seed)
@@ -57,13 +135,10 @@ def _pending(out: Path, suite: str, strategies, trials: int, resume: bool) -> li
     ]
 
 
-def _completed(tasks, jobs: int, time_limit: float, scheduler: str | None):
+def _completed(tasks, jobs: int, options: TrialOptions, scheduler: str | None):
     """Run the trials; yield each result as it finishes."""
     if scheduler is None:
-        with ProcessPoolExecutor(max_workers=jobs) as pool:
-            futures = [pool.submit(_trial, f, s, seed, time_limit) for f, s, seed in tasks]
-            for future in as_completed(futures):
-                yield future.result()
+        yield from _in_processes(tasks, jobs, options)
         return
     import distributed  # the one place dask is used
 
@@ -78,11 +153,33 @@ def _completed(tasks, jobs: int, time_limit: float, scheduler: str | None):
                 f"Dask workers {', '.join(crowded)} run {sorted(set(crowded.values()))} "
                 "threads: start them with --nthreads 1, as pyswip is one Prolog per process"
             )
-        futures = [
-            client.submit(_trial, f, s, seed, time_limit, pure=False) for f, s, seed in tasks
-        ]
+        futures = [client.submit(_trial, *task, options, pure=False) for task in tasks]
         for future in distributed.as_completed(futures):
             yield future.result()
+
+
+def _in_processes(tasks, jobs: int, options: TrialOptions, tries: int = 2):
+    """Run the trials in ``jobs`` processes. A worker that dies (killed, out of memory)
+    breaks the pool: the trials it took down are run again in a new one, and a trial
+    that was running each time a worker died ``tries`` times is recorded as an error."""
+    left, deaths = list(tasks), {}
+    while left:
+        broken = []
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            futures = {pool.submit(_trial, *task, options): task for task in left}
+            for future in as_completed(futures):
+                try:
+                    yield future.result()
+                except BrokenProcessPool:
+                    broken.append(futures[future])
+        left = []
+        for task in broken:
+            deaths[task] = deaths.get(task, 0) + 1
+            if deaths[task] >= tries:
+                _log.warning("%s: the worker running it died %d times", task, tries)
+                yield _failed(*task, options, f"the worker process died {tries} times")
+            else:
+                left.append(task)
 
 
 class Progress:
@@ -120,6 +217,7 @@ def run(
     resume: bool = True,
     scheduler: str | None = None,
     progress: bool = True,
+    max_scenes: int = 500,
 ) -> dict:
     """Run the suite; append each trial to ``out`` (JSON lines); return a summary.
 
@@ -133,13 +231,14 @@ def run(
     if out.suffix == ".json":
         out = out.with_suffix(".jsonl")
     out.parent.mkdir(parents=True, exist_ok=True)
-    tasks = _pending(out, suite, strategies, trials, resume)
+    options = TrialOptions(time_limit, max_scenes=max_scenes)
+    tasks = _pending(out, suite, strategies, trials, resume, options)
     started = time.monotonic()
     bar = Progress(len(tasks)) if progress and tasks else None
     with open(out, "a", encoding="utf-8") as stream:
         if stream.tell() and not out.read_bytes().endswith(b"\n"):
             stream.write("\n")  # end a line cut short, so that it stays one bad line
-        for result in _completed(tasks, jobs, time_limit, scheduler):
+        for result in _completed(tasks, jobs, options, scheduler):
             append_result(stream, result)
             if bar:
                 bar.update(result)

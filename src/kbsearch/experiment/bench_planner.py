@@ -1,8 +1,13 @@
-"""Benchmark of the contingent planner on the CLG benchmarks (``kbsearch bench planner``).
+"""Benchmark of the contingent planner (``kbsearch bench planner``).
 
-Online mode on every instance, for the first 20 hidden states (drawn from
-the belief, seeded, where an instance lists none); offline mode on the
-small instances the planner issue names. Instances run one after another,
+On the project's own instances (:mod:`kbsearch.contingent.families`, made
+afresh, so the figures can be measured from a clone with nothing beside
+it) and on the CLG benchmarks when they are present ($KBSEARCH_CLG, or
+shared/benchmarks/contingent/clg beside the checkout); when they are not,
+the results say where to put them. Online mode on every instance, for the
+first 20 hidden states (drawn from the belief, seeded, where an instance
+lists none); offline mode on the project's instances and on the small CLG
+instances the planner issue names. Instances run one after another,
 each with the machine to itself: an online one shares its hidden states
 among ``jobs`` processes, so its time is the wall time of solving them all
 here. The results file is rewritten after each instance, so an interrupted
@@ -10,11 +15,14 @@ run keeps what it finished.
 """
 
 import statistics
+import sys
+import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
+from kbsearch.contingent.families import write_small
 from kbsearch.contingent.planners import FastDownward
 from kbsearch.contingent.solve import solve_files
 from kbsearch.experiment.results import write_results
@@ -36,6 +44,18 @@ OFFLINE = (
 
 def instances(root: Path) -> list[Path]:
     return sorted(p.parent for p in root.glob("*/*/p.pddl"))
+
+
+def _clg() -> list[Path]:
+    root = clg_dir()
+    found = instances(root) if root.is_dir() else []
+    if not found:
+        print(
+            f"bench planner: no CLG benchmarks in {root}; set KBSEARCH_CLG, or put them in "
+            "shared/benchmarks/contingent/clg beside the checkout, to measure them too",
+            file=sys.stderr,
+        )
+    return found
 
 
 def run_instance(
@@ -65,6 +85,7 @@ def run_instance(
         }
     row["instance"] = folder.name
     row["domain"] = folder.parent.name
+
     if mode == "online" and row.get("hidden_states"):
         row["time_per_state_s"] = row["time_s"] / row["hidden_states"]
     return row
@@ -100,9 +121,11 @@ def run(
     names: list[str] | None = None,
 ) -> dict:
     """Run the benchmark; return its figures (and keep them in ``out`` as it goes)."""
-    folders = [f for f in instances(clg_dir()) if names is None or f.name in names]
+    own = write_small(Path(tempfile.mkdtemp(prefix="kbsearch-instances-")))
+    suites = {f: "own" for f in own} | {f: "clg" for f in _clg()}
+    folders = [f for f in suites if names is None or f.name in names]
     tasks = [(f, "online") for f in folders] + [
-        (f, "offline") for f in folders if f.name in OFFLINE
+        (f, "offline") for f in folders if f.name in OFFLINE or suites[f] == "own"
     ]
     rows: list[dict] = []
     start_up = planner_start_up_s()
@@ -115,6 +138,11 @@ def run(
         planner_s = sum(r.get("planner_s", 0.0) for r in rows)
         total = sum(r.get("time_s", 0.0) for r in rows)
         return {
+            "clg_present": any(s == "clg" for s in suites.values()),
+            "own_online_solved": f"{sum(r['solved'] for r in online if r['suite'] == 'own')} of "
+            f"{sum(r['suite'] == 'own' for r in online)}",
+            "own_offline_validated": f"{sum(r['solved'] for r in offline if r['suite'] == 'own')}"
+            f" of {sum(r['suite'] == 'own' for r in offline)}",
             "online_instances": len(online),
             "online_solved": sum(r["solved"] for r in online),
             "online_unsolved": sorted(r["instance"] for r in online if not r["solved"]),
@@ -141,7 +169,9 @@ def run(
 
     began = time.perf_counter()
     for folder, mode in tasks:
-        rows.append(run_instance(folder, mode, hidden_states, time_limit, jobs))
+        rows.append(
+            {**run_instance(folder, mode, hidden_states, time_limit, jobs), "suite": suites[folder]}
+        )
         if out is not None:
             write_results(out, "planner", figures())
     return figures()

@@ -10,6 +10,7 @@ counts a failure as the time limit. Each scenario's oracle time (see
 :mod:`kbsearch.experiment.truth`) bounds what any strategy can reach.
 """
 
+import logging
 import statistics
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,6 +21,8 @@ from scipy import stats
 from kbsearch.errors import KbsearchError
 from kbsearch.files import write_text_atomically
 from kbsearch.mission.output import MissionResult, read_results
+
+_log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -255,9 +258,13 @@ def write_report(results: Path, out: Path, with_oracle: bool = True) -> tuple[st
     """Read ``results``; return the markdown and write it and the figures into ``out``."""
     from kbsearch.experiment import figures
 
-    rows = read_results(Path(results))
+    skipped: list[str] = []
+    rows = read_results(Path(results), skipped)
     if not rows:
-        raise KbsearchError(f"{results}: no trial results to report")
+        why = f" (the first: {skipped[0]})" if skipped else ""
+        raise KbsearchError(f"{results}: no trial results to report{why}"[:300])
+    for line in skipped:
+        _log.warning("%s", line)
     oracle = oracle_times(rows) if with_oracle else {}
     text = markdown(rows, oracle)
     out.mkdir(parents=True, exist_ok=True)

@@ -192,10 +192,6 @@ class KnowledgeBase:
         except KbError as error:
             raise SnapshotError(f"cannot load snapshot: {error.prolog_message}") from None
 
-    def save_turtle(self, path: str | os.PathLike) -> None:
-        """Write every triple of the store, TBox included, as Turtle."""
-        self.tell("store_save(%p)", str(path))
-
     # ---- the REPL -----------------------------------------------------------
 
     def toplevel(self) -> None:

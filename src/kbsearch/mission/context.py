@@ -5,6 +5,7 @@ measured compute time (planning, perception and mapping, KB updates),
 unless compute time is left out for exact repeatability.
 """
 
+import signal
 import time
 from dataclasses import dataclass, field
 
@@ -20,6 +21,29 @@ from kbsearch.robot import FollowResult, RobotSpec
 
 class MissionOver(Exception):
     """Raised inside a strategy when the mission has ended (found, false find, timeout)."""
+
+
+class MissionStopped(Exception):
+    """Raised inside a strategy when the mission was asked to stop (SIGINT, SIGTERM)."""
+
+
+class StopRequest:
+    """A request from outside to end the mission at its next step: a signal handler.
+
+    The handler only takes note, so no signal lands inside Prolog or a callback;
+    the mission stops at its next capture, move piece or round, and writes its
+    result. A second signal of the same run is not waited for: it interrupts.
+    """
+
+    REASONS = {signal.SIGINT: "interrupted by the user", signal.SIGTERM: "terminated (SIGTERM)"}
+
+    def __init__(self) -> None:
+        self.reason: str | None = None
+
+    def __call__(self, signum, frame) -> None:
+        if self.reason is not None:
+            raise KeyboardInterrupt
+        self.reason = self.REASONS.get(signum, f"signal {signum}")
 
 
 @dataclass
@@ -63,11 +87,13 @@ class MissionContext:
         rng: np.random.Generator,
         progress=None,
         observe_while_moving: bool = True,
+        stop: StopRequest | None = None,
     ):
         self.robot, self.spec, self.belief, self.voxels = robot, spec, belief, voxels
         self.detector, self.truth, self.time_limit = detector, target_truth, time_limit
         self.count_compute, self.rng, self.progress = count_compute, rng, progress
         self.observe_while_moving = observe_while_moving
+        self.stop = stop or StopRequest()
         self.record = Record()
         self.record.track.append(robot.pose())
         self.outcome: str | None = None
@@ -86,6 +112,10 @@ class MissionContext:
         self.record.events.append(f"{self.mission_time():8.1f} s  {text}")
 
     def check_time(self) -> None:
+        """End the mission if it has, if its time is up, or if it was asked to stop."""
+        if self.stop.reason is not None:
+            self.log(f"stopped: {self.stop.reason}")
+            raise MissionStopped(self.stop.reason)
         if self.outcome is None and self.mission_time() >= self.time_limit:
             self.outcome = "timeout"
             self.log("time limit reached")
@@ -158,8 +188,10 @@ class MissionContext:
             self.log(f"no path to ({goal.x:.2f}, {goal.y:.2f})")
             return False
         before = self.robot.clock()
-        result = self.follow_mapping(path)
-        self.record.motion_s += self.robot.clock() - before
+        try:
+            result = self.follow_mapping(path)
+        finally:
+            self.record.motion_s += self.robot.clock() - before
         self.record.path_length_m += result.distance
         if not result.completed:
             ahead = self.spec.radius + 0.12
@@ -174,7 +206,8 @@ class MissionContext:
         return result.completed
 
     def follow_mapping(self, path: list[Pose2D], every: float = 0.5):
-        """Follow ``path`` in pieces of at most ``every`` metres, mapping from the stream."""
+        """Follow ``path`` in pieces of at most ``every`` metres, mapping from the stream.
+        The mission's time is checked before each piece: a move is cut short at the limit."""
         pieces, here = [], self.robot.pose()
         for goal in path:
             n = max(1, int(np.ceil(np.hypot(goal.x - here.x, goal.y - here.y) / every)))
@@ -191,6 +224,8 @@ class MissionContext:
             here = goal
         distance = 0.0
         for index, piece in enumerate(pieces):
+            if index:
+                self._check_time_moving(distance)
             result = self.robot.follow([piece])
             distance += result.distance
             self.record.track.append(self.robot.pose())
@@ -201,6 +236,13 @@ class MissionContext:
                 )
                 return FollowResult(False, result.pose, failed, distance)
         return FollowResult(True, self.robot.pose(), None, distance)
+
+    def _check_time_moving(self, distance: float) -> None:
+        try:
+            self.check_time()
+        except (MissionOver, MissionStopped):
+            self.record.path_length_m += distance
+            raise
 
     def glance(self) -> None:
         """Take a frame from the camera's stream while moving: map it and, when

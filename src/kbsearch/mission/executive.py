@@ -7,10 +7,13 @@ map.png and mission.gif. The result is written even when the mission
 fails or is interrupted, and every file is written atomically.
 """
 
+import signal
 import sys
 import tempfile
+import threading
 import time
 import traceback
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -23,7 +26,7 @@ from kbsearch.kb.callbacks import GeometryContext
 from kbsearch.loading import open_scenario
 from kbsearch.mapping import VoxelMap
 from kbsearch.mission import strategies
-from kbsearch.mission.context import MissionContext, MissionOver
+from kbsearch.mission.context import MissionContext, MissionOver, MissionStopped, StopRequest
 from kbsearch.mission.output import MissionResult, write_mission
 from kbsearch.perception import FaceDetector
 from kbsearch.robot import DEFAULT_ROBOT
@@ -98,13 +101,16 @@ class Mission:
                 pddl = (c.out / "pddl") if c.out is not None else Path(scratch)
                 pddl.mkdir(parents=True, exist_ok=True)
                 try:
-                    ctx.log(f"{c.strategy} mission in {scenario.name}, seed {c.seed}")
-                    ctx.sense()
-                    STRATEGIES[c.strategy](ctx, planner=planner, pddl=pddl)
+                    with _signals_to(ctx.stop):
+                        ctx.log(f"{c.strategy} mission in {scenario.name}, seed {c.seed}")
+                        ctx.sense()
+                        STRATEGIES[c.strategy](ctx, planner=planner, pddl=pddl)
                 except MissionOver:
                     pass
+                except MissionStopped as stopped:
+                    error = str(stopped)
                 except KeyboardInterrupt:
-                    error = "interrupted by the user"
+                    error = ctx.stop.reason or "interrupted by the user"
                 except Exception as exc:  # noqa: BLE001 - any failure still writes a result
                     error = f"{type(exc).__name__}: {exc}"
                     ctx.log("error: " + "".join(traceback.format_exception_only(exc)).strip())
@@ -138,6 +144,8 @@ class Mission:
             perception_s=r.perception_s,
             kb_s=r.kb_s,
             compute_counted=c.count_compute,
+            planner=c.planner,
+            max_scenes=c.max_scenes,
             compute_share=compute / mission_time if mission_time and c.count_compute else 0.0,
             replans=r.replans,
             planner_calls=r.planner_calls,
@@ -180,6 +188,21 @@ class Mission:
             pictures.save_mission_gif(
                 out / "mission.gif", loaded.scenario, loaded.library, loaded.palette, ctx.record
             )
+
+
+@contextmanager
+def _signals_to(stop: StopRequest):
+    """Send SIGINT and SIGTERM to ``stop`` for the mission's run (in the main thread only;
+    elsewhere, as in a Dask worker's thread, signals are not this mission's)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = {s: signal.signal(s, stop) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
 
 
 def _progress(ctx: MissionContext) -> None:

@@ -10,6 +10,7 @@ read back here, so a reader sees the same typed record that the mission made.
 import json
 import logging
 import os
+import shutil
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
@@ -48,6 +49,8 @@ class MissionResult:
     perception_s: float = 0.0
     kb_s: float = 0.0
     compute_counted: bool = True
+    planner: str = "fd"
+    max_scenes: int = 500  # the scene cap
     compute_share: float = 0.0
     replans: int = 0
     planner_calls: int = 0
@@ -108,6 +111,34 @@ _REQUIRED = ("scenario", "strategy", "seed", "outcome", "mission_time_s")
 
 # ---- a mission's folder ----------------------------------------------------------------
 
+#: What a mission writes into its folder; clearing a folder removes these and nothing else.
+MISSION_FILES = ("result.json", "events.log", "kb.ttl", "map.png", "mission.gif")
+
+
+def clear_mission(out: Path, force: bool = False) -> None:
+    """Make ``out`` ready for a new mission: refuse one that holds a mission, unless
+    ``force``, and then remove that mission's files, so nothing of it is left beside
+    the new one.
+
+    Raises:
+        ResultsError: ``out`` holds a mission and ``force`` is false, or is not a folder.
+    """
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise ResultsError(f"{out}: not a folder")
+    held = [name for name in (*MISSION_FILES, "pddl") if (out / name).exists()]
+    if not held:
+        return
+    if not force:
+        raise ResultsError(
+            f"{out} holds a mission ({', '.join(held)}): pass --force to replace it, "
+            "or choose another --out"
+        )
+    for name in MISSION_FILES:
+        (out / name).unlink(missing_ok=True)
+    if (out / "pddl").is_dir():
+        shutil.rmtree(out / "pddl")
+
 
 def write_mission(out: Path, result: MissionResult, events: list[str]) -> None:
     """Write ``result.json`` and ``events.log`` into a mission's folder, atomically."""
@@ -145,20 +176,33 @@ def append_result(stream, result: MissionResult) -> None:
     os.fsync(stream.fileno())
 
 
-def read_results(path: Path) -> list[MissionResult]:
-    """Read a JSON lines results file; skip (and log) lines that do not parse or do not
-    hold a result, such as a last line cut short by a machine that died mid-write."""
-    rows = []
+def read_results(path: Path, skipped: list[str] | None = None) -> list[MissionResult]:
+    """Read a JSON lines results file; skip lines that do not parse or do not hold a
+    result, such as a last line cut short by a machine that died mid-write.
+
+    Args:
+        skipped: where to say what was skipped, a line each; by default it is logged.
+    """
+    rows, problems = [], []
     path = Path(path)
     if not path.exists():
         return rows
-    for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except UnicodeDecodeError:
+        raise ResultsError(f"{path}: not a results file (not UTF-8 text)") from None
+    for number, line in enumerate(lines, start=1):
         if not line.strip():
             continue
         try:
             rows.append(MissionResult.from_dict(json.loads(line), f"{path}:{number}"))
         except json.JSONDecodeError:
-            _log.warning("%s:%d: skipped a truncated or broken line", path, number)
-        except ResultsError as error:
-            _log.warning("skipped %s", error)
+            problems.append(f"{path}:{number}: skipped a truncated or broken line")
+        except (ResultsError, TypeError) as error:
+            problems.append(f"skipped {error}")
+    if skipped is None:
+        for problem in problems:
+            _log.warning("%s", problem)
+    else:
+        skipped += problems
     return rows

@@ -5,6 +5,7 @@ into frozen dataclasses and checked against the shape library. Every
 refusal names the file, the entry and the reason.
 """
 
+import reprlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -20,6 +21,15 @@ TOP_KEYS = {"name", "seed", "aoi", "robot", "target", "objects", "obstacles", "s
 OBJECT_KEYS = {"shape", "pose"}
 OBSTACLE_KEYS = {"size", "pose"}
 TOUCH = 1e-3  # m: rectangles may touch (containers form corridors) but not overlap
+#: What a scenario may ask for (sim/scenarios/README.md says why)
+MAX_AOI_M = 100.0  # each side: the voxel map of a 100 x 100 m AoI is about 0.4 GB
+MAX_OBJECTS = 200
+MAX_OBSTACLES = 1000
+MAX_SHAPE_FILES = 20
+MAX_SIZE_M = 20.0  # each side of a container
+MAX_FILE_BYTES = 4 * 2**20
+_SHOW = reprlib.Repr()  # Python 3.11's takes no arguments
+_SHOW.maxlevel, _SHOW.maxlist, _SHOW.maxdict, _SHOW.maxstring, _SHOW.maxother = 2, 4, 4, 40, 40
 
 
 @dataclass(frozen=True)
@@ -53,11 +63,30 @@ class Scenario:
 
 
 def shape_files(path: Path) -> tuple[Path, ...]:
-    """Return the extra shape libraries a scenario names, to load into the KB first."""
+    """Return the extra shape libraries a scenario names, to load into the KB first.
+
+    Raises:
+        ScenarioError: the file is not a scenario, or ``shapes`` is not a list of file names.
+    """
     raw = _read_yaml(Path(path))
+    if not isinstance(raw, dict):
+        raise ScenarioError(f"{path}: file: expected a mapping of scenario keys")
+    return tuple((Path(path).parent / f).resolve() for f in _shape_names(raw, str(path)))
+
+
+def _shape_names(raw: dict, where: str) -> list[str]:
     files = raw.get("shapes", []) or []
     files = [files] if isinstance(files, str) else files
-    return tuple((Path(path).parent / f).resolve() for f in files)
+    if not isinstance(files, list) or not all(isinstance(f, str) and f for f in files):
+        raise ScenarioError(f"{where}: shapes: expected a list of file names, found {show(files)}")
+    if len(files) > MAX_SHAPE_FILES:
+        raise ScenarioError(f"{where}: shapes: more than {MAX_SHAPE_FILES} files")
+    return files
+
+
+def show(value) -> str:
+    """A value for an error message, cut short: never the whole of a large one."""
+    return _SHOW.repr(value)
 
 
 def load_scenario(path: Path, library: ShapeLibrary, robot: RobotSpec = DEFAULT_ROBOT) -> Scenario:
@@ -89,28 +118,42 @@ def check_scenario(
         if key not in raw:
             fail(key, "missing")
     aoi = _numbers(raw["aoi"], 2, "aoi", fail)
-    if min(aoi) <= 0:
-        fail("aoi", "width and depth must be positive")
+    if min(aoi) <= 0 or max(aoi) > MAX_AOI_M:
+        fail("aoi", f"width and depth must be positive and at most {MAX_AOI_M:g} m")
     start = Pose2D(*_numbers(raw["robot"], 3, "robot", fail))
     target = raw["target"]
+    if not isinstance(target, str):
+        fail("target", f"expected a shape name, found {show(target)}")
     if target not in library:
-        fail("target", f"unknown shape {target!r}")
+        fail("target", f"unknown shape {show(target)}")
+    if "name" in raw and not isinstance(raw["name"], str | int):
+        fail("name", f"expected a name, found {show(raw['name'])}")
+    seed = raw.get("seed", 0)
+    if not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed < 2**63:
+        fail("seed", f"expected a whole number from 0, found {show(seed)}")
+    entries = {key: raw.get(key) or [] for key in ("objects", "obstacles")}
+    for key, most in (("objects", MAX_OBJECTS), ("obstacles", MAX_OBSTACLES)):
+        if not isinstance(entries[key], list):
+            fail(key, f"expected a list, found {show(entries[key])}")
+        if len(entries[key]) > most:
+            fail(key, f"{len(entries[key])} entries, more than the {most} a scenario may hold")
+    shapes = _shape_names(raw, where)
     objects, obstacles, boxes = [], [], []
-    for i, entry in enumerate(raw.get("objects") or []):
+    for i, entry in enumerate(entries["objects"]):
         name = f"objects[{i}]"
         _keys(entry, OBJECT_KEYS, name, fail)
         shape = entry.get("shape")
-        if shape not in library:
-            fail(name, f"unknown shape {shape!r}")
+        if not isinstance(shape, str) or shape not in library:
+            fail(name, f"unknown shape {show(shape)}")
         pose = Pose2D(*_numbers(entry.get("pose"), 3, f"{name}.pose", fail))
         objects.append(PlacedObject(shape, pose))
         boxes.append((name, object_footprint(library, shape, pose)))
-    for i, entry in enumerate(raw.get("obstacles") or []):
+    for i, entry in enumerate(entries["obstacles"]):
         name = f"obstacles[{i}]"
         _keys(entry, OBSTACLE_KEYS, name, fail)
         size = tuple(_numbers(entry.get("size"), 3, f"{name}.size", fail))
-        if min(size) <= 0:
-            fail(name, "size must be positive")
+        if min(size) <= 0 or max(size) > MAX_SIZE_M:
+            fail(name, f"size must be positive and at most {MAX_SIZE_M:g} m")
         pose = Pose2D(*_numbers(entry.get("pose"), 3, f"{name}.pose", fail))
         obstacles.append(Obstacle(size, pose))
         boxes.append((name, obstacle_footprint(size, pose)))
@@ -137,13 +180,11 @@ def check_scenario(
     for name, corners in boxes:
         if point_rectangle_distance(centre, corners) < robot.radius:
             fail("robot", f"the start is inside {name}")
-    shapes = raw.get("shapes", []) or []
-    shapes = [shapes] if isinstance(shapes, str) else shapes
     base = path.parent if path else Path(".")
     return Scenario(
         str(raw.get("name", path.stem if path else "scenario")),
         path,
-        int(raw.get("seed", 0)),
+        seed,
         (aoi[0], aoi[1]),
         start,
         target,
@@ -153,27 +194,33 @@ def check_scenario(
     )
 
 
-def _read_yaml(path: Path) -> dict:
+def _read_yaml(path: Path):
     try:
+        if path.stat().st_size > MAX_FILE_BYTES:
+            raise ScenarioError(f"{path}: larger than {MAX_FILE_BYTES // 2**20} MiB")
         text = path.read_text(encoding="utf-8")
     except OSError as error:
-        raise ScenarioError(f"{path}: cannot read: {error.strerror}") from None
+        raise ScenarioError(f"{path}: cannot read: {error.strerror or error}") from None
+    except UnicodeDecodeError:
+        raise ScenarioError(f"{path}: not a text file (not UTF-8)") from None
     try:
         return yaml.safe_load(text) or {}
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         at = f"line {mark.line + 1}" if mark else "file"
         raise ScenarioError(
-            f"{path}: {at}: not valid YAML ({getattr(error, 'problem', error)})"
+            f"{path}: {at}: not valid YAML ({show(getattr(error, 'problem', None) or error)})"
         ) from None
+    except RecursionError:
+        raise ScenarioError(f"{path}: nested too deeply to be a scenario") from None
 
 
 def _keys(entry, allowed, name, fail) -> None:
     if not isinstance(entry, dict):
-        fail(name, "expected a mapping")
+        fail(name, f"expected a mapping, found {show(entry)}")
     for key in entry:
         if key not in allowed:
-            fail(name, f"unknown key {key!r} (expected {', '.join(sorted(allowed))})")
+            fail(name, f"unknown key {show(key)} (expected {', '.join(sorted(allowed))})")
 
 
 def _numbers(value, count: int, name: str, fail) -> list[float]:
@@ -182,7 +229,7 @@ def _numbers(value, count: int, name: str, fail) -> list[float]:
         or len(value) != count
         or not all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)
     ):
-        fail(name, f"expected a list of {count} numbers, found {value!r}")
+        fail(name, f"expected a list of {count} numbers, found {show(value)}")
     if not all(np.isfinite(v) for v in value):
         fail(name, "numbers must be finite")
     return [float(v) for v in value]
