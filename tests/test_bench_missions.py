@@ -18,10 +18,10 @@ from kbsearch.mission.output import MissionResult, read_results
 from test_mission import ONE_OBJECT
 
 
-@pytest.mark.slow
-def test_a_tiny_suite_runs_and_resume_does_no_work(tmp_path):
+def _tiny_suite(tmp_path, yaws) -> Path:
+    """A suite file of one-object scenarios, the robot starting at each of ``yaws``."""
     files = []
-    for k, yaw in enumerate((2.385, -0.756)):
+    for k, yaw in enumerate(yaws):
         path = tmp_path / f"tiny{k}.yaml"
         path.write_text(
             yaml.safe_dump({**ONE_OBJECT, "name": f"tiny{k}", "robot": [6.3, 1.8, yaw]})
@@ -29,6 +29,12 @@ def test_a_tiny_suite_runs_and_resume_does_no_work(tmp_path):
         files.append(str(path))
     suite = tmp_path / "suite.txt"
     suite.write_text("\n".join(files) + "\n")
+    return suite
+
+
+@pytest.mark.slow
+def test_a_tiny_suite_runs_and_resume_does_no_work(tmp_path):
+    suite = _tiny_suite(tmp_path, (2.385, -0.756))
     args = [
         "bench",
         "missions",
@@ -144,15 +150,7 @@ def _children(pid: int) -> list[int]:
 def test_a_sweep_survives_a_worker_killed_with_sigkill(tmp_path):
     """kill -9 of a pool child used to abort the sweep with BrokenProcessPool; now the
     trials it took down run again, and the file holds one line for each trial."""
-    files = []
-    for k, yaw in enumerate((2.385, -0.756, 0.5)):
-        path = tmp_path / f"tiny{k}.yaml"
-        path.write_text(
-            yaml.safe_dump({**ONE_OBJECT, "name": f"tiny{k}", "robot": [6.3, 1.8, yaw]})
-        )
-        files.append(str(path))
-    suite = tmp_path / "suite.txt"
-    suite.write_text("\n".join(files) + "\n")
+    suite = _tiny_suite(tmp_path, (2.385, -0.756, 0.5))
     process = subprocess.Popen(
         [sys.executable, "-m", "kbsearch", "bench", "missions", "--suite", str(suite)]
         + ["--strategies", "reactive", "--trials", "1", "--jobs", "2", "--time-limit", "120"]

@@ -130,9 +130,10 @@ def cmd_render(args: argparse.Namespace) -> int:
     import numpy as np
 
     from kbsearch.loading import open_scenario
+
+    loaded = open_scenario(args.scenario)  # a bad scenario is refused before matplotlib loads
     from kbsearch.mission import pictures
 
-    loaded = open_scenario(args.scenario)
     if args.top:
         pictures.save_scenario_map(args.out, loaded.scenario, loaded.library, loaded.palette)
     else:

@@ -26,20 +26,32 @@ def ontology_graph(kb: KnowledgeBase) -> rdflib.Graph:
             and the file another).
     """
     graph = rdflib.Graph()
+    blank: dict[str, rdflib.BNode] = {}  # SWI's blank node names are no NCNames: new ones
     for row in kb.ask("rdf_db:rdf(S, P, O)"):
-        graph.add((_resource(row["S"]), _resource(row["P"]), _object(row["O"], row)))
+        subject, predicate = _resource(row["S"], blank), _resource(row["P"], blank)
+        graph.add((subject, predicate, _object(row["O"], row, blank)))
     for prefix, iri in PREFIXES.items():
         graph.bind(prefix, rdflib.Namespace(iri))
     return graph
 
 
-def _resource(name: str):
-    return rdflib.BNode(name[2:]) if name.startswith("_:") else rdflib.URIRef(name)
+class _Exact(rdflib.Literal):
+    """A literal that Turtle gets in full: rdflib's shorthand for an xsd:double keeps
+    seven digits (``9.887711e-01`` for 0.9887710779360422), which is not the KB."""
+
+    def _literal_n3(self, use_plain=False, qname_callback=None):
+        return super()._literal_n3(False, qname_callback)
 
 
-def _object(value, row: dict):
+def _resource(name: str, blank: dict):
+    if name.startswith("_:"):
+        return blank.setdefault(name, rdflib.BNode())
+    return rdflib.URIRef(name)
+
+
+def _object(value, row: dict, blank: dict):
     if isinstance(value, str):
-        return _resource(value)
+        return _resource(value, blank)
     (inner,) = value.args  # literal(Text), literal(type(Datatype, Lexical)), literal(lang(L, Text))
     if not isinstance(inner, Compound):
         return rdflib.Literal(str(inner))
@@ -47,7 +59,7 @@ def _object(value, row: dict):
         language, text = inner.args
         return rdflib.Literal(str(text), lang=str(language))
     datatype, lexical = inner.args
-    literal = rdflib.Literal(str(lexical), datatype=rdflib.URIRef(datatype))
+    literal = _Exact(str(lexical), datatype=rdflib.URIRef(datatype))
     if literal.ill_typed:
         raise ExportError(
             f"{row['S']} {row['P']}: {str(lexical)[:60]!r} is not an {datatype.split('#')[-1]}"
