@@ -6,7 +6,7 @@ wall-clock fields). This script runs a set of missions with the code of the
 checkout it sits in, and compares two such runs.
 
     python scripts/same_missions.py run OUT [--suite paper] [--seeds 0 1] [--jobs 2]
-    python scripts/same_missions.py compare BEFORE AFTER
+    python scripts/same_missions.py compare BEFORE AFTER [--ignore KEY,KEY]
 
 To take the "before" run from an older commit, check it out beside this one
 (``git worktree add /tmp/before REV``) and run that checkout's copy of this
@@ -50,9 +50,9 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _result(path: Path) -> dict:
+def _result(path: Path, ignore=()) -> dict:
     result = json.loads(path.read_text())
-    for key in WALL_CLOCK:
+    for key in (*WALL_CLOCK, *ignore):
         result.pop(key, None)
     return result
 
@@ -82,7 +82,8 @@ def compare(args: argparse.Namespace) -> int:
             print(f"{name}: events.log differs at {_first_difference(events_a, events_b)}")
             differ += 1
             continue
-        ra, rb = _result(a / "result.json"), _result(b / "result.json")
+        ignore = [k for k in args.ignore.split(",") if k]
+        ra, rb = _result(a / "result.json", ignore), _result(b / "result.json", ignore)
         if ra != rb:
             keys = sorted(k for k in ra.keys() | rb.keys() if ra.get(k) != rb.get(k))
             print(f"{name}: result.json differs in {', '.join(keys)}")
@@ -104,6 +105,12 @@ def main() -> int:
     c = sub.add_parser("compare", help="compare two runs")
     c.add_argument("before", type=Path)
     c.add_argument("after", type=Path)
+    c.add_argument(
+        "--ignore",
+        default="",
+        metavar="KEY,KEY",
+        help="result.json keys a change added or meant to change",
+    )
     c.set_defaults(run=compare)
     args = parser.parse_args()
     return args.run(args)
