@@ -223,26 +223,25 @@ class MissionContext:
             pieces.append(goal)
             here = goal
         distance = 0.0
-        for index, piece in enumerate(pieces):
-            if index:
-                self._check_time_moving(distance)
-            result = self.robot.follow([piece])
-            distance += result.distance
-            self.record.track.append(self.robot.pose())
-            self.glance()
-            if not result.completed:
-                failed = (
-                    next(i for i, p in enumerate(path) if p == piece) if piece in path else index
-                )
-                return FollowResult(False, result.pose, failed, distance)
-        return FollowResult(True, self.robot.pose(), None, distance)
-
-    def _check_time_moving(self, distance: float) -> None:
         try:
-            self.check_time()
-        except (MissionOver, MissionStopped):
+            for index, piece in enumerate(pieces):
+                if index:
+                    self.check_time()
+                result = self.robot.follow([piece])
+                distance += result.distance
+                self.record.track.append(self.robot.pose())
+                self.glance()
+                if not result.completed:
+                    failed = (
+                        next(i for i, p in enumerate(path) if p == piece)
+                        if piece in path
+                        else index
+                    )
+                    return FollowResult(False, result.pose, failed, distance)
+        except (MissionOver, MissionStopped):  # ended mid-move: the way driven still counts
             self.record.path_length_m += distance
             raise
+        return FollowResult(True, self.robot.pose(), None, distance)
 
     def glance(self) -> None:
         """Take a frame from the camera's stream while moving: map it and, when
