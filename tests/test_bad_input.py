@@ -176,3 +176,35 @@ def test_a_full_disk_is_one_line(tmp_path):
     )
     _check(done, started)
     assert not list(tmp_path.iterdir())  # no half-written file is left
+
+
+@pytest.mark.parametrize(
+    "library",
+    [b"\xff\xfe\x00 not text", b"@prefix broken", b"shape:X a kbs:Shape .", None],
+    ids=["binary", "not turtle", "unknown prefix", "missing"],
+)
+def test_a_bad_shape_library_is_one_line(library, tmp_path):
+    if library is not None:
+        (tmp_path / "extra.ttl").write_bytes(library)
+    scenario = (ROOT / "sim/scenarios/paper/s1.yaml").read_text() + "shapes: [extra.ttl]\n"
+    (tmp_path / "s.yaml").write_text(scenario)
+    started = time.monotonic()
+    _check(
+        run_cli("render", str(tmp_path / "s.yaml"), "--top", "--out", str(tmp_path / "m.png")),
+        started,
+    )
+
+
+@pytest.mark.parametrize(
+    "snapshot",
+    [
+        b"\x00\x01\x02",
+        b"<a> <b> .",
+        b'<http://a> <http://b> "x"^^<http://www.w3.org/2001/XMLSchema#integer> .',
+    ],
+    ids=["binary", "not turtle", "an integer of letters"],
+)
+def test_a_bad_snapshot_is_one_line(snapshot, tmp_path):
+    (tmp_path / "kb.ttl").write_bytes(snapshot)
+    started = time.monotonic()
+    _check(run_cli("export-owl", "--load", str(tmp_path / "kb.ttl")), started)

@@ -156,8 +156,17 @@ class KnowledgeBase:
         Raises:
             ShapeLibraryError: naming the file, the shape and the reason.
         """
+        path = Path(path)
         try:
-            self.tell("shapes_load(%p)", str(Path(path).resolve()))
+            path.read_bytes().decode("utf-8")
+        except FileNotFoundError:
+            raise ShapeLibraryError(f"{path}: no such shape library") from None
+        except OSError as error:
+            raise ShapeLibraryError(f"{path}: cannot read: {error.strerror}") from None
+        except UnicodeDecodeError:
+            raise ShapeLibraryError(f"{path}: not a Turtle file (not UTF-8 text)") from None
+        try:
+            self.tell("shapes_load(%p)", str(path.resolve()))
         except CallbackError:
             raise
         except KbError as error:
