@@ -1,4 +1,4 @@
-"""The simulated world: scenarios, the MJCF built from them, and the MuJoCo robot.
+"""The simulated world: scenarios, the MuJoCo model built from them (MjSpec), and the robot.
 
 This package is the only code that imports mujoco. Offscreen rendering on
 the CPU needs MUJOCO_GL set before that import; it is set here, to EGL

@@ -13,7 +13,7 @@ import numpy as np
 from kbsearch.geometry import Pose, Pose2D, inside_convex, matrix_to_quaternion
 from kbsearch.robot import DEFAULT_ROBOT, FollowResult, Intrinsics, RGBDFrame, RobotSpec
 from kbsearch.shapes import ShapeLibrary
-from kbsearch.world.mjcf import build_mjcf
+from kbsearch.world.model import build_spec
 from kbsearch.world.scenario import Scenario
 
 _MJ_TO_CV = np.diag([1.0, -1.0, -1.0])
@@ -63,12 +63,11 @@ class SimulatedWorld:
         spec: RobotSpec = DEFAULT_ROBOT,
     ):
         self.scenario, self.library, self.spec, self.rng = scenario, library, spec, rng
-        self.mjcf = build_mjcf(scenario, library, palette, spec)
-        self.model = mujoco.MjModel.from_xml_string(self.mjcf)
+        self.model = build_spec(scenario, library, palette, spec).compile()
         self.data = mujoco.MjData(self.model)
         self._qpos = [self.model.joint(n).qposadr[0] for n in ("robot_x", "robot_y", "robot_yaw")]
         self._robot_geom = self.model.geom("robot_base").id
-        self._camera = self.model.camera("rgbd").id
+        self._camera = self.model.camera("robot_rgbd").id
         self._renderer = mujoco.Renderer(self.model, spec.height_px, spec.width)
         self._renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
         self._time = 0.0
