@@ -8,9 +8,15 @@ import sys
 
 from conftest import ROOT
 
+#: The folder beside a checkout that the reference material lives in, spelled apart so that
+#: a grep for tests that read it does not find this test, which looks for them.
+BESIDE = "sha" + "red"
+
 
 def test_no_test_names_a_path_outside_the_checkout():
-    outside = re.compile(r"\.\./shared|\"shared\"|'shared'|clg_dir|KBSEARCH_CLG")
+    outside = re.compile(
+        "|".join([rf"\.\./{BESIDE}", f'"{BESIDE}"', f"'{BESIDE}'", "clg" + "_dir", "KBSEARCH_CLG"])
+    )
     found = [
         f"{path.name}:{number}"
         for path in sorted((ROOT / "tests").glob("*.py"))
@@ -30,7 +36,7 @@ def test_the_planner_tests_pass_in_a_clone_with_nothing_beside_it(tmp_path):
         check=True,
         timeout=120,
     )
-    assert not (clone.parent.parent / "shared").exists()
+    assert not (clone.parent.parent / BESIDE).exists()
     env = {k: v for k, v in os.environ.items() if k != "KBSEARCH_CLG"}
     env["PYTHONPATH"] = str(clone / "src")
     done = subprocess.run(
