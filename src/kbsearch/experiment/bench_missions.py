@@ -160,8 +160,8 @@ def _completed(tasks, jobs: int, options: TrialOptions, scheduler: str | None):
 
 def _in_processes(tasks, jobs: int, options: TrialOptions, tries: int = 2):
     """Run the trials in ``jobs`` processes. A worker that dies (killed, out of memory)
-    breaks the pool: the trials it took down are run again in a new one, and a trial
-    that was running each time a worker died ``tries`` times is recorded as an error."""
+    breaks the pool and takes down every trial not finished: they run again in a new
+    pool, and a trial taken down ``tries`` times is recorded as an error."""
     left, deaths = list(tasks), {}
     while left:
         broken = []
@@ -189,7 +189,7 @@ class Progress:
         self.total, self.done, self.found, self.stream = total, 0, 0, stream
         self.started = time.monotonic()
 
-    def update(self, result: dict) -> None:
+    def update(self, result: MissionResult) -> None:
         self.done += 1
         self.found += result.outcome == "found"
         elapsed = time.monotonic() - self.started
