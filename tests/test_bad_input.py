@@ -23,10 +23,12 @@ def _scenario(**changes) -> str:
     return yaml.safe_dump({k: v for k, v in raw.items() if v is not None})
 
 
-ANCHORS = "a: &a [x, x, x, x, x, x, x, x, x]\n" + "".join(
-    f"{chr(98 + i)}: &{chr(98 + i)} [*{chr(97 + i)}, *{chr(97 + i)}, *{chr(97 + i)}, "
-    f"*{chr(97 + i)}, *{chr(97 + i)}, *{chr(97 + i)}, *{chr(97 + i)}, *{chr(97 + i)}]\n"
-    for i in range(8)
+# An anchor chain inside one entry: nine levels of eight references each, 10^8 leaves once
+# expanded (a message that quoted it whole grew the process by 40 MB/s).
+CHAIN = (
+    "[&a [x, x, x, x, x, x, x, x], "
+    + ", ".join(f"&{chr(98 + i)} [" + ", ".join([f"*{chr(97 + i)}"] * 8) + "]" for i in range(8))
+    + "]"
 )
 
 SCENARIOS = {
@@ -48,15 +50,7 @@ SCENARIOS = {
     "an infinite robot": _scenario(robot=[float("inf"), 1.0, 0.0]),
     "a negative AoI": _scenario(aoi=[-9.0, 7.0]),
     "a zero AoI": _scenario(aoi=[0.0, 7.0]),
-    "an AoI of 100 km": _scenario(aoi=[100000.0, 100000.0]),
-    "a huge container": _scenario(obstacles=[{"size": [1e9, 1, 1], "pose": [1, 1, 0]}]),
-    "a million obstacles": _scenario(obstacles=[{"size": [0.1, 0.1, 0.1], "pose": [1, 1, 0]}])
-    .replace("obstacles:\n- pose: [1, 1, 0]\n  size: [0.1, 0.1, 0.1]", "obstacles: *o")
-    .replace(
-        "aoi:",
-        "o: &o " + "[" + ", ".join(["{size: [0.1, 0.1, 0.1], pose: [1, 1, 0]}"] * 2000) + "]\naoi:",
-    ),
-    "an anchor chain in an entry": ANCHORS + _scenario().replace("target: TargetBox", "target: *i"),
+    "an anchor chain in an entry": _scenario().replace("target: TargetBox", f"target: {CHAIN}"),
     "an unknown key": _scenario(wheels=4),
 }
 
@@ -77,6 +71,32 @@ def test_a_bad_scenario_is_one_line(case, tmp_path):
     path.write_bytes(text if isinstance(text, bytes) else text.encode())
     started = time.monotonic()
     _check(run_cli("render", str(path), "--top", "--out", str(tmp_path / "m.png")), started)
+
+
+SPECK = {"size": [0.1, 0.1, 0.1], "pose": [1.0, 1.0, 0.0]}
+TOO_MUCH = {
+    "an AoI of 100 km": (_scenario(aoi=[100000.0, 100000.0]), "at most 100 m"),
+    "a huge container": (
+        _scenario(obstacles=[{"size": [1e9, 1, 1], "pose": [1, 1, 0]}]),
+        "at most 20 m",
+    ),
+    "1,001 obstacles": (_scenario(obstacles=[SPECK] * 1001), "more than the 1000"),
+    "201 objects": (
+        _scenario(objects=[{"shape": "RedPost", "pose": [1.0, 1.0, 0.0]}] * 201),
+        "more than the 200",
+    ),
+}
+
+
+@pytest.mark.parametrize("case", sorted(TOO_MUCH))
+def test_a_scenario_that_asks_too_much_is_refused_for_that(case, tmp_path):
+    text, reason = TOO_MUCH[case]
+    path = tmp_path / "big.yaml"
+    path.write_text(text)
+    started = time.monotonic()
+    done = run_cli("render", str(path), "--top", "--out", str(tmp_path / "m.png"))
+    _check(done, started)
+    assert reason in done.stderr
 
 
 NUMBERS = [
