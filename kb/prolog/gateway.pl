@@ -9,6 +9,8 @@ Python runs every goal through gateway_call/2, so that a Prolog error
 arrives in Python as the text Prolog would print, not as a raw term.
 */
 
+:- use_module(ontology, [kb_message_text/2]).
+
 :- meta_predicate gateway_call(0, -).
 
 :- dynamic stopping/0.
@@ -33,17 +35,8 @@ gateway_call(Goal, Error) :-
           Exception, true),
     (   var(Exception)
     ->  true
-    ;   message_text(Exception, Error)
+    ;   kb_message_text(Exception, Error)
     ).
-
-message_text(Exception, Text) :-
-    (   catch(phrase(prolog:translate_message(Exception), Lines), _, fail)
-    ->  true
-    ;   Lines = ['~q'-[Exception]]
-    ),
-    with_output_to(string(Text0),
-                   print_message_lines(current_output, '', Lines)),
-    split_string(Text0, "", "\n ", [Text]).
 
 %!  gateway_stop_threads is det.
 %

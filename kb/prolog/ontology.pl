@@ -8,7 +8,8 @@
             kb_instance_of/2,           % ?Individual, ?Class
             kb_number/3,                % +Subject, +Property, -Number
             kb_assert_number/3,         % +Subject, +Property, +Number
-            kb_file_error/3             % +File, +Error0, -Error
+            kb_file_error/3,            % +File, +Error0, -Error
+            kb_message_text/2           % +Exception, -Text
           ]).
 
 /** <module> The kbsearch ontology in the semweb store
@@ -147,3 +148,16 @@ kb_file_error(File, error(Formal, stream(_, Line, LinePos, CharNo)),
               error(Formal, file(File, Line, LinePos, CharNo))) :-
     !.
 kb_file_error(_, Error, Error).
+
+%!  kb_message_text(+Exception, -Text) is det.
+%
+%   Text is the message Prolog would print for Exception, on one line.
+
+kb_message_text(Exception, Text) :-
+    (   catch(phrase(prolog:translate_message(Exception), Lines), _, fail)
+    ->  true
+    ;   Lines = ['~q'-[Exception]]
+    ),
+    with_output_to(string(Text0),
+                   print_message_lines(current_output, '', Lines)),
+    split_string(Text0, "", "\n ", [Text]).

@@ -40,7 +40,7 @@ as terms. The belief's options and flags are in kb_belief.
 :- use_module(library(ordsets), [ord_intersection/3]).
 :- use_module(library(apply), [maplist/2, maplist/3, partition/4, exclude/3]).
 :- use_module(library(aggregate), [aggregate_all/3]).
-:- use_module(ontology, [kb_new_individual/2, kb_abox_graph/1]).
+:- use_module(ontology, [kb_new_individual/2, kb_abox_graph/1, kb_message_text/2]).
 :- use_module(poses, [point_distance/3]).
 :- use_module(shapes, [face_colour/2]).
 :- use_module(objects, [object_create/3, object_shape/2, object_pose/2,
@@ -121,19 +121,11 @@ add_faces([face(Colour, Corners, Options)|Faces], Added, Refused) :-
     ->  scene_update(Face, Outcome),
         Added = [Face-Outcome|Added1],
         Refused = Refused1
-    ;   message_to_string(error(Formal, Context), Message),
+    ;   kb_message_text(error(Formal, Context), Message),
         Added = Added1,
         Refused = [Message|Refused1]
     ),
     add_faces(Faces, Added1, Refused1).
-
-message_to_string(Error, Text) :-
-    (   catch(phrase(prolog:translate_message(Error), Lines), _, fail)
-    ->  true
-    ;   Lines = ['~q'-[Error]]
-    ),
-    with_output_to(string(Text0), print_message_lines(current_output, '', Lines)),
-    split_string(Text0, "", "\n ", [Text]).
 
 %!  belief_replay(+ObservedFaces, -Unexplained) is det.
 %

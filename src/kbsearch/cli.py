@@ -270,11 +270,11 @@ def cmd_draw_plan(args: argparse.Namespace) -> int:
 
     from kbsearch.loading import open_scenario
     from kbsearch.mission import pictures
-    from kbsearch.mission.output import read_mission
+    from kbsearch.mission.output import PDDL_FOLDER, read_mission
 
     result, _ = read_mission(args.mission)
     rounds = sorted(
-        (args.mission / "pddl").glob("search-*.plan.json"),
+        (args.mission / PDDL_FOLDER).glob("search-*.plan.json"),
         key=lambda p: int(p.name.split("-")[1].split(".")[0]),
     )
     if not rounds:

@@ -32,6 +32,9 @@ KB = {
     "seen_face_distance": 0.25,  # m, a predicted face counts as seen this near
 }
 
+#: m kept between the robot's footprint and what the map holds, wherever a path is planned
+NAVIGATION_MARGIN_M = 0.04
+
 SEEN_AS_TOKEN_M = 0.3
 SAME_TOKEN_FACE_M = 0.15
 SAME_OBSERVED_FACE_M = 0.08

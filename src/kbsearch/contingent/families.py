@@ -336,11 +336,16 @@ SMALL = (
 )
 
 
+def instance_path(family: str, *size: int) -> str:
+    """Where an instance is written under the root: ``family/family-size...``."""
+    return f"{family}/" + "-".join([family, *map(str, size)])
+
+
 def write_instance(root: Path, family: str, *size: int, max_hidden: int | None = None) -> Path:
     """Write one instance as ``root/family/name/{d,p,hidden}.pddl``; return its folder."""
     domain, problem, states = FAMILIES[family](*size)
-    name = "-".join([family, *map(str, size)])
-    folder = Path(root) / family / name
+    folder = Path(root) / instance_path(family, *size)
+    name = folder.name
     folder.mkdir(parents=True, exist_ok=True)
     write_text_atomically(folder / "d.pddl", domain)
     write_text_atomically(folder / "p.pddl", problem)

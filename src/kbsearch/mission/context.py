@@ -17,6 +17,7 @@ from kbsearch.kb.belief import Belief
 from kbsearch.mapping import VoxelMap
 from kbsearch.perception import FaceDetector
 from kbsearch.robot import FollowResult, RobotSpec
+from kbsearch.tolerances import NAVIGATION_MARGIN_M
 
 
 class MissionOver(Exception):
@@ -180,7 +181,7 @@ class MissionContext:
         """Drive to ``goal`` through the navigation grid; False when no path or blocked."""
         self.check_time()
         start = time.perf_counter()
-        grid = self.voxels.navigation_grid(self.spec.radius + 0.04)
+        grid = self.voxels.navigation_grid(self.spec.radius + NAVIGATION_MARGIN_M)
         here = self.robot.pose()
         path = plan_path(grid, here, goal, self.voxels.resolution)
         self.record.planning_s += time.perf_counter() - start

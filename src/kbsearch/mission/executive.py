@@ -27,7 +27,7 @@ from kbsearch.loading import open_scenario
 from kbsearch.mapping import VoxelMap
 from kbsearch.mission import strategies
 from kbsearch.mission.context import MissionContext, MissionOver, MissionStopped, StopRequest
-from kbsearch.mission.output import MissionResult, write_mission
+from kbsearch.mission.output import PDDL_FOLDER, MissionResult, write_mission
 from kbsearch.perception import FaceDetector
 from kbsearch.robot import DEFAULT_ROBOT
 from kbsearch.world.sim import SimulatedWorld
@@ -98,7 +98,7 @@ class Mission:
             )
             error = None
             with tempfile.TemporaryDirectory(prefix="kbsearch-pddl-") as scratch:
-                pddl = (c.out / "pddl") if c.out is not None else Path(scratch)
+                pddl = (c.out / PDDL_FOLDER) if c.out is not None else Path(scratch)
                 pddl.mkdir(parents=True, exist_ok=True)
                 try:
                     with _signals_to(ctx.stop):

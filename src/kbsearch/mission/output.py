@@ -20,6 +20,7 @@ from kbsearch.files import write_text_atomically
 _log = logging.getLogger(__name__)
 
 OUTCOMES = ("found", "false_find", "timeout", "error")
+_REQUIRED = ("scenario", "strategy", "seed", "outcome", "mission_time_s")  # of a result
 
 
 class ResultsError(KbsearchError):
@@ -106,13 +107,12 @@ class MissionResult:
         )
 
 
-_REQUIRED = ("scenario", "strategy", "seed", "outcome", "mission_time_s")
-
-
 # ---- a mission's folder ----------------------------------------------------------------
 
 #: What a mission writes into its folder; clearing a folder removes these and nothing else.
 MISSION_FILES = ("result.json", "events.log", "kb.ttl", "map.png", "mission.gif")
+#: The sub-folder of each round's problem (PDDL) and plan (JSON, DOT)
+PDDL_FOLDER = "pddl"
 
 
 def clear_mission(out: Path, force: bool = False) -> None:
@@ -126,7 +126,7 @@ def clear_mission(out: Path, force: bool = False) -> None:
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise ResultsError(f"{out}: not a folder")
-    held = [name for name in (*MISSION_FILES, "pddl") if (out / name).exists()]
+    held = [name for name in (*MISSION_FILES, PDDL_FOLDER) if (out / name).exists()]
     if not held:
         return
     if not force:
@@ -136,8 +136,8 @@ def clear_mission(out: Path, force: bool = False) -> None:
         )
     for name in MISSION_FILES:
         (out / name).unlink(missing_ok=True)
-    if (out / "pddl").is_dir():
-        shutil.rmtree(out / "pddl")
+    if (out / PDDL_FOLDER).is_dir():
+        shutil.rmtree(out / PDDL_FOLDER)
 
 
 def write_mission(out: Path, result: MissionResult, events: list[str]) -> None:

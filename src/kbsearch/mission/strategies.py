@@ -40,6 +40,7 @@ from kbsearch.search.round import (
     search_problem,
     write_plan,
 )
+from kbsearch.tolerances import NAVIGATION_MARGIN_M
 
 REACTIVE = InspectionSettings(known_object_weight=0.0, disambiguating_weight=0.0)
 PLANNING_SCENES = 24  # at most this many scenes (the fewest objects first) go to the planner
@@ -117,7 +118,7 @@ def nearest_frontier(ctx: MissionContext, looked=(), apart: float = 0.6) -> Pose
     v = ctx.voxels
     here = ctx.robot.pose()
     start = (int(here.x / v.resolution), int(here.y / v.resolution))
-    grid = with_way_out(v.navigation_grid(ctx.spec.radius + 0.04), start)
+    grid = with_way_out(v.navigation_grid(ctx.spec.radius + NAVIGATION_MARGIN_M), start)
     if grid is None:
         return None
     reach = reachable_cells(grid, start)

@@ -3,9 +3,10 @@
 The planned strategy and ``kbsearch bench search`` share these steps:
 :func:`search_problem` builds the round's contingent problem over the
 scenes and the map, :func:`compile_problem` grounds and compiles it (as
-data: no PDDL file is read back), :func:`branching_plan` asks the planner
-for the whole branching plan, shortens its tails and prices both, and
-:func:`plan_term` gives the plan as the KB stores it. :func:`write_plan`
+data: no PDDL file is read back), :func:`plan_tree` asks the planner for
+the whole branching plan and shortens its tails, :func:`price` prices both
+against the best fixed order, and :func:`plan_term` gives the plan as the
+KB stores it. :func:`write_plan`
 keeps the round's plan as files for people, beside its problem's PDDL.
 """
 
@@ -32,9 +33,9 @@ from kbsearch.search.cost import PlanCost, plan_cost, seconds_or_none
 from kbsearch.search.problem import Scene, SearchProblem, to_pddl
 from kbsearch.search.tours import shorten_tails
 from kbsearch.shapes import ShapeLibrary
+from kbsearch.tolerances import NAVIGATION_MARGIN_M
 
 PLAN_CALLS = 16  # planner calls for one round's branching plan; past them, branches replan
-NAVIGATION_MARGIN = 0.04  # m kept between the robot's footprint and what the map holds
 
 
 def search_domain() -> pddl.Domain:
@@ -66,7 +67,7 @@ def search_problem(
         scenes,
         library,
         collider,
-        voxels.navigation_grid(spec.radius + NAVIGATION_MARGIN),
+        voxels.navigation_grid(spec.radius + NAVIGATION_MARGIN_M),
         voxels.resolution,
         intrinsics,
         spec,
