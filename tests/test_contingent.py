@@ -12,6 +12,7 @@ from kbsearch.contingent.online import run_online
 from kbsearch.contingent.planners import FF, FastDownward, parse_ff_output
 from kbsearch.contingent.plantree import build_plan_tree, validate
 from kbsearch.contingent.reader import read_domain, read_problem
+from kbsearch.contingent.replay import Simulator, replay_trace
 from kbsearch.contingent.sas import SasTask
 from kbsearch.contingent.solve import compile_problem
 from kbsearch.contingent.translation import (
@@ -58,6 +59,17 @@ def load(own):
         return _load(own / instance)
 
     return loader
+
+
+@pytest.fixture(scope="module")
+def simulator(own):
+    """The independent replay of one of the project's own instances."""
+
+    def make(instance: str):
+        domain = read_domain(own / instance / "d.pddl")
+        return Simulator(domain, read_problem(own / instance / "p.pddl", domain))
+
+    return make
 
 
 def _load(folder):
@@ -118,7 +130,7 @@ def test_online_branches_on_the_door(tmp_path):
         "localize/localize-2",
     ],
 )
-def test_online_reaches_the_goal(load, instance):
+def test_online_reaches_the_goal(load, simulator, instance):
     import numpy as np
 
     g = load(instance)
@@ -129,14 +141,8 @@ def test_online_reaches_the_goal(load, instance):
     for hidden in hidden_states:
         run = run_online(t, execution.HiddenState(g, hidden), FastDownward())
         assert run.solved, run.reason
-        state = execution.initial_state(g, hidden)
-        for step in run.trace:  # replay the trace: every action applicable, goal at the end
-            name = step.split(" -> ")[0]
-            action = next(a for a in g.actions if a.name == name)
-            assert execution.applicable(state, action)
-            if action.observe is None:
-                state = execution.apply(state, action)
-        assert execution.goal_holds(g, state)
+        verdict = replay_trace(simulator(instance), hidden, run.trace)
+        assert verdict.valid and verdict.steps == run.steps, verdict.failure
 
 
 @pytest.mark.parametrize(
@@ -280,10 +286,12 @@ def test_cli_json_summary(own):
         "--max-hidden",
         "2",
         "--json",
+        "--validate",
     )
     assert done.returncode == 0, done.stderr
     summary = json.loads(done.stdout)
     assert summary["solved"] is True and summary["hidden_states"] == 2
+    assert summary["validated"] is True and summary["validation_failure"] == ""
     assert set(summary) == {
         "solved",
         "mode",
@@ -294,6 +302,8 @@ def test_cli_json_summary(own):
         "plan_nodes",
         "time_s",
         "planner_s",
+        "validated",
+        "validation_failure",
     }
 
 
@@ -395,7 +405,7 @@ def test_unit_propagation_follows_a_chain_from_what_was_learnt():
         frozenset({a, b, c}),
         clauses,
         frozenset({a, b, c}),
-        ((c, True),),
+        (((c, True),),),
         (),
     )
     t = translate(g)

@@ -41,6 +41,9 @@ def test_every_family_has_instances(own):
         "wumpus",
         "clog",
         "diagnosis",
+        "medical",
+        "gates",
+        "vault",
     }
     assert len(list(own.glob("*/*/p.pddl"))) == len(INSTANCES)
 
@@ -106,20 +109,20 @@ def test_costs_are_read(tmp_path):
     [
         (
             DOMAIN.replace("(:types pos)", "(:types pos"),
-            13,
-            1,
-            "')' to close the list opened at 1:1",
+            3,
+            3,
+            "')' to close this list",
         ),
         (DOMAIN.replace("(define (domain tiny)", "(define (problem tiny)"), 1, 9, "(domain NAME)"),
         (DOMAIN.replace(":observe", ":observes"), 12, 5, "one of :parameters"),
         (DOMAIN.replace("(:types pos)", "(:typez pos)"), 3, 4, "one of :requirements"),
         (
             DOMAIN.replace("(open ?b))\n", "(opne ?b))\n"),
-            1,
-            1,
+            7,
+            44,
             "a declared predicate in action move",
         ),
-        (DOMAIN.replace("(at ?p)\n", "(at ?p ?p)\n"), 1, 1, "1 arguments of at in action look"),
+        (DOMAIN.replace("(at ?p)\n", "(at ?p ?p)\n"), 11, 19, "1 arguments of at in action look"),
         (DOMAIN + ")", 13, 1, "end of file"),
         ("", 1, 1, "'('"),
     ],
@@ -192,3 +195,119 @@ def test_the_writer_is_the_readers_other_half(tmp_path):
     assert problem.metric == "minimize (total-cost)"
     (tmp_path / "p2.pddl").write_text(write_problem(problem, ("a comment",)))
     assert read_problem(tmp_path / "p2.pddl", domain) == problem
+
+
+# ---- every class of error names the file, line and column of the form at fault ----------
+
+PROBLEM = """(define (problem tiny-1) (:domain tiny)
+  (:objects a b - pos)
+  (:init (at a) (adj a b)
+    (oneof (open a) (open b)))
+  (:goal (at b)))
+"""
+
+
+def _error(action) -> PddlError:
+    with pytest.raises(PddlError) as caught:
+        action()
+    return caught.value
+
+
+def _place(error: PddlError, path: Path, line: int, column: int) -> None:
+    assert (error.source, error.line, error.column) == (str(path), line, column), str(error)
+    assert str(error).startswith(f"{path}:{line}:{column}: expected ")
+
+
+def test_an_unclosed_oneof_is_reported_where_it_opens(tmp_path):
+    text = PROBLEM.replace("(oneof (open a) (open b)))", "(oneof (open a) (open b)\n    (adj b a))")
+    path = write(tmp_path, "p.pddl", text)
+    _place(_error(lambda: read_problem(path)), path, 4, 5)
+
+
+def test_lists_nested_too_deep_and_bytes_that_are_not_text(tmp_path):
+    from kbsearch.contingent.sexpr import MAX_DEPTH
+
+    deep = write(tmp_path, "deep.pddl", "(define\n  " + "(" * MAX_DEPTH + ")" * MAX_DEPTH + ")")
+    _place(_error(lambda: read_domain(deep)), deep, 2, 3 + MAX_DEPTH - 1)
+    binary = tmp_path / "binary.pddl"
+    binary.write_bytes(b"(define (domain x)\n  (:types \xff))")
+    _place(_error(lambda: read_domain(binary)), binary, 2, 11)
+
+
+def test_an_undeclared_predicate_in_a_problem_is_reported_at_the_atom(tmp_path):
+    domain = read_domain(write(tmp_path, "d.pddl", DOMAIN))
+    path = write(tmp_path, "p.pddl", PROBLEM.replace("(at b)))", "(and (at b) (near b))))"))
+    _place(_error(lambda: read_problem(path, domain)), path, 5, 22)
+    two = write(tmp_path, "two.pddl", PROBLEM.replace("(at b)))", "(at b) (at a)))"))
+    _place(_error(lambda: read_problem(two, domain)), two, 5, 17)
+
+
+@pytest.mark.parametrize(
+    "old, new, line, column, expected",
+    [
+        # a form that is not a condition, in a precondition
+        (
+            "(and (at ?a) (adj",
+            "(and (when (at ?a) (at ?b)) (adj",
+            7,
+            24,
+            "a condition in action move",
+        ),
+        # a disjunction where an effect belongs
+        ("(at ?b)))\n", "(or (at ?b) (at ?a))))\n", 8, 32, "an effect in action move"),
+    ],
+)
+def test_the_grounder_reports_the_form_at_fault(tmp_path, old, new, line, column, expected):
+    from kbsearch.contingent.grounding import ground
+
+    path = write(tmp_path, "d.pddl", DOMAIN.replace(old, new))
+    domain = read_domain(path)
+    problem = read_problem(write(tmp_path, "p.pddl", PROBLEM), domain)
+    error = _error(lambda: ground(domain, problem))
+    _place(error, path, line, column)
+    assert error.expected == expected
+
+
+def test_the_grounder_refuses_a_condition_too_wide_to_expand(tmp_path):
+    from kbsearch.contingent.grounding import MAX_DISJUNCTS, ground
+
+    wide = "(forall (?c - pos) (or (open ?c) (at ?c)))"  # 2 ** 9 disjuncts over 9 cells
+    path = write(tmp_path, "d.pddl", DOMAIN.replace("(and (at ?a) (adj", f"(and {wide} (adj"))
+    domain = read_domain(path)
+    cells = " ".join(f"c{i}" for i in range(7))
+    nine = PROBLEM.replace("(:objects a b - pos)", f"(:objects a b {cells} - pos)")
+    problem = read_problem(write(tmp_path, "p.pddl", nine), domain)
+    error = _error(lambda: ground(domain, problem))
+    assert error.expected.startswith(f"a condition of at most {MAX_DISJUNCTS} disjuncts")
+    _place(error, path, 7, 24)
+
+
+def test_a_oneof_of_a_non_literal_is_reported_at_it(tmp_path):
+    from kbsearch.contingent.grounding import ground
+
+    domain = read_domain(write(tmp_path, "d.pddl", DOMAIN))
+    path = write(
+        tmp_path, "p.pddl", PROBLEM.replace("(oneof (open a)", "(oneof (and (open a) (at b))")
+    )
+    problem = read_problem(path, domain)
+    _place(_error(lambda: ground(domain, problem)), path, 4, 12)
+
+
+def test_a_bad_hidden_state_is_reported_in_the_hidden_file(tmp_path):
+    from kbsearch.contingent import execution
+    from kbsearch.contingent.grounding import ground
+
+    domain = read_domain(write(tmp_path, "d.pddl", DOMAIN))
+    hidden = write(
+        tmp_path, "hidden.pddl", "(define (problem tiny-1)\n  (:hidden (open a) (at b)))"
+    )
+    problem = read_problem(write(tmp_path, "p.pddl", PROBLEM), domain, hidden)
+    g = ground(domain, problem)
+    error = _error(lambda: execution.initial_state(g, g.hidden[0]))
+    _place(error, hidden, 2, 21)
+    assert error.expected == "hidden atoms that :init leaves uncertain"
+    both = write(tmp_path, "both.pddl", "(define (problem tiny-1)\n  (:hidden (open a) (open b)))")
+    g = ground(domain, read_problem(tmp_path / "p.pddl", domain, both))
+    error = _error(lambda: execution.initial_state(g, g.hidden[0]))
+    _place(error, both, 2, 12)
+    assert error.expected == "a hidden state allowed by :init"

@@ -53,6 +53,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
         max_hidden=args.max_hidden,
         out=args.out,
         jobs=args.jobs,
+        check=args.validate,
     )
     if args.json:
         print(json.dumps(summary.as_dict()))
@@ -63,7 +64,13 @@ def cmd_plan(args: argparse.Namespace) -> int:
             f"{summary.steps} steps, {summary.replans} replans, {summary.planner_calls} planner "
             f"calls, {summary.time_s:.2f} s ({summary.planner_s:.2f} s planning)"
         )
-    return 0 if summary.solved else 1
+        if summary.validated is not None:
+            print(
+                "validated: plan replayed in the PDDL, every step and the goal hold"
+                if summary.validated
+                else f"NOT validated: {summary.validation_failure}"
+            )
+    return 0 if summary.solved and summary.validated is not False else 1
 
 
 def _pose(text: str):
@@ -364,6 +371,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     plan.add_argument("--out", type=Path, metavar="DIR")
     plan.add_argument("--json", action="store_true", help="print one JSON object")
+    plan.add_argument(
+        "--validate",
+        action="store_true",
+        help="replay every run or branch in its hidden state, apart from the planner",
+    )
     plan.set_defaults(run=cmd_plan)
 
     bench = sub.add_parser("bench", help="measure the components; write results files")

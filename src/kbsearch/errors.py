@@ -43,10 +43,15 @@ class ExportError(KbsearchError):
 
 
 class PddlError(KbsearchError):
-    """A PDDL file does not parse: where, what was expected and what was found."""
+    """A PDDL file does not parse: where, what was expected and what was found.
+
+    ``line`` 0 means the fault has no place in the file (it cannot be read,
+    or the form was built by a program), and the message names the source alone.
+    """
 
     def __init__(self, source: str, line: int, column: int, expected: str, found: str):
-        super().__init__(f"{source}:{line}:{column}: expected {expected}, found {found}")
+        place = f"{source}:{line}:{column}" if line else source
+        super().__init__(f"{place}: expected {expected}, found {found}")
         self.source, self.line, self.column = source, line, column
         self.expected, self.found = expected, found
 

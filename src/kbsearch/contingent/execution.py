@@ -12,7 +12,6 @@ import numpy as np
 
 from kbsearch.contingent import pddl
 from kbsearch.contingent.grounding import GroundAction, GroundProblem, Literal
-from kbsearch.errors import PddlError
 
 State = frozenset[pddl.Atom]
 
@@ -24,22 +23,31 @@ def initial_state(problem: GroundProblem, hidden: frozenset[pddl.Atom]) -> State
         PddlError: the hidden state names an atom that is not uncertain, or
             breaks a clause of the initial belief.
     """
-    stray = sorted(str(a) for a in hidden if a not in problem.uncertain)
+    stray = sorted((a for a in hidden if a not in problem.uncertain), key=_place)
     if stray:
-        raise PddlError(
-            problem.name, 0, 0, "hidden atoms that :init leaves uncertain", ", ".join(stray[:3])
+        raise pddl.error(
+            stray[0].at or problem.at,
+            problem.name,
+            "hidden atoms that :init leaves uncertain",
+            ", ".join(map(str, stray[:3])),
         )
     state = frozenset(problem.known | hidden)
     broken = [c for c in problem.clauses if not any(_true(state, lit) for lit in c)]
     if broken:
-        raise PddlError(
+        first = min(hidden, key=_place, default=None)
+        raise pddl.error(
+            (first.at if first is not None else None) or problem.at,
             problem.name,
-            0,
-            0,
             "a hidden state allowed by :init",
             f"one that breaks {_clause_text(broken[0])}",
         )
     return state
+
+
+def _place(atom: pddl.Atom) -> tuple:
+    """Atoms in the order they stand in their file (those of no file last)."""
+    at = atom.at
+    return (0, at.source, at.line, at.column) if at else (1, "", 0, 0)
 
 
 def sample_initial_states(
@@ -125,7 +133,7 @@ def apply(state: State, action: GroundAction) -> State:
 
 
 def goal_holds(problem: GroundProblem, state: State) -> bool:
-    return all(_true(state, lit) for lit in problem.goal)
+    return any(all(_true(state, lit) for lit in disjunct) for disjunct in problem.goal)
 
 
 def _true(state: State, literal: Literal) -> bool:

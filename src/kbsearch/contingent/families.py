@@ -1,4 +1,4 @@
-"""Contingent planning problems of kbsearch's own, in six families, at any size.
+"""Contingent planning problems of kbsearch's own, in nine families, at any size.
 
 The families are those of the CLG benchmarks, written anew, and one of our
 own that is all sensing:
@@ -18,6 +18,21 @@ own that is all sensing:
 - ``diagnosis``: one of n illnesses, n tests each telling whether it is
   that one, and n treatments each safe only for its own (after the
   medical-diagnosis domains; sensing only, and a deep tree).
+- ``medical``: the same illnesses and tests, but as in PKS's medicate
+  domain (the CLG set's medpks) a treatment may be given blind: it cures its
+  own illness and kills the patient otherwise (effects on hidden atoms: one
+  copy per world, and the family whose compiled size grows with n).
+
+Two more hold every disjunctive form of the dialect, so that each is planned
+and validated:
+
+- ``gates``: a corridor of cells, some of them gates with two locks of which
+  one is open; a gate is passed when either lock is. Disjunctions, ``imply``,
+  ``exists`` and a negated conjunction in preconditions, a ``when`` whose
+  condition is a disjunction of known fluents, and a disjunctive goal.
+- ``vault``: one of the keys fits the vault, or one of them is a master key;
+  turning a key opens the vault under a disjunctive condition on hidden atoms
+  (one copy per world).
 
 Each instance is a folder of ``d.pddl``, ``p.pddl`` and ``hidden.pddl`` (every
 hidden state, or the first ``max_hidden``), as the CLG benchmarks are laid
@@ -120,6 +135,58 @@ DIAGNOSIS = """(define (domain kb-diagnosis)
     :parameters (?i - illness)
     :precondition (ill ?i)
     :effect (and (healthy) (forall (?j - illness) (not (ill ?j))))))
+"""
+
+MEDICAL = """(define (domain kb-medical)
+  (:requirements :strips :typing :negative-preconditions :conditional-effects)
+  (:types illness)
+  (:predicates (ill ?i - illness) (dead))
+  (:action test
+    :parameters (?i - illness)
+    :observe (ill ?i))
+  (:action treat
+    :parameters (?i - illness)
+    :effect (and (when (ill ?i) (not (ill ?i))) (when (not (ill ?i)) (dead)))))
+"""
+
+GATES = """(define (domain kb-gates)
+  (:requirements :strips :typing :negative-preconditions :disjunctive-preconditions
+                 :existential-preconditions :conditional-effects)
+  (:types cell)
+  (:predicates (at ?c - cell) (next ?a ?b - cell) (gate ?c - cell) (left-open ?c - cell)
+               (right-open ?c - cell) (marked ?c - cell) (tired))
+  (:action move
+    :parameters (?a - cell ?b - cell)
+    :precondition (and (at ?a) (or (next ?a ?b) (next ?b ?a))
+                       (imply (gate ?b) (or (left-open ?b) (right-open ?b))))
+    :effect (and (not (at ?a)) (at ?b) (when (or (marked ?a) (gate ?a)) (marked ?b))))
+  (:action look-left
+    :parameters (?g - cell)
+    :precondition (and (gate ?g)
+                       (exists (?c - cell) (and (at ?c) (or (next ?c ?g) (next ?g ?c)))))
+    :observe (left-open ?g))
+  (:action look-right
+    :parameters (?g - cell)
+    :precondition (and (gate ?g) (not (and (tired) (at ?g)))
+                       (exists (?c - cell) (and (at ?c) (next ?c ?g))))
+    :observe (right-open ?g)))
+"""
+
+VAULT = """(define (domain kb-vault)
+  (:requirements :strips :typing :disjunctive-preconditions :conditional-effects)
+  (:types key)
+  (:predicates (fits ?k - key) (master ?k - key) (held ?k - key) (open))
+  (:action take
+    :parameters (?k - key)
+    :effect (held ?k))
+  (:action turn
+    :parameters (?k - key)
+    :precondition (held ?k)
+    :effect (when (or (fits ?k) (master ?k)) (open)))
+  (:action try
+    :parameters (?k - key)
+    :precondition (held ?k)
+    :observe (fits ?k)))
 """
 
 
@@ -309,6 +376,53 @@ def diagnosis(n: int) -> tuple[str, str, list[frozenset[str]]]:
     return DIAGNOSIS, problem, [frozenset({f"(ill {i})"}) for i in ills]
 
 
+def medical(n: int) -> tuple[str, str, list[frozenset[str]]]:
+    """One of n illnesses (from 2); the goal is no illness and a live patient."""
+    if n < 2:
+        raise ValueError("medical: at least two illnesses")
+    ills = [f"i{k}" for k in range(1, n + 1)]
+    init = ["(oneof " + " ".join(f"(ill {i})" for i in ills) + ")"]
+    goal = "(and (not (dead)) " + " ".join(f"(not (ill {i}))" for i in ills) + ")"
+    problem = _problem(f"medical-{n}", "kb-medical", {"illness": ills}, init, goal)
+    return MEDICAL, problem, [frozenset({f"(ill {i})"}) for i in ills]
+
+
+def gates(n: int) -> tuple[str, str, list[frozenset[str]]]:
+    """A corridor of n cells (from 3) with a gate at every third from the second; the
+    goal is the far end, or the cell before it once marked (it is, from any gate on)."""
+    if n < 3:
+        raise ValueError("gates: at least three cells")
+    cells = [f"c{i}" for i in range(1, n + 1)]
+    gate_cells = cells[1:-1:3]
+    init = ["(at c1)", *(f"(next {a} {b})" for a, b in itertools.pairwise(cells))]
+    init += [f"(gate {g})" for g in gate_cells]
+    init += [f"(oneof (left-open {g}) (right-open {g}))" for g in gate_cells]
+    goal = f"(or (at {cells[-1]}) (and (at {cells[-2]}) (marked {cells[-2]})))"
+    problem = _problem(f"gates-{n}", "kb-gates", {"cell": cells}, init, goal)
+    states = [
+        frozenset(f"({side}-open {g})" for g, side in zip(gate_cells, sides, strict=True))
+        for sides in itertools.product(("left", "right"), repeat=len(gate_cells))
+    ]
+    return GATES, problem, states
+
+
+def vault(keys: int) -> tuple[str, str, list[frozenset[str]]]:
+    """``keys`` keys (from 2): the last is a master key or not, and exactly one of the
+    others fits."""
+    if keys < 2:
+        raise ValueError("vault: at least two keys")
+    names = [f"k{i}" for i in range(1, keys + 1)]
+    init = ["(oneof " + " ".join(f"(fits {k})" for k in names[:-1]) + ")"]
+    init.append(f"(unknown (master {names[-1]}))")
+    problem = _problem(f"vault-{keys}", "kb-vault", {"key": names}, init, "(open)")
+    states = [
+        frozenset({f"(fits {k})", *master})
+        for k in names[:-1]
+        for master in ((), (f"(master {names[-1]})",))
+    ]
+    return VAULT, problem, states
+
+
 FAMILIES = {
     "doors": doors,
     "localize": localize,
@@ -316,6 +430,9 @@ FAMILIES = {
     "wumpus": wumpus,
     "clog": clog,
     "diagnosis": diagnosis,
+    "medical": medical,
+    "gates": gates,
+    "vault": vault,
 }
 
 #: The instances the tests and the planner benchmark make: small enough for the suite,
@@ -333,6 +450,12 @@ SMALL = (
     ("clog", 3),
     ("diagnosis", 4),
     ("diagnosis", 8),
+    ("medical", 4),
+    ("medical", 8),
+    ("gates", 5),
+    ("gates", 9),
+    ("vault", 3),
+    ("vault", 5),
 )
 
 

@@ -9,11 +9,14 @@ predicates.
 
 import itertools
 from dataclasses import dataclass
+from typing import NoReturn
 
 from kbsearch.contingent import pddl
-from kbsearch.errors import PddlError
 
 Literal = tuple[pddl.Atom, bool]
+Conjunction = tuple[Literal, ...]
+
+MAX_DISJUNCTS = 256  # a ground condition with more is refused, not expanded
 
 
 @dataclass(frozen=True)
@@ -26,13 +29,26 @@ class Effect:
 
 @dataclass(frozen=True)
 class GroundAction:
+    """One binding of an action schema.
+
+    A binding whose precondition is a disjunction gives one ground action per
+    disjunct, numbered by ``disjunct``: the same name, effects and observation,
+    each with one way for the precondition to hold.
+    """
+
     name: str  # "move p1-1 p2-1": the schema and its arguments, for plans and people
-    precondition: tuple[Literal, ...]
+    precondition: Conjunction
     effects: tuple[Effect, ...]
     observe: pddl.Atom | None
     cost: float
     schema: str = ""  # "move": the domain's action
     args: tuple[str, ...] = ()  # ("p1-1", "p2-1"): its arguments, in parameter order
+    disjunct: int = 0
+
+    @property
+    def key(self) -> tuple[str, int]:
+        """What tells this ground action from every other of its problem."""
+        return self.name, self.disjunct
 
 
 @dataclass(frozen=True)
@@ -48,7 +64,10 @@ class GroundProblem:
             pairwise exclusions).
         static: uncertain atoms that no action changes, so the clauses over
             them hold for ever.
+        goal: the goal in disjunctive normal form; it holds when every
+            literal of one of its conjunctions does.
         hidden: the true uncertain atoms of each listed hidden state.
+        at: where the problem stands in its file, for errors.
     """
 
     name: str
@@ -57,8 +76,9 @@ class GroundProblem:
     uncertain: frozenset[pddl.Atom]
     clauses: tuple[tuple[Literal, ...], ...]
     static: frozenset[pddl.Atom]
-    goal: tuple[Literal, ...]
+    goal: tuple[Conjunction, ...]
     hidden: tuple[frozenset[pddl.Atom], ...]
+    at: pddl.Where | None = None
 
 
 class _Grounder:
@@ -104,43 +124,60 @@ class _Grounder:
             return atom in self.known
         return None
 
-    def conjunction(self, formula, binding: dict, where: str) -> list[Literal] | None:
-        """Ground a precondition or condition into fluent literals; None if it is false."""
-        if isinstance(formula, pddl.And):
-            out = []
-            for part in formula.args:
-                sub = self.conjunction(part, binding, where)
-                if sub is None:
-                    return None
-                out += sub
-            return out
-        if isinstance(formula, pddl.Forall):
-            out = []
-            for values in self.bindings(formula.parameters):
-                sub = self.conjunction(formula.body, {**binding, **values}, where)
-                if sub is None:
-                    return None
-                out += sub
-            return out
-        positive = True
+    def fail(self, formula, expected: str) -> NoReturn:
+        found = type(formula).__name__.lower()
+        at = getattr(formula, "at", None) or self.problem.at
+        raise pddl.error(at, self.problem.name, expected, found)
+
+    def disjuncts(self, formula, binding: dict, where: str) -> list[Conjunction]:
+        """Ground a precondition, condition or goal in disjunctive normal form.
+
+        Returns:
+            the conjunctions of fluent literals of which one must hold: ``[()]``
+            when the formula is true, ``[]`` when it is false (rigid atoms and
+            equality are decided here). ``not`` is pushed inward, ``imply``
+            becomes ``or``, ``forall`` and ``exists`` range over the objects.
+
+        Raises:
+            PddlError: a form that is not a condition, or more than
+                :data:`MAX_DISJUNCTS` disjuncts.
+        """
+        return self.normal_form(formula, binding, True, where)
+
+    def normal_form(self, formula, binding: dict, positive: bool, where: str):
         if isinstance(formula, pddl.Not):
-            formula, positive = formula.arg, False
+            return self.normal_form(formula.arg, binding, not positive, where)
         if isinstance(formula, pddl.Atom):
             atom = self.substitute(formula, binding)
             value = self.truth(atom)
             if value is None:
-                return [(atom, positive)]
-            return [] if value == positive else None
-        raise PddlError(
-            self.problem.name,
-            0,
-            0,
-            f"a conjunction of literals in {where}",
-            type(formula).__name__.lower(),
-        )
+                return [((atom, positive),)]
+            return [()] if value == positive else []
+        if isinstance(formula, pddl.Imply):
+            either = pddl.Or((pddl.Not(formula.antecedent), formula.consequent), formula.at)
+            return self.normal_form(either, binding, positive, where)
+        if isinstance(formula, pddl.And | pddl.Or):
+            every = isinstance(formula, pddl.And) == positive
+            parts = [self.normal_form(f, binding, positive, where) for f in formula.args]
+        elif isinstance(formula, pddl.Forall | pddl.Exists):
+            every = isinstance(formula, pddl.Forall) == positive
+            parts = [
+                self.normal_form(formula.body, {**binding, **values}, positive, where)
+                for values in self.bindings(formula.parameters)
+            ]
+        else:
+            self.fail(formula, f"a condition in {where}")
+        result = _conjoin(parts) if every else _disjoin(parts)
+        if len(result) > MAX_DISJUNCTS:
+            self.fail(formula, f"a condition of at most {MAX_DISJUNCTS} disjuncts in {where}")
+        return result
 
     def effects(self, formula, binding: dict, condition: tuple, where: str):
-        """Ground an effect into (conditional effects, cost)."""
+        """Ground an effect into (conditional effects, cost).
+
+        A ``when`` whose condition is a disjunction becomes one conditional
+        effect per disjunct: the same effect, under each way the condition holds.
+        """
         if isinstance(formula, pddl.And):
             out, cost = [], 0.0
             for part in formula.args:
@@ -155,10 +192,11 @@ class _Grounder:
                 out += sub
             return out, 0.0
         if isinstance(formula, pddl.When):
-            cond = self.conjunction(formula.condition, binding, where)
-            if cond is None:
-                return [], 0.0
-            return self.effects(formula.effect, binding, condition + tuple(cond), where)
+            out = []
+            for disjunct in self.disjuncts(formula.condition, binding, where):
+                sub, _ = self.effects(formula.effect, binding, condition + disjunct, where)
+                out += sub
+            return out, 0.0
         if isinstance(formula, pddl.Increase):
             amount = formula.amount
             if isinstance(amount, pddl.Atom):
@@ -169,9 +207,7 @@ class _Grounder:
             formula, positive = formula.arg, False
         if isinstance(formula, pddl.Atom):
             return [Effect(condition, (self.substitute(formula, binding), positive))], 0.0
-        raise PddlError(
-            self.problem.name, 0, 0, f"an effect in {where}", type(formula).__name__.lower()
-        )
+        self.fail(formula, f"an effect in {where}")
 
     def bindings(self, parameters):
         names = [p for p, _ in parameters]
@@ -185,8 +221,8 @@ class _Grounder:
         for action in self.domain.actions:
             for binding in self.action_bindings(action):
                 where = f"action {action.name}"
-                pre = self.conjunction(action.precondition, binding, where)
-                if pre is None:
+                preconditions = self.disjuncts(action.precondition, binding, where)
+                if not preconditions:
                     continue
                 effects, cost = self.effects(action.effect, binding, (), where)
                 observe = self.substitute(action.observe, binding) if action.observe else None
@@ -197,17 +233,13 @@ class _Grounder:
                 args = tuple(binding[p] for p, _ in action.parameters)
                 if not _has_increase(action.effect):
                     cost = 1.0  # no action costs: every action costs one
-                out.append(
+                name = " ".join([action.name, *args])
+                out += [
                     GroundAction(
-                        " ".join([action.name, *args]),
-                        tuple(dict.fromkeys(pre)),
-                        tuple(effects),
-                        observe,
-                        cost,
-                        action.name,
-                        args,
+                        name, pre, tuple(effects), observe, cost, action.name, args, number
                     )
-                )
+                    for number, pre in enumerate(preconditions)
+                ]
         return out
 
     def action_bindings(self, action: pddl.Action):
@@ -261,13 +293,7 @@ class _Grounder:
             elif isinstance(fact, pddl.Not):
                 continue  # closed world already makes it false
             else:
-                raise PddlError(
-                    self.problem.name,
-                    0,
-                    0,
-                    "a fact, oneof, or or unknown in :init",
-                    type(fact).__name__.lower(),
-                )
+                self.fail(fact, "a fact, oneof, or or unknown in :init")
         known = {a for a in self.known if a not in uncertain}
         return frozenset(known), frozenset(uncertain), tuple(dict.fromkeys(clauses))
 
@@ -276,32 +302,32 @@ class _Grounder:
             return (formula.arg, False)
         if isinstance(formula, pddl.Atom):
             return (formula, True)
-        raise PddlError(
-            self.problem.name,
-            0,
-            0,
-            "a literal in a oneof or or clause",
-            type(formula).__name__.lower(),
-        )
+        self.fail(formula, "a literal in a oneof or or clause")
 
 
 def ground(domain: pddl.Domain, problem: pddl.Problem) -> GroundProblem:
     """Ground ``problem`` over ``domain``.
 
     Raises:
-        PddlError: a construct outside the supported dialect, such as a
-            disjunctive precondition.
+        PddlError: a construct outside the supported dialect, at the form
+            that holds it.
     """
     g = _Grounder(domain, problem)
     actions = g.actions()
     known, uncertain, clauses = g.belief()
-    goal = g.conjunction(problem.goal, {}, ":goal")
-    if goal is None:
-        goal = [(pddl.Atom("goal-is-false"), True)]
+    goal = g.disjuncts(problem.goal, {}, ":goal") or [((pddl.Atom("goal-is-false"), True),)]
     changed = {e.literal[0] for a in actions for e in a.effects}
     static = frozenset(a for a in uncertain if a not in changed)
     return GroundProblem(
-        problem.name, tuple(actions), known, uncertain, clauses, static, tuple(goal), problem.hidden
+        problem.name,
+        tuple(actions),
+        known,
+        uncertain,
+        clauses,
+        static,
+        tuple(goal),
+        problem.hidden,
+        problem.at,
     )
 
 
@@ -323,3 +349,29 @@ def _has_increase(formula) -> bool:
     if isinstance(formula, pddl.Forall | pddl.When):
         return _has_increase(formula.body if isinstance(formula, pddl.Forall) else formula.effect)
     return False
+
+
+def _conjoin(parts: list[list[Conjunction]]) -> list[Conjunction]:
+    """The normal form of a conjunction of normal forms: one pick from each, joined."""
+    result: list[Conjunction] = [()]
+    for part in parts:
+        if not part:
+            return []
+        joined = [a + b for a in result for b in part]
+        result = joined if len(joined) == 1 else _simplified(joined)
+    return _simplified(result)
+
+
+def _disjoin(parts: list[list[Conjunction]]) -> list[Conjunction]:
+    result = _simplified(d for part in parts for d in part)
+    return [()] if () in result else result
+
+
+def _simplified(conjunctions) -> list[Conjunction]:
+    """Each conjunction without repeats, those that contradict themselves dropped."""
+    out = {}
+    for conjunction in conjunctions:
+        literals = dict.fromkeys(conjunction)
+        if not any((atom, not value) in literals for atom, value in literals):
+            out.setdefault(tuple(literals), None)
+    return list(out)

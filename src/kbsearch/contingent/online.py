@@ -134,7 +134,7 @@ def run_online(
         for step in plan:
             if not t.applicable(knowledge, step):
                 break  # the plan no longer fits what is known: replan
-            if step.kind == "infer":
+            if step.kind in ("infer", "goal"):
                 knowledge = t.after(knowledge, step)
                 continue
             action = step.source

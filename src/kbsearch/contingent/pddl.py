@@ -9,6 +9,29 @@ and ``unknown`` in ``:init``, and ``:hidden`` initial states.
 from dataclasses import dataclass, field
 from typing import Union
 
+from kbsearch.errors import PddlError
+
+
+@dataclass(frozen=True)
+class Where:
+    """Where a form stands in its file: for error messages, never for equality."""
+
+    source: str
+    line: int
+    column: int
+
+
+def _at():
+    return field(default=None, compare=False, repr=False)
+
+
+def error(at: "Where | None", fallback: str, expected: str, found: str) -> PddlError:
+    """A PddlError at ``at``, or naming only ``fallback`` when the form has no place
+    (it was built by a program, not read from a file)."""
+    if at is None:
+        return PddlError(fallback, 0, 0, expected, found)
+    return PddlError(at.source, at.line, at.column, expected, found)
+
 
 @dataclass(frozen=True)
 class Atom:
@@ -16,6 +39,7 @@ class Atom:
 
     predicate: str
     args: tuple[str, ...] = ()
+    at: Where | None = _at()
 
     def __str__(self) -> str:
         return f"({' '.join((self.predicate, *self.args))})"
@@ -24,34 +48,40 @@ class Atom:
 @dataclass(frozen=True)
 class Not:
     arg: "Formula"
+    at: Where | None = _at()
 
 
 @dataclass(frozen=True)
 class And:
     args: tuple["Formula", ...]
+    at: Where | None = _at()
 
 
 @dataclass(frozen=True)
 class Or:
     args: tuple["Formula", ...]
+    at: Where | None = _at()
 
 
 @dataclass(frozen=True)
 class Imply:
     antecedent: "Formula"
     consequent: "Formula"
+    at: Where | None = _at()
 
 
 @dataclass(frozen=True)
 class Exists:
     parameters: tuple[tuple[str, str], ...]  # (?variable, type)
     body: "Formula"
+    at: Where | None = _at()
 
 
 @dataclass(frozen=True)
 class Forall:
     parameters: tuple[tuple[str, str], ...]
     body: "Formula"
+    at: Where | None = _at()
 
 
 @dataclass(frozen=True)
@@ -60,6 +90,7 @@ class When:
 
     condition: "Formula"
     effect: "Formula"
+    at: Where | None = _at()
 
 
 @dataclass(frozen=True)
@@ -68,6 +99,7 @@ class Increase:
 
     fluent: Atom
     amount: float | Atom
+    at: Where | None = _at()
 
 
 @dataclass(frozen=True)
@@ -75,6 +107,7 @@ class OneOf:
     """Exactly one of the formulas holds initially."""
 
     args: tuple["Formula", ...]
+    at: Where | None = _at()
 
 
 @dataclass(frozen=True)
@@ -82,6 +115,7 @@ class Unknown:
     """Nothing is known of the atom initially."""
 
     atom: Atom
+    at: Where | None = _at()
 
 
 @dataclass(frozen=True)
@@ -90,6 +124,7 @@ class Assign:
 
     fluent: Atom
     value: float
+    at: Where | None = _at()
 
 
 Formula = Union[Atom, Not, And, Or, Imply, Exists, Forall, When, Increase, OneOf, Unknown, Assign]  # noqa: UP007
@@ -105,6 +140,7 @@ class Action:
     precondition: Formula = TRUE
     effect: Formula = TRUE
     observe: Atom | None = None
+    at: Where | None = _at()
 
 
 @dataclass(frozen=True)
@@ -127,6 +163,7 @@ class Problem:
     goal: Formula
     hidden: tuple[frozenset[Atom], ...] = field(default=())  # true atoms of each hidden state
     metric: str | None = None  # "minimize (total-cost)" when given
+    at: Where | None = _at()  # the problem's (define ...)
 
 
 def atoms(formula) -> list[Atom]:

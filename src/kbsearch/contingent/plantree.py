@@ -27,6 +27,7 @@ class PlanNode:
     if_true: int | None = None  # observe: the branch when the atom holds
     if_false: int | None = None
     reason: str = ""  # replan: why
+    disjunct: int = 0  # act and observe: which ground action of the name (GroundAction.disjunct)
 
 
 @dataclass
@@ -122,16 +123,21 @@ class _Builder:
         for i, step in enumerate(plan):
             if not self.t.applicable(knowledge, step):
                 return link(self.solve(knowledge))
-            if step.kind == "infer":
+            if step.kind in ("infer", "goal"):
                 knowledge = self.t.after(knowledge, step)
             elif step.kind == "act":
-                node = self.new("act", action=step.source.name)
+                node = self.new("act", action=step.source.name, disjunct=step.source.disjunct)
                 link(node.id)
                 last = node.id
                 knowledge = self.t.after(knowledge, step)
             else:
                 atom = step.source.observe
-                node = self.new("observe", action=step.source.name, atom=str(atom))
+                node = self.new(
+                    "observe",
+                    action=step.source.name,
+                    atom=str(atom),
+                    disjunct=step.source.disjunct,
+                )
                 link(node.id)
                 expected = self.t.expects(knowledge, step)
                 assumed = self.t.sensed(knowledge, step, expected)
@@ -169,7 +175,7 @@ class Validation:
 def validate(tree: PlanTree, translation: Translation, states) -> Validation:
     """Run the plan in each full initial state; report where it fails."""
     problem = translation.problem
-    index = {a.name: a for a in problem.actions}
+    index = {a.key: a for a in problem.actions}
     failures = []
     for number, state in enumerate(states):
         node = tree.nodes[tree.root]
@@ -181,7 +187,7 @@ def validate(tree: PlanTree, translation: Translation, states) -> Validation:
             if node.kind == "replan":
                 failures.append(f"state {number}: reached a replan leaf ({node.reason})")
                 break
-            action = index[node.action]
+            action = index[node.action, node.disjunct]
             if node.kind == "act":
                 if not execution.applicable(state, action):
                     failures.append(f"state {number}: {action.name} is not applicable")
@@ -212,7 +218,7 @@ def run_tree(tree: PlanTree, translation: Translation, environment) -> TreeRun:
     Args:
         environment: a :class:`kbsearch.contingent.execution.Environment`.
     """
-    index = {a.name: a for a in translation.problem.actions}
+    index = {a.key: a for a in translation.problem.actions}
     node, trace = tree.nodes[tree.root], []
     while True:
         if node.kind == "goal":
@@ -221,7 +227,7 @@ def run_tree(tree: PlanTree, translation: Translation, environment) -> TreeRun:
             return TreeRun("replan", len(trace), tuple(trace), node.reason)
         if environment.finished():
             return TreeRun("stopped", len(trace), tuple(trace))
-        action = index[node.action]
+        action = index[node.action, node.disjunct]
         if node.kind == "act":
             if not environment.act(action):
                 trace.append(f"{action.name} -> failed")

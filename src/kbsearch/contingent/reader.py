@@ -40,6 +40,9 @@ class _Reader:
         line, column = getattr(at, "line", 0), getattr(at, "column", 0)
         raise PddlError(self.source, line, column, expected, found or _show(at))
 
+    def where(self, item) -> pddl.Where:
+        return pddl.Where(self.source, item.line, item.column)
+
     def symbol(self, item, expected: str) -> Symbol:
         if not isinstance(item, Symbol):
             self.fail(item, expected)
@@ -86,7 +89,7 @@ class _Reader:
             self.fail(item, expected)
         name = self.symbol(item[0], "a predicate name")
         args = [self.symbol(a, "an argument name or ?variable") for a in item[1:]]
-        return pddl.Atom(str(name), tuple(map(str, args)))
+        return pddl.Atom(str(name), tuple(map(str, args)), self.where(item))
 
     def formula(self, item, init: bool = False) -> pddl.Formula:
         item = self.slist(item, "a formula in parentheses")
@@ -95,43 +98,43 @@ class _Reader:
         head = item[0]
         if isinstance(head, SList):
             self.fail(head, "a predicate name or a connective")
-        args = item[1:]
+        args, at = item[1:], self.where(item)
         if head == "and":
-            return pddl.And(tuple(self.formula(a, init) for a in args))
+            return pddl.And(tuple(self.formula(a, init) for a in args), at)
         if head == "or":
-            return pddl.Or(tuple(self.formula(a, init) for a in args))
+            return pddl.Or(tuple(self.formula(a, init) for a in args), at)
         if head == "not":
             if len(args) != 1:
                 self.fail(item, "(not FORMULA)")
-            return pddl.Not(self.formula(args[0], init))
+            return pddl.Not(self.formula(args[0], init), at)
         if head == "imply":
             if len(args) != 2:
                 self.fail(item, "(imply FORMULA FORMULA)")
-            return pddl.Imply(self.formula(args[0]), self.formula(args[1]))
+            return pddl.Imply(self.formula(args[0]), self.formula(args[1]), at)
         if head in ("exists", "forall"):
             if len(args) != 2:
                 self.fail(item, f"({head} (?VAR - TYPE ...) FORMULA)")
             params = self.typed_list(self.slist(args[0], "a parameter list"), "a ?variable")
             kind = pddl.Exists if head == "exists" else pddl.Forall
-            return kind(params, self.formula(args[1], init))
+            return kind(params, self.formula(args[1], init), at)
         if head == "when":
             if len(args) != 2:
                 self.fail(item, "(when CONDITION EFFECT)")
-            return pddl.When(self.formula(args[0]), self.formula(args[1]))
+            return pddl.When(self.formula(args[0]), self.formula(args[1]), at)
         if head == "increase":
             if len(args) != 2:
                 self.fail(item, "(increase (total-cost) AMOUNT)")
-            return pddl.Increase(self.atom(args[0]), self.amount(args[1]))
+            return pddl.Increase(self.atom(args[0]), self.amount(args[1]), at)
         if init and head == "oneof":
-            return pddl.OneOf(tuple(self.formula(a, init) for a in args))
+            return pddl.OneOf(tuple(self.formula(a, init) for a in args), at)
         if init and head == "unknown":
             if len(args) != 1:
                 self.fail(item, "(unknown ATOM)")
-            return pddl.Unknown(self.atom(args[0]))
+            return pddl.Unknown(self.atom(args[0]), at)
         if init and head == "=" and args and isinstance(args[0], SList):
             if len(args) != 2:
                 self.fail(item, "(= (FUNCTION ARG...) NUMBER)")
-            return pddl.Assign(self.atom(args[0]), self.number(args[1]))
+            return pddl.Assign(self.atom(args[0]), self.number(args[1]), at)
         if head in ("oneof", "unknown"):
             self.fail(head, "a formula (oneof and unknown belong in :init)")
         return self.atom(item)
@@ -197,7 +200,7 @@ class _Reader:
             functions,
             tuple(actions),
         )
-        self.check_domain(result, top)
+        self.check_domain(result)
         return result
 
     def action(self, section: SList) -> pddl.Action:
@@ -218,32 +221,35 @@ class _Reader:
         pre = self.formula(fields[":precondition"]) if fields[":precondition"] else pddl.TRUE
         eff = self.formula(fields[":effect"]) if fields[":effect"] else pddl.TRUE
         observe = self.atom(fields[":observe"]) if fields[":observe"] else None
-        return pddl.Action(str(name), params, pre, eff, observe)
+        return pddl.Action(str(name), params, pre, eff, observe, self.where(section))
 
-    def check_domain(self, domain: pddl.Domain, top: SList) -> None:
+    def check_domain(self, domain: pddl.Domain) -> None:
         for action in domain.actions:
             names = {p for p, _ in action.parameters}
             for part in (action.precondition, action.effect, action.observe):
                 for atom in pddl.atoms(part):
                     self.check_atom(
-                        domain, atom, names | set(domain.constants), top, f"action {action.name}"
+                        domain, atom, names | set(domain.constants), f"action {action.name}"
                     )
 
-    def check_atom(self, domain, atom, names, top, where) -> None:
+    def check_atom(self, domain, atom, names, where) -> None:
         if atom.predicate == "=" or atom.predicate in domain.functions:
             return
         if atom.predicate not in domain.predicates:
-            self.fail(top, f"a declared predicate in {where}", str(atom))
+            raise pddl.error(atom.at, self.source, f"a declared predicate in {where}", str(atom))
         if len(atom.args) != len(domain.predicates[atom.predicate]):
-            self.fail(
-                top,
+            raise pddl.error(
+                atom.at,
+                self.source,
                 f"{len(domain.predicates[atom.predicate])} arguments of "
                 f"{atom.predicate} in {where}",
                 str(atom),
             )
         for arg in atom.args:
             if arg not in names and not _is_bound_variable(arg):
-                self.fail(top, f"a parameter, constant or object in {where}", arg)
+                raise pddl.error(
+                    atom.at, self.source, f"a parameter, constant or object in {where}", arg
+                )
 
     # ---- problem -------------------------------------------------------------------
 
@@ -264,6 +270,8 @@ class _Reader:
                     fact = self.formula(item, init=True)
                     init += fact.args if isinstance(fact, pddl.And) else [fact]
             elif key == ":goal":
+                if len(section) > 2:
+                    self.fail(section[2], "one goal formula (join them with and)")
                 goal = self.formula(section[1]) if len(section) > 1 else pddl.TRUE
             elif key == ":hidden":
                 hidden.append(frozenset(self.atom(a) for a in section[1:]))
@@ -284,11 +292,18 @@ class _Reader:
             names = set(objects) | set(domain.constants)
             for fact in init:
                 for atom in pddl.atoms(fact):
-                    self.check_atom(domain, atom, names, top, ":init")
+                    self.check_atom(domain, atom, names, ":init")
             for atom in pddl.atoms(goal):
-                self.check_atom(domain, atom, names, top, ":goal")
+                self.check_atom(domain, atom, names, ":goal")
         return pddl.Problem(
-            str(name), domain_name or "", objects, tuple(init), goal, tuple(hidden), metric
+            str(name),
+            domain_name or "",
+            objects,
+            tuple(init),
+            goal,
+            tuple(hidden),
+            metric,
+            self.where(top),
         )
 
 
@@ -315,10 +330,11 @@ def _read(path: Path) -> tuple[str, SList]:
     except OSError as error:
         raise PddlError(str(path), 0, 0, "a readable file", error.strerror or str(error)) from None
     except UnicodeDecodeError as error:
+        before = error.object[: error.start]
         raise PddlError(
             str(path),
-            0,
-            0,
+            before.count(b"\n") + 1,
+            error.start - (before.rfind(b"\n") + 1) + 1,
             "a text file",
             f"a byte {error.object[error.start]:#x} that is not UTF-8",
         ) from None
@@ -352,6 +368,7 @@ def read_problem(
             problem.goal,
             problem.hidden + states,
             problem.metric,
+            problem.at,
         )
     return problem
 

@@ -40,7 +40,10 @@ def parse(text: str, source: str) -> SList:
 
     Raises:
         PddlError: unbalanced parentheses or text after the expression, with
-            the file, line and column.
+            the file, line and column. A list left open is reported where it
+            opens: the first list that a later line, indented as far or less,
+            opened a form beside (where its author meant it to end), else the
+            innermost one still open.
     """
     line_starts = [0] + [m.end() for m in re.finditer("\n", text)]
 
@@ -49,8 +52,10 @@ def parse(text: str, source: str) -> SList:
         return line, offset - line_starts[line - 1] + 1
 
     stack: list[SList] = []
+    indents: list[int] = []  # of each open list, the column its line starts at
+    suspect: SList | None = None  # the first list a line indented like it opened beside
     top: SList | None = None
-    pos = 0
+    pos, line_indent, last_line = 0, 0, 0
     for match in _TOKEN.finditer(text):
         if match.start() != pos:
             break
@@ -60,6 +65,9 @@ def parse(text: str, source: str) -> SList:
             continue
         start = match.start(2) if opening else match.start(3) if closing else match.start(4)
         line, column = where(start)
+        first_on_line = line != last_line
+        if first_on_line:
+            line_indent, last_line = column, line
         if top is not None and not stack:
             raise PddlError(source, line, column, "end of file", text[start : start + 20])
         if opening:
@@ -67,11 +75,18 @@ def parse(text: str, source: str) -> SList:
                 raise PddlError(
                     source, line, column, f"lists nested at most {MAX_DEPTH} deep", "'('"
                 )
+            if first_on_line and suspect is None:
+                for open_list, indent in zip(stack[:0:-1], indents[:0:-1], strict=True):
+                    if open_list.line < line and indent >= column:
+                        suspect = open_list
+                        break
             stack.append(SList(line=line, column=column))
+            indents.append(line_indent)
         elif closing:
             if not stack:
                 raise PddlError(source, line, column, "an expression", "')'")
             done = stack.pop()
+            indents.pop()
             if stack:
                 stack[-1].append(done)
             else:
@@ -81,12 +96,12 @@ def parse(text: str, source: str) -> SList:
                 raise PddlError(source, line, column, "'('", repr(atom))
             stack[-1].append(Symbol(atom.lower(), line, column))
     if stack:
-        line, column = where(len(text))
+        unclosed = suspect or stack[-1]
         raise PddlError(
             source,
-            line,
-            column,
-            f"')' to close the list opened at {stack[-1].line}:{stack[-1].column}",
+            unclosed.line,
+            unclosed.column,
+            "')' to close this list",
             "end of file",
         )
     if top is None:

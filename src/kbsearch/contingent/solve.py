@@ -11,7 +11,7 @@ import logging
 import multiprocessing
 import time
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -21,9 +21,10 @@ from kbsearch.contingent.grounding import ground
 from kbsearch.contingent.online import Replanner, run_online
 from kbsearch.contingent.plantree import build_plan_tree, validate
 from kbsearch.contingent.reader import read_domain, read_problem
+from kbsearch.contingent.replay import Simulator, replay_trace, replay_tree
 from kbsearch.contingent.translation import translate, write_domain, write_problem
 from kbsearch.contingent.worlds import WorldsTranslation, needs_worlds
-from kbsearch.errors import PddlError, PlannerError
+from kbsearch.errors import PlannerError
 from kbsearch.files import write_text_atomically
 
 _log = logging.getLogger(__name__)
@@ -46,6 +47,8 @@ class Summary:
     plan_nodes: int
     time_s: float
     planner_s: float
+    validated: bool | None = None  # replayed by kbsearch.contingent.replay; None: not asked
+    validation_failure: str = ""  # the first failing run or branch, and its step
 
     def as_dict(self) -> dict:
         return dict(self.__dict__)
@@ -110,6 +113,7 @@ def solve_files(
     rng: np.random.Generator | None = None,
     validation_samples: int = 200,
     jobs: int = 1,
+    check: bool = False,
 ) -> Summary:
     """Read, compile and solve a contingent problem.
 
@@ -117,13 +121,17 @@ def solve_files(
         planner: a back end from :mod:`kbsearch.contingent.planners`.
         rng: draws hidden states when none are listed, and validation samples.
         jobs: processes for the online runs (offline mode plans in one).
+        check: replay every run (online) or the plan in every state it was
+            validated in (offline) with :mod:`kbsearch.contingent.replay`,
+            apart from the planner's own bookkeeping.
     """
     if mode not in ("online", "offline"):
-        raise PddlError(str(problem_file), 0, 0, "mode online or offline", mode)
+        raise ValueError(f"mode is online or offline, not {mode!r}")
     rng = rng if rng is not None else np.random.default_rng(0)
     start = time.perf_counter()
     domain = read_domain(domain_file)
-    ground_problem = ground(domain, read_problem(problem_file, domain, hidden_file))
+    problem = read_problem(problem_file, domain, hidden_file)
+    ground_problem = ground(domain, problem)
     translation = compile_problem(ground_problem)
     states = hidden_states(ground_problem, max_hidden, rng)
     task, task_start = translation.classical(translation.initial())
@@ -199,8 +207,31 @@ def solve_files(
             time.perf_counter() - start,
             tree.planner_s,
         )
+    if check:
+        simulator = Simulator(domain, problem)
+        if mode == "online":
+            verdicts = [
+                replay_trace(simulator, h, r.trace) for h, r in zip(states, runs, strict=True)
+            ]
+        else:
+            plan = json.loads(tree.to_json())
+            verdicts = [replay_tree(simulator, s & ground_problem.uncertain, plan) for s in full]
+        summary = _with_verdicts(summary, verdicts, mode)
+        log.append(
+            "replayed: "
+            + ("valid" if summary.validated else f"NOT valid: {summary.validation_failure}")
+        )
     if out is not None:
         write_text_atomically(out / "log.txt", "\n".join(log) + "\n")
     for line in log:
         _log.info(line)
     return summary
+
+
+def _with_verdicts(summary: Summary, verdicts, mode: str) -> Summary:
+    """The summary with the replays' verdict: valid when every one is."""
+    what = "hidden state" if mode == "online" else "state"
+    failures = [f"{what} {n}: {v.failure}" for n, v in enumerate(verdicts) if not v.valid]
+    valid = bool(verdicts) and not failures
+    failure = failures[0] if failures else "" if verdicts else "nothing to replay"
+    return replace(summary, validated=valid, validation_failure=failure)

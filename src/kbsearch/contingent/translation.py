@@ -7,13 +7,16 @@ C), the loss of ``K not L``. A sensing action that observes p becomes two
 *assumption* actions, each committing to one outcome: the plan is optimistic
 and is repaired by replanning when an assumption is contradicted. The
 initial belief's clauses over static atoms become *inference* actions
-(unit resolution), so that knowledge follows from what was observed.
+(unit resolution), so that knowledge follows from what was observed. A
+disjunctive goal gets one *goal* action per disjunct, each making a fresh
+fluent true, and the compiled goal is that fluent.
 """
 
 import re
 from dataclasses import dataclass
 from functools import cached_property
 
+from kbsearch.contingent import pddl
 from kbsearch.contingent.grounding import GroundAction, GroundProblem, Literal
 
 KFluent = Literal  # K (atom, value): the atom is known to have that value
@@ -25,9 +28,10 @@ class KAction:
     """An action of the compiled problem.
 
     Attributes:
-        kind: ``act`` (a domain action), ``assume`` (a sensing outcome) or
-            ``infer`` (unit resolution on a static clause).
-        source: the ground action it comes from (None for ``infer``).
+        kind: ``act`` (a domain action), ``assume`` (a sensing outcome),
+            ``infer`` (unit resolution on a static clause) or ``goal`` (one
+            disjunct of the goal holds; it changes nothing in the world).
+        source: the ground action it comes from (None for ``infer`` and ``goal``).
         assumed: for ``assume``, the literal the plan commits to seeing.
     """
 
@@ -52,6 +56,7 @@ class Translation:
     actions: tuple[KAction, ...]
     fluents: tuple[KFluent, ...]
     cost_scale: int  # compiled costs are round(cost * cost_scale)
+    goal: tuple[KFluent, ...]  # of the compiled task
 
     def by_name(self) -> dict[str, KAction]:
         return {a.name: a for a in self.actions}
@@ -67,10 +72,6 @@ class Translation:
                     touching.setdefault(negate(lit), []).append(clause)
         return touching
 
-    @property
-    def goal(self) -> tuple[KFluent, ...]:
-        return self.problem.goal
-
     def initial(self) -> Knowledge:
         return initial_knowledge(self)
 
@@ -82,7 +83,9 @@ class Translation:
         return holds(knowledge, step.precondition)
 
     def after(self, knowledge: Knowledge, step: KAction) -> Knowledge:
-        """The knowledge after an ``act`` or ``infer`` step."""
+        """The knowledge after an ``act``, ``infer`` or ``goal`` step."""
+        if step.kind == "goal":
+            return knowledge
         after = progress(knowledge, step)
         return propagate(self, after, after - knowledge)
 
@@ -96,7 +99,27 @@ class Translation:
         return propagate(self, knowledge | {seen}, (seen,))
 
     def goal_known(self, knowledge: Knowledge) -> bool:
-        return goal_known(self, knowledge)
+        return any(all(lit in knowledge for lit in d) for d in self.problem.goal)
+
+
+#: the fluent a goal action makes true (its name is no PDDL name, so no domain's)
+GOAL_REACHED = pddl.Atom("kbsearch goal reached")
+
+
+def goal_actions(disjuncts, names: "UniqueNames", reached: Literal, tag=lambda lit: lit):
+    """One ``goal`` action per disjunct of the goal, each making ``reached`` true."""
+    return [
+        KAction(
+            names.new(f"goal {number}"),
+            "goal",
+            None,
+            None,
+            tuple((tag(lit), True) for lit in disjunct),
+            (((), reached, True),),
+            0,
+        )
+        for number, disjunct in enumerate(disjuncts)
+    ]
 
 
 def negate(literal: Literal) -> Literal:
@@ -151,12 +174,19 @@ def translate(problem: GroundProblem) -> Translation:
             actions.append(
                 KAction(name, "infer", None, lit, rest + ((lit, False),), (((), lit, True),), 0)
             )
-    fluents = {lit for lit in problem.goal}
+    if len(problem.goal) == 1:
+        goal = problem.goal[0]
+    else:
+        goal = ((GOAL_REACHED, True),)
+        actions += goal_actions(problem.goal, names, goal[0])
+    fluents = set(goal)
     for a in actions:
         fluents |= {f for f, _ in a.precondition}
         for cond, f, _ in a.effects:
             fluents |= {c for c, _ in cond} | {f}
-    return Translation(problem, tuple(actions), tuple(sorted(fluents, key=_literal_text)), scale)
+    return Translation(
+        problem, tuple(actions), tuple(sorted(fluents, key=_literal_text)), scale, goal
+    )
 
 
 # ---- knowledge ------------------------------------------------------------------------
@@ -204,10 +234,6 @@ def progress(knowledge: Knowledge, action: KAction) -> Knowledge:
         if holds(knowledge, cond):
             (adds if add else deletes).add(fluent)
     return frozenset((knowledge - deletes) | adds)
-
-
-def goal_known(t, knowledge: Knowledge) -> bool:
-    return all(lit in knowledge for lit in t.goal)
 
 
 # ---- PDDL ----------------------------------------------------------------------------

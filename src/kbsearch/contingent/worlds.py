@@ -19,12 +19,21 @@ Geffner) and SDR (Shani and Brafman):
 """
 
 from dataclasses import dataclass
+from functools import lru_cache, partial
 from typing import NamedTuple
 
 from kbsearch.contingent import execution, pddl
 from kbsearch.contingent.execution import State
 from kbsearch.contingent.grounding import GroundProblem, Literal
-from kbsearch.contingent.translation import KAction, Knowledge, UniqueNames, cost_scale, negate
+from kbsearch.contingent.translation import (
+    GOAL_REACHED,
+    KAction,
+    Knowledge,
+    UniqueNames,
+    cost_scale,
+    goal_actions,
+    negate,
+)
 from kbsearch.errors import PlannerError
 
 MAX_WORLDS = 512  # a belief with more states is not listed
@@ -78,10 +87,16 @@ class WorldsTranslation:
             lit[0] for a in problem.actions for e in a.effects for lit in (*e.condition, e.literal)
         }
         atoms |= {a.observe for a in problem.actions if a.observe is not None}
-        atoms |= {lit[0] for lit in problem.goal} | problem.known | problem.uncertain
+        goal = {lit for disjunct in problem.goal for lit in disjunct}
+        atoms |= {lit[0] for lit in goal} | problem.known | problem.uncertain
         self.atoms = tuple(sorted(atoms, key=str))
         preconditions = {lit for a in problem.actions for lit in a.precondition}
-        self.needed = tuple(sorted({*problem.goal, *preconditions}, key=str))
+        self.needed = tuple(sorted(goal | preconditions, key=str))
+        self.settable = frozenset(e.literal for a in problem.actions for e in a.effects)
+        # Goal literals that no action can restore: a world where one is lost is doomed.
+        self.lasting = tuple(
+            lit for lit in problem.goal[0] if len(problem.goal) == 1 and lit not in self.settable
+        )
         self.tasks: dict[tuple[State, ...], CopiesTask] = {}
         self.failed: dict[Belief, list[State]] = {}  # where a plan from a belief broke
 
@@ -92,12 +107,28 @@ class WorldsTranslation:
         return Belief(min(states, key=_order), states)
 
     def applicable(self, belief: Belief, step: KAction) -> bool:
+        """Whether the step can be taken in every state of the belief, and dooms none
+        of them (loses a goal literal that no action restores)."""
+        if step.kind == "goal":
+            return self.goal_known(belief)
         broken = [s for s in belief.states if not execution.applicable(s, step.source)]
+        broken += [
+            s
+            for s in belief.states
+            if s not in broken
+            and not self.doomed(s)
+            and self.doomed(execution.apply(s, step.source))
+        ]
         if broken:
             self.failed.setdefault(belief, []).append(min(broken, key=_order))
         return not broken
 
+    def doomed(self, state: State) -> bool:
+        return any((atom in state) != value for atom, value in self.lasting)
+
     def after(self, belief: Belief, step: KAction) -> Belief:
+        if step.kind == "goal":
+            return belief
         action = step.source
         return Belief(
             execution.apply(belief.assumed, action),
@@ -143,8 +174,12 @@ def _order(state: State) -> tuple[str, ...]:
 
 
 def _tagged(literal: Literal, copy: int) -> Literal:
-    atom, value = literal
-    return (pddl.Atom(atom.predicate, (*atom.args, f"world{copy}")), value)
+    return (_copy_of(literal[0], copy), literal[1])
+
+
+@lru_cache(maxsize=1 << 16)
+def _copy_of(atom: pddl.Atom, copy: int) -> pddl.Atom:
+    return pddl.Atom(atom.predicate, (*atom.args, f"world{copy}"))
 
 
 def _dead(copy: int) -> Literal:
@@ -152,28 +187,49 @@ def _dead(copy: int) -> Literal:
 
 
 def _copies_task(t: WorldsTranslation, sample: tuple[State, ...]) -> CopiesTask:
-    """Copy 0 is ``sample[0]``, the assumed world; copy i + 1 is ``sample[i]``."""
+    """Copy 0 is ``sample[0]``, the assumed world; copy i + 1 is ``sample[i]``.
+
+    What cannot change is left out: a literal true in a copy's start that no
+    effect can make false is not asked for in that copy's preconditions, goal
+    or kill, and an effect whose condition can never hold there is not
+    written. Without this the task grows with the square of the problem
+    (medical's tests each kill a copy by setting its every goal literal).
+    """
     copies = range(len(sample) + 1)
+    states = (sample[0], *sample)
     names, scale = UniqueNames(), cost_scale(t.problem)
+
+    # the literals of each copy that hold from its start to any end
+    fixed = [
+        {(a, a in state) for a in t.atoms} - {negate(lit) for lit in t.settable} for state in states
+    ]
+
+    def tagged(literals, i: int) -> tuple:
+        return tuple((_tagged(lit, i), True) for lit in literals if lit not in fixed[i])
+
+    kills = {i: [_dead(i), *(f for f, _ in tagged(t.needed, i))] for i in copies[1:]}
+    lasting = {i: tagged(t.lasting, i) for i in copies[1:]}  # a doomed copy is never let off
     actions = []
     for action in t.problem.actions:
-        pre = tuple((_tagged(lit, i), True) for i in copies for lit in action.precondition)
+        pre = tuple(f for i in copies for f in tagged(action.precondition, i))
         effects = []
         if action.observe is not None:
             for i in copies[1:]:
-                kill = [_dead(i), *(_tagged(lit, i) for lit in t.needed)]
                 for value in (True, False):
                     disagree = (
                         (_tagged((action.observe, value), 0), True),
                         (_tagged((action.observe, not value), i), True),
+                        *lasting[i],
                     )
-                    effects += [(disagree, f, True) for f in kill]
+                    effects += [(disagree, f, True) for f in kills[i]]
             kind, name = "assume", f"sense {action.name}"
         else:
             for i in copies:
                 alive = ((_dead(i), False),) if i else ()
                 for effect in action.effects:
-                    condition = tuple((_tagged(c, i), True) for c in effect.condition)
+                    if any(negate(c) in fixed[i] for c in effect.condition):
+                        continue  # it cannot fire in this copy
+                    condition = tagged(effect.condition, i)
                     effects.append((condition, _tagged(effect.literal, i), True))
                     effects.append((condition + alive, _tagged(negate(effect.literal), i), False))
             kind, name = "act", f"act {action.name}"
@@ -181,8 +237,13 @@ def _copies_task(t: WorldsTranslation, sample: tuple[State, ...]) -> CopiesTask:
         actions.append(KAction(names.new(name), kind, action, None, pre, tuple(effects), cost))
     fluents = [_tagged((atom, v), i) for i in copies for atom in t.atoms for v in (True, False)]
     fluents += [_dead(i) for i in copies[1:]]
-    goal = tuple(_tagged(lit, i) for i in copies for lit in t.problem.goal)
-    states = (sample[0], *sample)
+    if len(t.problem.goal) == 1:
+        goal = tuple(f for i in copies for f, _ in tagged(t.problem.goal[0], i))
+    else:  # each copy reaches one of the goal's disjuncts
+        goal = tuple(_tagged((GOAL_REACHED, True), i) for i in copies)
+        for i in copies:
+            actions += goal_actions(t.problem.goal, names, goal[i], partial(_tagged, copy=i))
+        fluents += goal
     start = frozenset(
         _tagged((atom, atom in state), i) for i, state in enumerate(states) for atom in t.atoms
     )
