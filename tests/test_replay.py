@@ -154,3 +154,26 @@ def test_validation_reports_a_planner_fault(own, monkeypatch):
     )
     assert summary.solved and summary.validated is False
     assert summary.validation_failure.startswith("hidden state 0: step ")
+
+
+def test_a_treatment_that_can_kill_is_given_only_once_the_illness_is_known(own, tmp_path):
+    """medical: a treatment given blind kills in every world but one. The worlds planner
+    must not doom a world it has not ruled out, and its compiled task must not grow with
+    the square of the illnesses (each test once copied every goal literal per world)."""
+    summary = solve_files(
+        *files(own, "medical/medical-8"), planner=FastDownward(), out=tmp_path, check=True
+    )
+    assert summary.solved and summary.validated, summary.validation_failure
+    for run in json.loads((tmp_path / "runs.json").read_text()):
+        treated = [step for step in run["trace"] if step.startswith("treat")]
+        assert len(treated) == 1
+        ill = treated[0].split()[1]
+        assert f"test {ill} -> yes" in run["trace"] or all(
+            f"test i{k} -> no" in run["trace"] for k in range(1, 9) if f"i{k}" != ill
+        )
+    small = (tmp_path / "compiled-domain.pddl").stat().st_size
+    from kbsearch.contingent.families import write_instance
+
+    big = write_instance(tmp_path / "big", "medical", 32, max_hidden=1)
+    solve_files(big / "d.pddl", big / "p.pddl", planner=FastDownward(), max_hidden=1, out=big)
+    assert (big / "compiled-domain.pddl").stat().st_size < 6 * small  # 4 x the illnesses

@@ -28,33 +28,39 @@ class OnlineRun:
     reason: str = ""  # why it stopped, when it did not reach the goal
 
 
+KEEP_TASKS = 16  # compiled tasks whose text is kept, the most recently used
+
+
 class Replanner:
     """Plans from a knowledge state, reusing the compiled task's text.
 
     A planner that reads Fast Downward's own format (``solve_sas``) gets it;
     any other gets PDDL. Plans are kept by the task and state they start
-    from, so runs on several hidden states share the planner calls they
-    have in common (the first call of every run, at least).
+    from (``plan_key``), so runs on several hidden states share the planner
+    calls they have in common (the first call of every run, at least). The
+    texts, which are large, are kept for the last tasks compiled only.
     """
 
     def __init__(self, translation, planner):
         self.translation, self.planner = translation, planner
         self.calls, self.seconds = 0, 0.0
-        self.texts: dict[int, tuple] = {}  # id(task) -> (task, its SAS or domain text)
-        self.plans: dict[tuple[int, Knowledge], list] = {}
+        self.texts: dict = {}  # task.key -> (its SAS or domain text, its actions by name)
+        self.plans: dict = {}  # translation.plan_key(knowledge) -> plan
 
     def plan(self, knowledge) -> list:
-        task, start = self.translation.classical(knowledge)
-        if id(task) not in self.texts:
-            text = SasTask(task) if hasattr(self.planner, "solve_sas") else write_domain(task)
-            self.texts[id(task)] = (task, text, task.by_name())
-        if (id(task), start) not in self.plans:
-            self.plans[id(task), start] = self._plan(task, start)
-        return self.plans[id(task), start]
+        key = self.translation.plan_key(knowledge)
+        if key not in self.plans:
+            self.plans[key] = self._plan(*self.translation.classical(knowledge))
+        return self.plans[key]
 
     def _plan(self, task, start: Knowledge) -> list:
         self.calls += 1
-        _, text, actions = self.texts[id(task)]
+        if task.key not in self.texts:
+            text = SasTask(task) if hasattr(self.planner, "solve_sas") else write_domain(task)
+            self.texts[task.key] = (text, task.by_name())
+            while len(self.texts) > KEEP_TASKS:
+                del self.texts[next(iter(self.texts))]
+        text, actions = self.texts[task.key]
         if isinstance(text, SasTask):
             result = self.planner.solve_sas(text.text(start))
         else:

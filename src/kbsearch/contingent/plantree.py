@@ -91,7 +91,7 @@ class _Builder:
             return self.goal
         if knowledge in self.solved:
             return self.solved[knowledge]
-        task = id(self.t.classical(knowledge)[0])  # a failed plan may change the task
+        task = self.t.plan_key(knowledge)  # a failed plan may change the task
         if (knowledge, task) in self.open:
             return self.new("replan", reason="the plan returns to a state it started from").id
         if self.replanner.calls >= self.max_calls or len(self.nodes) >= self.max_nodes:

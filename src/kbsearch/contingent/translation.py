@@ -61,6 +61,15 @@ class Translation:
     def by_name(self) -> dict[str, KAction]:
         return {a.name: a for a in self.actions}
 
+    @property
+    def key(self) -> str:
+        """What names the classical task (a K(P) translation is its only one)."""
+        return self.problem.name
+
+    def plan_key(self, knowledge: Knowledge) -> Knowledge:
+        """What the plan from ``knowledge`` depends on: the task is always this one."""
+        return knowledge
+
     @cached_property
     def touching(self) -> dict:
         """Each literal's static clauses that hold its negation: learning the literal

@@ -38,6 +38,7 @@ from kbsearch.errors import PlannerError
 
 MAX_WORLDS = 512  # a belief with more states is not listed
 SAMPLE = 8  # worlds besides the assumed one in each compiled task
+KEEP_TASKS = 16  # compiled tasks kept for reuse, the most recently used
 
 
 def needs_worlds(problem: GroundProblem) -> bool:
@@ -64,6 +65,7 @@ class CopiesTask:
     fluents: tuple[Literal, ...]
     goal: tuple[Literal, ...]
     start: Knowledge
+    key: tuple[State, ...]  # the sample it copies: the same key, the same task
 
     def by_name(self) -> dict[str, KAction]:
         return {a.name: a for a in self.actions}
@@ -153,6 +155,15 @@ class WorldsTranslation:
 
     def classical(self, belief: Belief) -> tuple[CopiesTask, Knowledge]:
         """The copies task for the sample of ``belief``, and its initial state."""
+        key = self.plan_key(belief)
+        task = self.tasks.pop(key, None) or _copies_task(self, key)
+        self.tasks[key] = task  # the most recent last
+        while len(self.tasks) > KEEP_TASKS:
+            del self.tasks[next(iter(self.tasks))]
+        return task, task.start
+
+    def plan_key(self, belief: Belief) -> tuple[State, ...]:
+        """The sample of ``belief`` that its task copies: the same sample, the same plan."""
         ordered = sorted(belief.states, key=_order)
         unmet = [s for s in ordered if not execution.goal_holds(self.problem, s)]
         stride = max(1, len(ordered) // SAMPLE)
@@ -162,11 +173,7 @@ class WorldsTranslation:
                 break
             if state not in sample:
                 sample.append(state)
-        key = tuple(sample)
-        if key not in self.tasks:
-            self.tasks[key] = _copies_task(self, key)
-        task = self.tasks[key]
-        return task, task.start
+        return tuple(sample)
 
 
 def _order(state: State) -> tuple[str, ...]:
@@ -247,4 +254,4 @@ def _copies_task(t: WorldsTranslation, sample: tuple[State, ...]) -> CopiesTask:
     start = frozenset(
         _tagged((atom, atom in state), i) for i, state in enumerate(states) for atom in t.atoms
     )
-    return CopiesTask(t.problem, tuple(actions), tuple(fluents), goal, start)
+    return CopiesTask(t.problem, tuple(actions), tuple(fluents), goal, start, sample)
