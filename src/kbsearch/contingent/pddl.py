@@ -41,6 +41,16 @@ class Atom:
     args: tuple[str, ...] = ()
     at: Where | None = _at()
 
+    def __post_init__(self):
+        # Atoms are hashed far more often than made (sets of them are the planner's states).
+        object.__setattr__(self, "_hash", hash((self.predicate, self.args)))
+
+    def __hash__(self) -> int:
+        return self._hash
+
+    def __reduce__(self):
+        return Atom, (self.predicate, self.args, self.at)  # the hash is made anew where read
+
     def __str__(self) -> str:
         return f"({' '.join((self.predicate, *self.args))})"
 
