@@ -17,6 +17,9 @@ HEAVY = {
     "rdflib": "owl",
     "matplotlib": None,  # set up in plotting; drawn with in pictures and figures
     "distributed": "experiment",
+    "foxglove": "mission",  # the recording
+    "mcap": "mission",  # and its reader
+    "mcap_protobuf": "mission",
 }
 
 

@@ -205,6 +205,9 @@ def cmd_run(args: argparse.Namespace) -> int:
             planner=args.planner,
             progress=sys.stderr.isatty() or args.progress,
             pictures=not args.no_pictures,
+            record=not args.no_record,
+            live_port=args.port if args.live else None,
+            live_host=args.host,
         )
     )
     print(("\n" if sys.stderr.isatty() else "") + result.summary_line())
@@ -212,6 +215,25 @@ def cmd_run(args: argparse.Namespace) -> int:
     if result.outcome == "error":
         print(f"kbsearch: mission failed: {result.error}", file=sys.stderr)
     return 0 if result.outcome == "found" else 1
+
+
+def cmd_record_info(args: argparse.Namespace) -> int:
+    """Print a recording's channels, message counts and time span, read back with mcap."""
+    import json
+
+    from kbsearch.mission.playback import describe
+
+    info = describe(args.mission)
+    if args.json:
+        print(json.dumps(info))
+        return 0
+    print(
+        f"{info['file']}: {info['messages']} messages, mission time "
+        f"{info['start_s']:.1f} to {info['end_s']:.1f} s"
+    )
+    for topic, channel in info["channels"].items():
+        print(f"  {topic:22s} {channel['schema']:22s} {channel['messages']:7d}")
+    return 0
 
 
 BENCHMARKS = ("kb", "world", "perception", "belief", "planner", "search")
@@ -336,7 +358,20 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--planner", choices=["fd", "ff"], default="fd")
     run.add_argument("--progress", action="store_true", help="show progress even when piped")
     run.add_argument("--no-pictures", action="store_true", help="skip map.png and mission.gif")
+    run.add_argument("--no-record", action="store_true", help="skip mission.mcap")
+    run.add_argument(
+        "--live", action="store_true", help="serve the recording live (Foxglove WebSocket)"
+    )
+    run.add_argument("--port", type=_whole(0, 65535), default=8765, metavar="N", help="for --live")
+    run.add_argument(
+        "--host", default="127.0.0.1", help="for --live: the address to bind (default loopback)"
+    )
     run.set_defaults(run=cmd_run)
+
+    info = sub.add_parser("record-info", help="the channels, counts and time span of a recording")
+    info.add_argument("mission", type=Path, metavar="MISSION_DIR", help="or a .mcap file")
+    info.add_argument("--json", action="store_true", help="print one JSON object")
+    info.set_defaults(run=cmd_record_info)
 
     render = sub.add_parser("render", help="draw a scenario, or render the camera at a pose")
     render.add_argument("scenario", type=Path)

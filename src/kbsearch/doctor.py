@@ -18,6 +18,9 @@ PACKAGES = {
     "up_fast_downward": "up-fast-downward",
     "yaml": "pyyaml",
     "scipy": "scipy",
+    "foxglove": "foxglove-sdk",
+    "mcap": "mcap",
+    "mcap_protobuf": "mcap-protobuf-support",
 }
 PROGRAMS = {"swipl": "Debian's swi-prolog-nox", "java": "Debian's default-jre-headless"}
 

@@ -10,8 +10,16 @@ lists none); offline mode on the project's instances and on the small CLG
 instances the planner issue names. Instances run one after another,
 each with the machine to itself: an online one shares its hidden states
 among ``jobs`` processes, so its time is the wall time of solving them all
-here. The results file is rewritten after each instance, so an interrupted
-run keeps what it finished.
+here. Every plan is replayed in its hidden state by the independent
+simulator (:mod:`kbsearch.contingent.replay`), and an instance counts as
+solved only when the planner says so and the replay agrees.
+
+Two more measures, from the planner issue: plan length on the wumpus
+instances over the first five hidden states of their hidden file (against the
+K-replanner's steps), and growth on the project's ``medical`` family (PKS's
+medicate, the CLG set's medpks, written anew) from 30 to 199 illnesses: time
+and compiled size against instance size. The results file is rewritten after
+each instance, so an interrupted run keeps what it finished.
 """
 
 import statistics
@@ -22,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from kbsearch.contingent.families import write_small
+from kbsearch.contingent.families import write_instance, write_small
 from kbsearch.contingent.planners import FastDownward
 from kbsearch.contingent.solve import solve_files
 from kbsearch.experiment.results import write_results
@@ -40,6 +48,10 @@ OFFLINE = (
     "wumpus05",
     "clog5",
 )
+#: Steps of the K-replanner (Bonet and Geffner's, with FF 2.3) over the first five hidden
+#: states, as measured beside kbsearch for the planner issue.
+K_REPLANNER_STEPS = {"wumpus10": 144, "wumpus15": 260}
+GROWTH_SIZES = (30, 50, 70, 99, 150, 199)
 
 
 def instances(root: Path) -> list[Path]:
@@ -59,9 +71,18 @@ def _clg() -> list[Path]:
 
 
 def run_instance(
-    folder: Path, mode: str, hidden_states: int, time_limit: float, jobs: int = 1
+    folder: Path,
+    mode: str,
+    hidden_states: int,
+    time_limit: float,
+    jobs: int = 1,
+    out: Path | None = None,
 ) -> dict:
-    """Solve one instance in one mode; return its row."""
+    """Solve one instance in one mode and replay its plans; return its row.
+
+    Args:
+        out: where the compiled PDDL goes; the row then has its size.
+    """
     hidden = folder / "hidden.pddl"
     start = time.perf_counter()
     try:
@@ -74,8 +95,14 @@ def run_instance(
             max_hidden=hidden_states,
             rng=np.random.default_rng(0),
             jobs=jobs,
+            out=out,
+            check=True,
         )
         row = summary.as_dict()
+        row["planner_solved"] = row["solved"]
+        row["solved"] = bool(summary.solved and summary.validated)
+        if out is not None:
+            row["compiled_domain_mb"] = (out / "compiled-domain.pddl").stat().st_size / 1e6
     except Exception as error:  # noqa: BLE001 - a failed instance is a result, not a crash
         row = {
             "solved": False,
@@ -121,13 +148,22 @@ def run(
     names: list[str] | None = None,
 ) -> dict:
     """Run the benchmark; return its figures (and keep them in ``out`` as it goes)."""
-    own = write_small(Path(tempfile.mkdtemp(prefix="kbsearch-instances-")))
+    scratch = Path(tempfile.mkdtemp(prefix="kbsearch-instances-"))
+    own = write_small(scratch)
     suites = {f: "own" for f in own} | {f: "clg" for f in _clg()}
     folders = [f for f in suites if names is None or f.name in names]
     tasks = [(f, "online") for f in folders] + [
         (f, "offline") for f in folders if f.name in OFFLINE or suites[f] == "own"
     ]
+    wumpus = [f for f in folders if f.name.startswith("wumpus") and (f / "hidden.pddl").exists()]
+    growing = (
+        []
+        if names
+        else [write_instance(scratch / "growth", "medical", n, max_hidden=20) for n in GROWTH_SIZES]
+    )
     rows: list[dict] = []
+    lengths: list[dict] = []  # wumpus, first five hidden states
+    growth: list[dict] = []  # medical, by size
     start_up = planner_start_up_s()
 
     def figures() -> dict:
@@ -146,6 +182,8 @@ def run(
             "online_instances": len(online),
             "online_solved": sum(r["solved"] for r in online),
             "online_unsolved": sorted(r["instance"] for r in online if not r["solved"]),
+            "online_validated": sum(r.get("validated") is True for r in online),
+            "offline_replayed": sum(r.get("validated") is True for r in offline),
             "online_time_per_state_median_s": statistics.median(per_state) if per_state else None,
             "online_time_per_state_max_s": max(per_state) if per_state else None,
             "online_time_per_instance_median_s": (
@@ -163,15 +201,33 @@ def run(
             # so, with jobs > 1, are shares of its wall time that can add up past 1.
             "start_up_share_of_time": calls * start_up["sas"] / total if total else None,
             "planner_share_of_time": planner_s / total if total else None,
+            "wumpus_steps_first_five": {
+                r["instance"]: {
+                    "steps": r.get("steps"),
+                    "solved": r["solved"],
+                    "k_replanner": K_REPLANNER_STEPS.get(r["instance"]),
+                }
+                for r in lengths
+            },
+            "growth": [
+                {
+                    key: r.get(key)
+                    for key in ("instance", "solved", "time_s", "compiled_domain_mb", "error")
+                    if key in r
+                }
+                for r in growth
+            ],
             "wall_s": time.perf_counter() - began,
             "rows": sorted(rows, key=lambda r: (r["mode"], r["domain"], r["instance"])),
         }
 
     began = time.perf_counter()
-    for folder, mode in tasks:
-        rows.append(
-            {**run_instance(folder, mode, hidden_states, time_limit, jobs), "suite": suites[folder]}
-        )
+    runs = [(rows, folder, mode, hidden_states, None) for folder, mode in tasks]
+    runs += [(lengths, folder, "online", 5, None) for folder in wumpus]
+    runs += [(growth, folder, "online", hidden_states, folder / "out") for folder in growing]
+    for into, folder, mode, states, compiled in runs:
+        row = run_instance(folder, mode, states, time_limit, jobs, compiled)
+        into.append({**row, "suite": suites.get(folder, "own")})
         if out is not None:
             write_results(out, "planner", figures())
     return figures()

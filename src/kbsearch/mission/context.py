@@ -15,6 +15,7 @@ from kbsearch.geometry import Pose2D
 from kbsearch.grid import plan_path
 from kbsearch.kb.belief import Belief
 from kbsearch.mapping import VoxelMap
+from kbsearch.mission.recording import NoRecording
 from kbsearch.perception import FaceDetector
 from kbsearch.robot import FollowResult, RobotSpec
 from kbsearch.tolerances import NAVIGATION_MARGIN_M
@@ -89,12 +90,15 @@ class MissionContext:
         progress=None,
         observe_while_moving: bool = True,
         stop: StopRequest | None = None,
+        recording=None,
     ):
         self.robot, self.spec, self.belief, self.voxels = robot, spec, belief, voxels
         self.detector, self.truth, self.time_limit = detector, target_truth, time_limit
         self.count_compute, self.rng, self.progress = count_compute, rng, progress
         self.observe_while_moving = observe_while_moving
         self.stop = stop or StopRequest()
+        #: a kbsearch.mission.recording.Recording, or one that records nothing
+        self.recording = recording if recording is not None else NoRecording()
         self.record = Record()
         self.record.track.append(robot.pose())
         self.outcome: str | None = None
@@ -110,7 +114,10 @@ class MissionContext:
         return self.robot.clock() + (self.compute_s() if self.count_compute else 0.0)
 
     def log(self, text: str) -> None:
-        self.record.events.append(f"{self.mission_time():8.1f} s  {text}")
+        t = self.mission_time()
+        line = f"{t:8.1f} s  {text}"
+        self.record.events.append(line)
+        self.recording.event(t, line)
 
     def check_time(self) -> None:
         """End the mission if it has, if its time is up, or if it was asked to stop."""
@@ -145,6 +152,7 @@ class MissionContext:
         r.scenes_max = max(r.scenes_max, update.scenes)
         r.scenes_over_time.append((self.mission_time(), update.scenes))
         pose = self.robot.pose()
+        self._record_view(frame, pose, faces, update, capture=True)
         r.views.append(pose)
         r.thumbnails.append(frame.rgb[::4, ::4].copy())
         self.log(
@@ -259,7 +267,21 @@ class MissionContext:
             self.record.unexplained += update.unexplained
             self.record.scenes_max = max(self.record.scenes_max, update.scenes)
             self.record.scenes_over_time.append((self.mission_time(), update.scenes))
+            self._record_view(frame, self.robot.pose(), faces, update, capture=False)
             self.check_target()
+        else:  # faces the KB was not given are not the mission's
+            self._record_view(frame, self.robot.pose(), [], None, capture=False)
+
+    def _record_view(self, frame, pose: Pose2D, faces, update, capture: bool) -> None:
+        """Give the recording a view: its frame, the map, its faces and, when the view
+        changed the belief, the scenes."""
+        if isinstance(self.recording, NoRecording):
+            return
+        t = self.mission_time()
+        self.recording.frame(t, frame, pose, self.voxels, capture)
+        self.recording.faces(t, faces)
+        if update is not None:
+            self.recording.scenes(t, self.belief.scenes())
 
     def turn_to(self, yaw: float) -> None:
         here = self.robot.pose()

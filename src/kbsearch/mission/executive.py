@@ -28,6 +28,7 @@ from kbsearch.mapping import VoxelMap
 from kbsearch.mission import strategies
 from kbsearch.mission.context import MissionContext, MissionOver, MissionStopped, StopRequest
 from kbsearch.mission.output import PDDL_FOLDER, MissionResult, write_mission
+from kbsearch.mission.recording import NoRecording, Recording
 from kbsearch.perception import FaceDetector
 from kbsearch.robot import DEFAULT_ROBOT
 from kbsearch.world.sim import SimulatedWorld
@@ -53,6 +54,9 @@ class MissionConfig:
     pictures: bool = True
     #: detect faces in the camera stream while moving, not only at captures
     observe_while_moving: bool = True
+    record: bool = True  # write mission.mcap into ``out``
+    live_port: int | None = None  # serve the recording's channels live on this port
+    live_host: str = "127.0.0.1"
 
 
 class Mission:
@@ -97,7 +101,11 @@ class Mission:
                 c.observe_while_moving,
             )
             error = None
-            with tempfile.TemporaryDirectory(prefix="kbsearch-pddl-") as scratch:
+            with (
+                tempfile.TemporaryDirectory(prefix="kbsearch-pddl-") as scratch,
+                _recording(c, loaded) as recording,
+            ):
+                ctx.recording = recording
                 pddl = (c.out / PDDL_FOLDER) if c.out is not None else Path(scratch)
                 pddl.mkdir(parents=True, exist_ok=True)
                 try:
@@ -114,9 +122,11 @@ class Mission:
                 except Exception as exc:  # noqa: BLE001 - any failure still writes a result
                     error = f"{type(exc).__name__}: {exc}"
                     ctx.log("error: " + "".join(traceback.format_exception_only(exc)).strip())
-            self.result = self._result(
-                ctx, error, time.perf_counter() - started, len(scenario.objects)
-            )
+                self.result = self._result(
+                    ctx, error, time.perf_counter() - started, len(scenario.objects)
+                )
+                recording.scenes(ctx.mission_time(), ctx.belief.scenes())
+                recording.result(ctx.mission_time(), self.result.as_dict())
             if c.out is not None:
                 self._write(ctx, loaded)
         return self.result
@@ -188,6 +198,31 @@ class Mission:
             pictures.save_mission_gif(
                 out / "mission.gif", loaded.scenario, loaded.library, loaded.palette, ctx.record
             )
+
+
+@contextmanager
+def _recording(config: MissionConfig, loaded):
+    """The mission's recording (mission.mcap in its folder, and the live server if asked
+    for), closed however the mission ends; one that records nothing if neither is."""
+    folder = config.out if config.record else None
+    if folder is None and config.live_port is None:
+        yield NoRecording()
+        return
+    if folder is not None:
+        folder.mkdir(parents=True, exist_ok=True)
+    recording = Recording(
+        folder, loaded.palette, loaded.library, config.live_port, config.live_host
+    )
+    if recording.port is not None:
+        print(
+            f"kbsearch: live on ws://{config.live_host}:{recording.port} "
+            "(in Foxglove: Open connection, Foxglove WebSocket)",
+            file=sys.stderr,
+        )
+    try:
+        yield recording
+    finally:
+        recording.close()
 
 
 @contextmanager

@@ -110,7 +110,7 @@ class MissionResult:
 # ---- a mission's folder ----------------------------------------------------------------
 
 #: What a mission writes into its folder; clearing a folder removes these and nothing else.
-MISSION_FILES = ("result.json", "events.log", "kb.ttl", "map.png", "mission.gif")
+MISSION_FILES = ("result.json", "events.log", "kb.ttl", "map.png", "mission.gif", "mission.mcap")
 #: The sub-folder of each round's problem (PDDL) and plan (JSON, DOT)
 PDDL_FOLDER = "pddl"
 

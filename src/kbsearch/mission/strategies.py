@@ -241,6 +241,7 @@ def _keep_plan(
     ctx.record.kb_s += time.perf_counter() - start
     summary = plan.summary(rounds, problem)
     ctx.record.plans.append(summary)
+    ctx.recording.plan(ctx.mission_time(), rounds, problem, tree)
     write_plan(path, problem, plan, rounds)
     ctx.log(
         f"round {rounds}: a plan of {len(tree.nodes)} steps, {summary['observations']} "
