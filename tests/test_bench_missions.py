@@ -203,3 +203,29 @@ def test_a_bad_scenario_in_a_suite_is_an_error_trial_and_the_rest_run(tmp_path):
     rows = {Path(r.scenario).name: r for r in read_results(tmp_path / "missions.jsonl")}
     assert rows["bad.yaml"].outcome == "error" and "expected a mapping" in rows["bad.yaml"].error
     assert rows["good.yaml"].outcome in {"found", "timeout"}
+
+
+def test_the_progress_bar_shows_on_a_terminal_only():
+    import io
+
+    from kbsearch.experiment.bench_missions import Progress
+    from kbsearch.mission.output import MissionResult
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    def result(outcome: str) -> MissionResult:
+        return MissionResult(
+            scenario="s", strategy="planned", seed=0, objects=1, outcome=outcome,
+            error=None, mission_time_s=1.0, time_limit_s=10.0,
+        )  # fmt: skip
+
+    piped, terminal = io.StringIO(), Terminal()
+    for stream in (piped, terminal):
+        bar = Progress(3, stream)
+        for outcome in ("found", "timeout", "found"):
+            bar.update(result(outcome))
+    assert piped.getvalue() == ""
+    assert "3/3" in terminal.getvalue() and "found=2" in terminal.getvalue()
+    assert "failed=1" in terminal.getvalue()

@@ -20,6 +20,8 @@ from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from tqdm import tqdm
+
 from kbsearch.errors import KbsearchError
 from kbsearch.mission.executive import MissionConfig, run_mission
 from kbsearch.mission.output import MissionResult, append_result, read_results
@@ -183,28 +185,22 @@ def _in_processes(tasks, jobs: int, options: TrialOptions, tries: int = 2):
 
 
 class Progress:
-    """A progress line on stderr: trials done, successes so far, and the time left."""
+    """A progress bar on a terminal (tqdm): trials done, found and failed, and the time
+    left. Where stderr is not a terminal it shows nothing."""
 
     def __init__(self, total: int, stream=sys.stderr):
-        self.total, self.done, self.found, self.stream = total, 0, 0, stream
-        self.started = time.monotonic()
+        self.found = self.failed = 0
+        self.bar = tqdm(
+            total=total, unit="trial", file=stream, disable=not stream.isatty(), leave=True
+        )
 
     def update(self, result: MissionResult) -> None:
-        self.done += 1
         self.found += result.outcome == "found"
-        elapsed = time.monotonic() - self.started
-        left = elapsed / self.done * (self.total - self.done)
-        width = 30
-        bar = "#" * round(width * self.done / self.total)
-        line = (
-            f"[{bar:<{width}}] {self.done}/{self.total} trials, {self.found} found, "
-            f"{elapsed / 60:.1f} min so far, about {left / 60:.1f} min left"
-        )
-        tty = self.stream.isatty()
-        self.stream.write(("\r" + line) if tty else line + "\n")
-        if tty and self.done == self.total:
-            self.stream.write("\n")
-        self.stream.flush()
+        self.failed += result.outcome != "found"
+        self.bar.set_postfix(found=self.found, failed=self.failed, refresh=False)
+        self.bar.update(1)
+        if self.bar.n >= self.bar.total:
+            self.bar.close()
 
 
 def run(
