@@ -93,6 +93,9 @@ def test_record_info_prints_the_channels_and_refuses_what_is_not_a_recording(rec
     assert all(topic in shown.stdout for topic in CHANNELS)
     as_json = json.loads(run_cli("record-info", str(out), "--json").stdout)
     assert as_json["channels"]["/result"]["messages"] == 1
+    picture = tmp_path / "end.png"
+    assert run_cli("record-info", str(out), "--picture", str(picture)).returncode == 0
+    assert picture.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     (tmp_path / "mission.mcap").write_text("not a recording")
     for bad in (tmp_path, tmp_path / "missing"):
         refused = run_cli("record-info", str(bad))

@@ -224,6 +224,11 @@ def cmd_record_info(args: argparse.Namespace) -> int:
     from kbsearch.mission.playback import describe
 
     info = describe(args.mission)
+    if args.picture is not None:
+        from kbsearch.mission.pictures import save_recording_picture
+        from kbsearch.mission.playback import last_moment
+
+        save_recording_picture(args.picture, last_moment(args.mission))
     if args.json:
         print(json.dumps(info))
         return 0
@@ -236,7 +241,7 @@ def cmd_record_info(args: argparse.Namespace) -> int:
     return 0
 
 
-BENCHMARKS = ("kb", "world", "perception", "belief", "planner", "search")
+BENCHMARKS = ("kb", "world", "perception", "belief", "planner", "search", "recording")
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
@@ -371,6 +376,9 @@ def build_parser() -> argparse.ArgumentParser:
     info = sub.add_parser("record-info", help="the channels, counts and time span of a recording")
     info.add_argument("mission", type=Path, metavar="MISSION_DIR", help="or a .mcap file")
     info.add_argument("--json", action="store_true", help="print one JSON object")
+    info.add_argument(
+        "--picture", type=Path, metavar="FILE.png", help="draw the map and scenes at its end"
+    )
     info.set_defaults(run=cmd_record_info)
 
     render = sub.add_parser("render", help="draw a scenario, or render the camera at a pose")

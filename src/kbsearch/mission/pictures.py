@@ -330,3 +330,33 @@ def save_plan_map(path, scenario: Scenario, library: ShapeLibrary, palette, docu
     ax.legend(loc="upper right", fontsize=7)
     fig.tight_layout()
     save_figure(fig, path)
+
+
+def save_recording_picture(path, moment: dict, title: str = "") -> None:
+    """The end of a recording as its messages show it (:func:`kbsearch.mission.playback.
+    last_moment`): the navigation grid, every scene's objects by their faces' outlines
+    on the floor, and the robot."""
+    fig, ax = plt.subplots(figsize=(9, 7.4), dpi=110)
+    grid, cell = moment["grid"], moment["cell_m"]
+    ny, nx = grid.shape[:2]
+    ax.imshow(grid, origin="lower", extent=(0, nx * cell, 0, ny * cell), interpolation="nearest")
+    scenes = sorted({scene for scene, _, _ in moment["faces"]})
+    for _, colour, polygon in moment["faces"]:
+        ax.add_patch(
+            Polygon(
+                polygon,
+                closed=True,
+                facecolor=colour[:3],
+                edgecolor="#222",
+                linewidth=0.5,
+                alpha=0.25 + 0.5 / max(1, len(scenes)),
+            )
+        )
+    if moment["robot"] is not None:
+        draw_robot(ax, Pose2D(*moment["robot"]), colour="#1f77b4")
+    ax.set_xlim(0, nx * cell)
+    ax.set_ylim(0, ny * cell)
+    ax.set_aspect("equal")
+    ax.set_title(title or f"the recording's last map and {len(scenes)} scenes")
+    fig.tight_layout()
+    save_figure(fig, path)

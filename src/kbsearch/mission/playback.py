@@ -9,6 +9,7 @@ import json
 from collections.abc import Iterator
 from pathlib import Path
 
+import numpy as np
 from mcap.decoder import DecoderFactory
 from mcap.exceptions import McapError
 from mcap.reader import make_reader
@@ -85,3 +86,34 @@ def log_times(path: Path) -> list[int]:
     file = recording_file(path)
     with file.open("rb") as stream:
         return [m.log_time for _, _, m in make_reader(stream).iter_messages(log_time_order=False)]
+
+
+def last_moment(path: Path) -> dict:
+    """What the recording holds at its end, drawn from its own messages: the navigation
+    grid (an (ny, nx, 4) RGBA array and its cell size), the scenes' faces as (scene,
+    RGBA colour, (n, 2) floor polygon) and the robot's last floor pose (x, y, yaw)."""
+    last = {}
+    for topic, _, message in messages(path, ["/map", "/scenes", "/tf"]):
+        last[topic] = message
+    if "/map" not in last:
+        raise RecordingError(f"{recording_file(path)}: no map in the recording")
+    grid = last["/map"]
+    columns = grid.column_count
+    cells = np.frombuffer(grid.data, np.uint8).reshape(-1, columns, 4)
+    faces = []
+    for entity in last["/scenes"].entities if "/scenes" in last else ():
+        scene = entity.id.split("/")[0]
+        for triangles in entity.triangles:
+            c = triangles.color
+            points = np.array(
+                [[p.x, p.y] for p in triangles.points[:2]]
+                + [[p.x, p.y] for p in triangles.points[4:6]]
+            )
+            faces.append((scene, (c.r, c.g, c.b, c.a), points))
+    robot = None
+    if "/tf" in last:
+        base = next(t for t in last["/tf"].transforms if t.child_frame_id == "robot")
+        q = base.rotation
+        yaw = float(np.arctan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y**2 + q.z**2)))
+        robot = (base.translation.x, base.translation.y, yaw)
+    return {"grid": cells, "cell_m": grid.cell_size.x, "faces": faces, "robot": robot}

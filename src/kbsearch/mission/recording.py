@@ -4,8 +4,8 @@ Written with foxglove-sdk in Foxglove's own schemas, so Foxglove (and any
 MCAP reader) shows it as it is. Every message is stamped with mission time,
 from 0, so the timeline is the mission's clock. The channels:
 
-- ``/camera/color``, ``/camera/depth`` (CompressedImage: JPEG, and PNG of
-  depth in millimetres), ``/camera/calibration``: every capture and glance;
+- ``/camera/color`` (CompressedImage, JPEG), ``/camera/depth`` (RawImage,
+  16UC1 millimetres), ``/camera/calibration``: every capture and glance;
 - ``/tf``: world to robot to camera, at each frame;
 - ``/map``: the navigation grid (Grid: free, blocked, unknown) at each frame,
   and ``/map/voxels``, the occupied voxels (PointCloud), at each capture;
@@ -38,6 +38,7 @@ from foxglove.channels import (
     GridChannel,
     LogChannel,
     PointCloudChannel,
+    RawImageChannel,
     SceneUpdateChannel,
 )
 from PIL import Image
@@ -124,7 +125,7 @@ class Recording:
                 raise RecordingError(f"cannot serve live on {host}:{live_port}: {error}") from None
         c = self.context
         self.color = CompressedImageChannel("/camera/color", context=c)
-        self.depth = CompressedImageChannel("/camera/depth", context=c)
+        self.depth = RawImageChannel("/camera/depth", context=c)
         self.calibration = CameraCalibrationChannel("/camera/calibration", context=c)
         self.tf = FrameTransformsChannel("/tf", context=c)
         self.grid = GridChannel("/map", context=c)
@@ -159,9 +160,20 @@ class Recording:
         """A capture or a glance: the images, the frames and the map as they are now."""
         stamp, ns = _stamp(t), _ns(t)
         height, width = frame.depth.shape
+        self.color.log(_jpeg(stamp, frame.rgb), log_time=ns)
         millimetres = np.nan_to_num(frame.depth * 1000.0, nan=0.0).clip(0, 65535)
-        self.color.log(_image(stamp, frame.rgb, "jpeg"), log_time=ns)
-        self.depth.log(_image(stamp, millimetres.astype(np.uint16), "png"), log_time=ns)
+        self.depth.log(  # raw: the file's chunks are compressed (zstd) off this thread
+            fm.RawImage(
+                timestamp=stamp,
+                frame_id=CAMERA_FRAME,
+                width=width,
+                height=height,
+                encoding="16UC1",
+                step=2 * width,
+                data=millimetres.astype("<u2").tobytes(),
+            ),
+            log_time=ns,
+        )
         k = frame.intrinsics
         self.calibration.log(
             fm.CameraCalibration(
@@ -370,13 +382,11 @@ def _stamp(t: float) -> fm.Timestamp:
     return fm.Timestamp(sec=ns // 1_000_000_000, nsec=ns % 1_000_000_000)
 
 
-def _image(stamp, pixels: np.ndarray, kind: str) -> fm.CompressedImage:
-    """An image as JPEG (colour) or 16-bit PNG (depth in mm), quick to encode."""
+def _jpeg(stamp, rgb: np.ndarray) -> fm.CompressedImage:
     buffer = io.BytesIO()
-    options = {"quality": 90} if kind == "jpeg" else {"compress_level": 1}
-    Image.fromarray(pixels).save(buffer, format=kind.upper(), **options)
+    Image.fromarray(rgb).save(buffer, format="JPEG", quality=90)
     return fm.CompressedImage(
-        timestamp=stamp, frame_id=CAMERA_FRAME, data=buffer.getvalue(), format=kind
+        timestamp=stamp, frame_id=CAMERA_FRAME, data=buffer.getvalue(), format="jpeg"
     )
 
 
