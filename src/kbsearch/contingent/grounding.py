@@ -98,18 +98,7 @@ class _Grounder:
         self.known = {f for f in problem.init if isinstance(f, pddl.Atom)}
 
     def of_type(self, kind: str) -> list[str]:
-        if kind.startswith("either-"):
-            return sorted({o for k in kind[7:].split("-") for o in self.of_type(k)})
-        return sorted(o for o, t in self.objects.items() if self.is_subtype(t, kind))
-
-    def is_subtype(self, kind: str, ancestor: str) -> bool:
-        seen = set()
-        while kind not in seen:
-            if kind == ancestor or ancestor == "object":
-                return True
-            seen.add(kind)
-            kind = self.domain.types.get(kind, "object")
-        return False
+        return sorted(o for o, t in self.objects.items() if self.domain.is_a(t, kind))
 
     # ---- formulas under a binding ---------------------------------------------
 

@@ -163,6 +163,18 @@ class Domain:
     functions: dict[str, tuple[tuple[str, str], ...]]
     actions: tuple[Action, ...]
 
+    def is_a(self, kind: str, wanted: str) -> bool:
+        """Whether objects of type ``kind`` are of type ``wanted`` (``either-a-b`` is a or b)."""
+        if wanted.startswith("either-"):
+            return any(self.is_a(kind, k) for k in wanted[7:].split("-"))
+        seen = set()
+        while kind not in seen:
+            if kind == wanted or wanted == "object":
+                return True
+            seen.add(kind)
+            kind = self.types.get(kind, "object")
+        return False
+
 
 @dataclass(frozen=True)
 class Problem:

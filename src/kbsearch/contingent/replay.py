@@ -107,18 +107,7 @@ class Simulator:
             yield {**binding, **dict(zip(names, values, strict=True))}
 
     def of_type(self, kind: str) -> list[str]:
-        return sorted(o for o, t in self.objects.items() if self.is_a(t, kind))
-
-    def is_a(self, kind: str, wanted: str) -> bool:
-        if wanted.startswith("either-"):
-            return any(self.is_a(kind, k) for k in wanted[7:].split("-"))
-        seen = set()
-        while kind not in seen:
-            if kind == wanted or wanted == "object":
-                return True
-            seen.add(kind)
-            kind = self.domain.types.get(kind, "object")
-        return False
+        return sorted(o for o, t in self.objects.items() if self.domain.is_a(t, kind))
 
     def apply(self, effect, state: State, binding: dict) -> State:
         adds, deletes = set(), set()
@@ -154,7 +143,7 @@ class Simulator:
             raise _Failed(f"{name} takes {len(action.parameters)} arguments, not {len(args)}")
         binding = {}
         for (variable, kind), value in zip(action.parameters, args, strict=True):
-            if value not in self.objects or not self.is_a(self.objects[value], kind):
+            if value not in self.objects or not self.domain.is_a(self.objects[value], kind):
                 raise _Failed(f"{value} is no object of type {kind}")
             binding[variable] = value
         if not self.holds(action.precondition, state, binding):
