@@ -60,6 +60,9 @@ def test_a_one_object_scenario_is_found(one_object, tmp_path, strategy):
     assert result.outcome == "found", result.error
     found = result.target_found_at
     assert np.hypot(found[0] - 4.5, found[1] - 3.5) < 0.25
+    # the target's faces are in view from the start: first seen at the first capture
+    assert result.first_target_sight_s is not None
+    assert 0.0 <= result.first_target_sight_s <= result.mission_time_s
     saved = json.loads((out / "result.json").read_text())
     for key in (
         "outcome",
@@ -251,6 +254,7 @@ def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
         move = SimpleNamespace(name="navigate e0 w0 w1", schema="navigate", args=("e0", "w0", "w1"))
         assert not environment.act(move)
         assert environment.finished() and ctx.record.replans == 1
+        assert ctx.record.blocked_moves == 1
         assert world.pose().x < 2.2 - 0.15
         ahead = [[world.pose().x + 0.3, 0.5, 0.2]]
         assert voxels.state_at(np.array(ahead))[0] == OCCUPIED

@@ -54,6 +54,9 @@ def test_the_recording_holds_every_channel_in_order(recorded):
     assert counts["/camera/calibration"] == frames
     assert counts["/map/voxels"] == result.captures
     assert counts["/plan"] == counts["/inspection_points"] == len(result.plans)
+    # each round keeps its plan's expectation and what it took
+    assert result.plans and all(p["realised_s"] >= 0 for p in result.plans)
+    assert result.first_target_sight_s is not None
     times = log_times(out)
     assert times == sorted(times), "a timestamp goes back"
     assert info["end_s"] == pytest.approx(result.mission_time_s, abs=1e-6)

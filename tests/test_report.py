@@ -163,3 +163,17 @@ def test_the_plans_are_counted_against_the_fixed_order():
     row = dataclasses.replace(_row("s1", "planned", 2, "found", 100.0), plans=plans)
     text = markdown([row])
     assert "| 3 | 2 | 1 | 1 | 2 |" in text  # rounds, observing, dearer, cheaper, planner's
+
+
+def test_the_report_says_where_the_time_went():
+    from dataclasses import replace
+
+    rows = [
+        replace(ROWS[0], first_target_sight_s=40.0, blocked_moves=2, path_length_m=10.0),
+        replace(ROWS[1], first_target_sight_s=60.0, blocked_moves=0, path_length_m=30.0),
+        replace(ROWS[4], first_target_sight_s=None),  # a false find: no sight, no locating
+    ]
+    text = markdown(rows, {"s1": 20.0})
+    # first sight 50 s on average; then 60 and 240 s to locate: 150 s
+    assert "| s1 | planned | 50.0 | 150.0 | 1.0 | 20.0 | 20.0 |" in text
+    assert "| s2 | planned | - | - | 0.0 | 0.0 | - |" in text

@@ -4,8 +4,9 @@
 and they are kept apart on purpose, as each compares something else:
 
 - ``SEEN_AS_TOKEN_M`` (0.3 m): a face the camera reports, against the centre
-  of the face a plan's observation looks for. Perception's centre of a face
-  seen in part can be half a face off.
+  of the face a plan's observation looks for (and, for the record only,
+  against the true target's faces). Perception's centre of a face seen in
+  part can be half a face off.
 - ``seen_face_distance`` (0.25 m, in the KB): a face that a scene predicts the
   camera must see whole, against the centres of the faces seen in that view.
 - ``SAME_TOKEN_FACE_M`` (0.15 m): the face of two candidate objects, both from

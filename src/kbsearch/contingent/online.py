@@ -28,7 +28,7 @@ class OnlineRun:
     reason: str = ""  # why it stopped, when it did not reach the goal
 
 
-KEEP_TASKS = 16  # compiled tasks whose text is kept, the most recently used
+KEEP_TASKS = 16  # compiled tasks whose text is kept: the last ones compiled
 
 
 class Replanner:

@@ -182,6 +182,7 @@ def markdown(rows: list[MissionResult], oracle: dict[str, float | None] | None =
     if oracle:
         lines += ["", "| scenario | oracle time (s) |", "|---|---|"]
         lines += [f"| {name} | {_fmt(t)} |" for name, t in sorted(oracle.items())]
+    lines += _where_time_goes(rows, oracle)
     lines += _plan_quality(rows)
     if "planned" in strategies:
         rng = np.random.default_rng(0)
@@ -201,6 +202,34 @@ def markdown(rows: list[MissionResult], oracle: dict[str, float | None] | None =
                 f"| {_fmt(p.weighted_ratio, 2)} |"
             )
     return "\n".join(lines) + "\n"
+
+
+def _where_time_goes(rows: list[MissionResult], oracle: dict) -> list[str]:
+    """Per scenario and strategy: when a face of the true target was first seen, how long
+    locating it took from then, the blocked moves and the distance driven."""
+    lines = [
+        "",
+        "| scenario | strategy | first sight of the target (s) | sight to located (s) "
+        "| blocked moves | driven (m) | oracle (s) |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    groups: dict[tuple[str, str], list[MissionResult]] = {}
+    for row in rows:
+        groups.setdefault((scenario_name(row), row.strategy), []).append(row)
+    for (scenario, strategy), mine in groups.items():
+        seen = [r.first_target_sight_s for r in mine if r.first_target_sight_s is not None]
+        after = [
+            r.mission_time_s - r.first_target_sight_s
+            for r in mine
+            if r.outcome == "found" and r.first_target_sight_s is not None
+        ]
+        lines.append(
+            f"| {scenario} | {strategy} | {_fmt(_mean(seen))} | {_fmt(_mean(after))} "
+            f"| {statistics.mean(r.blocked_moves for r in mine):.1f} "
+            f"| {statistics.mean(r.path_length_m for r in mine):.1f} "
+            f"| {_fmt(oracle.get(scenario))} |"
+        )
+    return lines
 
 
 def against_fixed_order(plans: list[dict]) -> dict[str, int]:

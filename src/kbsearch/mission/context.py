@@ -18,7 +18,7 @@ from kbsearch.mapping import VoxelMap
 from kbsearch.mission.recording import NoRecording
 from kbsearch.perception import FaceDetector
 from kbsearch.robot import FollowResult, RobotSpec
-from kbsearch.tolerances import NAVIGATION_MARGIN_M
+from kbsearch.tolerances import NAVIGATION_MARGIN_M, SEEN_AS_TOKEN_M
 
 
 class MissionOver(Exception):
@@ -61,6 +61,8 @@ class Record:
     perception_s: float = 0.0
     kb_s: float = 0.0
     path_length_m: float = 0.0
+    blocked_moves: int = 0
+    first_target_sight_s: float | None = None
     scenes_max: int = 0
     events: list[str] = field(default_factory=list)
     scenes_over_time: list[tuple[float, int]] = field(default_factory=list)
@@ -90,15 +92,17 @@ class MissionContext:
         progress=None,
         observe_while_moving: bool = True,
         stop: StopRequest | None = None,
-        recording=None,
+        target_faces: tuple = (),
     ):
         self.robot, self.spec, self.belief, self.voxels = robot, spec, belief, voxels
         self.detector, self.truth, self.time_limit = detector, target_truth, time_limit
         self.count_compute, self.rng, self.progress = count_compute, rng, progress
         self.observe_while_moving = observe_while_moving
         self.stop = stop or StopRequest()
-        #: a kbsearch.mission.recording.Recording, or one that records nothing
-        self.recording = recording if recording is not None else NoRecording()
+        #: the true target's faces as (colour, centre): ground truth for the record only
+        self.target_faces = target_faces
+        #: a kbsearch.mission.recording.Recording (the executive's), or one that records nothing
+        self.recording = NoRecording()
         self.record = Record()
         self.record.track.append(robot.pose())
         self.outcome: str | None = None
@@ -141,6 +145,7 @@ class MissionContext:
         faces = self.detector.detect(frame)
         self.voxels.integrate(frame)
         r.perception_s += time.perf_counter() - start
+        self._note_target_sight(faces)
         rebuilds = self.belief.revisions
         update = self.belief.add_view(faces, frame.camera)
         r.kb_s += update.seconds
@@ -164,6 +169,20 @@ class MissionContext:
             self.progress(self)
         self.check_target()
         return faces
+
+    def _note_target_sight(self, faces) -> None:
+        """Note when a face of the true target is first detected (for the record: the
+        mission never sees ground truth)."""
+        if self.record.first_target_sight_s is not None:
+            return
+        for face in faces:
+            centre = face.corners.mean(axis=0)
+            if any(
+                colour == face.colour and np.linalg.norm(centre - c) <= SEEN_AS_TOKEN_M
+                for colour, c in self.target_faces
+            ):
+                self.record.first_target_sight_s = self.mission_time()
+                return
 
     def check_target(self) -> None:
         start = time.perf_counter()
@@ -203,6 +222,7 @@ class MissionContext:
             self.record.motion_s += self.robot.clock() - before
         self.record.path_length_m += result.distance
         if not result.completed:
+            self.record.blocked_moves += 1
             ahead = self.spec.radius + 0.12
             p = result.pose
             self.voxels.mark_obstacle(
@@ -260,6 +280,7 @@ class MissionContext:
         self.voxels.integrate(frame)
         faces = self.detector.detect(frame) if self.observe_while_moving else []
         self.record.perception_s += time.perf_counter() - start
+        self._note_target_sight(faces)
         if any(f.complete for f in faces):
             update = self.belief.add_view(faces, frame.camera)
             self.record.kb_s += update.seconds

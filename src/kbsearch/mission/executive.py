@@ -21,6 +21,7 @@ import numpy as np
 
 from kbsearch.contingent.planners import make_planner
 from kbsearch.errors import KbsearchError
+from kbsearch.geometry import pose_from_2d
 from kbsearch.kb.belief import Belief
 from kbsearch.kb.callbacks import GeometryContext
 from kbsearch.loading import open_scenario
@@ -99,6 +100,7 @@ class Mission:
                 strategy_rng,
                 _progress if c.progress else None,
                 c.observe_while_moving,
+                target_faces=_true_faces(scenario, loaded.library),
             )
             error = None
             with (
@@ -168,6 +170,8 @@ class Mission:
             observations=r.observations,
             unexplained_faces=r.unexplained,
             path_length_m=r.path_length_m,
+            blocked_moves=r.blocked_moves,
+            first_target_sight_s=r.first_target_sight_s,
             target_truth=list(ctx.truth),
             target_found_at=list(found) if found else None,
             scenes_over_time=r.scenes_over_time,
@@ -198,6 +202,15 @@ class Mission:
             pictures.save_mission_gif(
                 out / "mission.gif", loaded.scenario, loaded.library, loaded.palette, ctx.record
             )
+
+
+def _true_faces(scenario, library) -> tuple:
+    """The true target's faces, (colour, centre) in the world: ground truth for the record."""
+    target = scenario.target_object()
+    pose = pose_from_2d(target.pose)
+    return tuple(
+        (f.colour, pose.apply(f.corners()).mean(axis=0)) for f in library[target.shape].faces
+    )
 
 
 @contextmanager

@@ -64,6 +64,10 @@ class MissionResult:
     observations: int = 0
     unexplained_faces: int = 0
     path_length_m: float = 0.0
+    blocked_moves: int = 0  # moves the bumper stopped
+    #: mission time of the first detection of a face of the true target (ground truth,
+    #: for the report only); None if none was seen
+    first_target_sight_s: float | None = None
     target_truth: list[float] | None = None  # (x, y, yaw)
     target_found_at: list[float] | None = None
     scenes_over_time: list | None = None  # [(mission time, scenes)]; results files omit it

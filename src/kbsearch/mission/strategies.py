@@ -163,6 +163,7 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
         rounds += 1
         if rounds > 1:
             ctx.record.replans += 1
+        began = ctx.mission_time()
         start = time.perf_counter()
         belief, library = ctx.belief, ctx.belief.library
         scenes = sorted(belief.scenes(), key=len)[:PLANNING_SCENES]
@@ -221,7 +222,10 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
             continue
         _keep_plan(ctx, rounds, problem, translation, path, planner_tree, tree)
         environment = RobotEnvironment(ctx, problem)
-        run = run_tree(tree, translation, environment)
+        try:
+            run = run_tree(tree, translation, environment)
+        finally:  # the round's time as it turned out, beside the plan's expectation
+            ctx.record.plans[-1]["realised_s"] = ctx.mission_time() - began
         if run.reached == "replan":
             ctx.log(f"round {rounds}: the plan's branch ends in a replan ({run.reason})")
 
