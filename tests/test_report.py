@@ -129,6 +129,27 @@ def test_the_oracle_view_of_s1_is_quick_and_reachable():
     assert view.distance_m >= np.hypot(view.pose.x - start.x, view.pose.y - start.y) - 0.15
 
 
+def test_where_no_one_view_tells_the_target_apart_the_oracle_takes_two():
+    """s8: each view of the target shows one face, and no one face tells it from every
+    distractor; two captures do, and their faces together tell it apart."""
+    from kbsearch.experiment.truth import _tells_apart, oracle_view
+    from kbsearch.loading import open_scenario
+
+    loaded = open_scenario(sim_dir() / "scenarios" / "paper" / "s8.yaml")
+    view = oracle_view(loaded.scenario, loaded.library)
+    assert view is not None and view.via is not None
+    target = loaded.scenario.target_object()
+    faces = [f for f in loaded.library[target.shape].faces if f.iri in view.faces]
+    distractors = [
+        loaded.library[o.shape] for o in loaded.scenario.objects if o.shape != target.shape
+    ]
+    assert _tells_apart(faces, distractors) and len(faces) >= 2
+    assert all(not _tells_apart([f], distractors) for f in faces)
+    legs = np.hypot(view.via.x - view.pose.x, view.via.y - view.pose.y)
+    assert view.distance_m >= legs - 0.15
+    assert view.time_s >= view.distance_m / 0.3  # at the robot's 0.3 m/s
+
+
 def test_a_telling_face_against_a_container_makes_the_target_undiscernible():
     """TwinBlueFront differs from the target only in its front. With the front 0.35 m
     from a container, no view tells the two apart; turned to the open floor, one does."""

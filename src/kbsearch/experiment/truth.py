@@ -4,8 +4,12 @@ Both know the world. The *oracle* drives the shortest free path from the
 start to the nearest pose from which the target is told apart from every
 distractor in the scenario, and makes one capture there. A pose tells the
 target apart when the target faces it sees whole include, for every
-distractor's shape, a face (colour and size) that shape lacks. Turning is
-not counted, so its time is a lower bound on what any strategy can reach.
+distractor's shape, a face (colour and size) that shape lacks. Where no one
+pose does (s8 and scale12: each view sees one face of the target, and no
+one face tells it from every distractor), the oracle takes the shortest
+tour of two captures whose faces together do. Turning is not counted, so its
+time is a lower bound on what any strategy can reach (a strategy could need
+three views where the oracle finds none with two: then it gives no time).
 
 The KB does not know which distractors a scenario holds: it must tell the
 target from every shape of the library. A target is *discernible* when, for
@@ -31,10 +35,11 @@ SIGHT_MARGIN = 0.1  # m kept between a line of sight and anything it passes
 
 @dataclass(frozen=True)
 class OracleView:
-    time_s: float  # drive plus one capture's dwell
+    time_s: float  # drive plus each capture's dwell
     distance_m: float
-    pose: Pose2D
-    faces: tuple[str, ...]  # the target faces seen whole from there
+    pose: Pose2D  # the last capture's
+    faces: tuple[str, ...]  # the target faces seen whole, from every capture
+    via: Pose2D | None = None  # the first of two captures, when one does not tell
 
 
 def _kinds(faces) -> set[tuple[str, float, float]]:
@@ -71,14 +76,20 @@ def _occupancy(scenario: Scenario, library: ShapeLibrary, resolution: float, top
     return occupied
 
 
-def _reachable_poses(scenario: Scenario, library: ShapeLibrary, spec: RobotSpec, resolution):
-    """The true occupancy, and every reachable cell with its path length (m), nearest first."""
+def _free(scenario: Scenario, library: ShapeLibrary, spec: RobotSpec, resolution):
+    """The true occupancy, and where the robot's centre may go."""
     occupied = _occupancy(scenario, library, resolution, 2.0)
     blocked = occupied[:, :, 1:].any(axis=2)
     blocked[[0, -1], :] = blocked[:, [0, -1]] = True  # the walls
     free = ~dilate(blocked, (spec.radius + CLEARANCE) / resolution)
+    free[to_cell(scenario.robot_start.x, scenario.robot_start.y, resolution)] = True
+    return occupied, free
+
+
+def _reachable_poses(scenario: Scenario, library: ShapeLibrary, spec: RobotSpec, resolution):
+    """The true occupancy, and every reachable cell with its path length (m), nearest first."""
+    occupied, free = _free(scenario, library, spec, resolution)
     start = to_cell(scenario.robot_start.x, scenario.robot_start.y, resolution)
-    free[start] = True
     dist = distances(free, start)
     cells = np.argwhere(np.isfinite(dist))
     metres = dist[tuple(cells.T)] * resolution
@@ -122,12 +133,43 @@ def oracle_view(
     """The oracle's view of the target, or None when no reachable pose tells it apart."""
     target = scenario.target_object()
     distractors = [library[o.shape] for o in scenario.objects if o.shape != target.shape]
+    views: dict[frozenset, list] = {}  # the faces seen (IRIs) -> (metres, pose), nearest first
     for metres, pose, seen in _views(scenario, library, spec, resolution):
         if _tells_apart(seen, distractors):
             return OracleView(
                 metres / spec.speed + spec.dwell, metres, pose, tuple(f.iri for f in seen)
             )
-    return None
+        views.setdefault(frozenset(f.iri for f in seen), []).append((metres, pose))
+    faces = {f.iri: f for f in library[target.shape].faces}
+
+    def tells(iris) -> bool:
+        return _tells_apart([faces[i] for i in iris], distractors)
+
+    return _two_views(scenario, library, spec, resolution, views, tells)
+
+
+def _two_views(scenario, library, spec, resolution, views, tells, nearest: int = 12):
+    """The shortest tour of two captures whose faces together tell the target apart: the
+    first at one of the ``nearest`` poses of each kind of view, the second anywhere."""
+    _, free = _free(scenario, library, spec, resolution)
+    best = None
+    for first_seen, firsts in views.items():
+        partners = [s for s in views if tells(first_seen | s)]
+        if not partners:
+            continue
+        for metres, pose in firsts[:nearest]:
+            onward = distances(free, to_cell(pose.x, pose.y, resolution)) * resolution
+            for seen in partners:
+                for _, second in views[seen]:
+                    total = metres + onward[to_cell(second.x, second.y, resolution)]
+                    if best is None or total < best[0]:
+                        best = (total, pose, second, first_seen | seen)
+    if best is None:
+        return None
+    total, via, pose, seen = float(best[0]), *best[1:]
+    return OracleView(
+        total / spec.speed + 2 * spec.dwell, float(total), pose, tuple(sorted(seen)), via
+    )
 
 
 def undiscernible_from(
