@@ -80,19 +80,3 @@ def test_a_box_too_near_for_depth_is_not_seen_free(world):
     assert voxels.free_share(box, turn, near.position) == 0.0
     voxels.integrate(frame)  # the container at 3.7 m returns depth: rays run through
     assert voxels.free_share(box, turn, near.position) > 0.5  # the KB's limit is 0.25
-
-
-def test_the_edge_of_the_area_is_a_wall_to_the_robot_even_unseen():
-    """A goal the robot's footprint cannot reach is never sent: the centre keeps its
-    radius from the area's edge, as from anything occupied."""
-    from kbsearch.mapping import VoxelMap
-
-    voxels = VoxelMap((2.0, 1.0))
-    grid = voxels.navigation_grid(0.22)
-    r = voxels.resolution
-    centres = (np.arange(grid.shape[0]) + 0.5) * r
-    assert not grid[centres <= 0.22].any() and not grid[centres >= 2.0 - 0.22].any()
-    across = (np.arange(grid.shape[1]) + 0.5) * r
-    inner = (across > 0.23) & (across < 1.0 - 0.23)
-    assert grid[(centres > 0.23) & (centres < 2.0 - 0.23)][:, inner].all()
-    assert not grid[:, across <= 0.22].any() and not grid[:, across >= 1.0 - 0.22].any()

@@ -189,16 +189,13 @@ class VoxelMap:
         """(nx, ny) bool: True where the robot's centre may go.
 
         A column is blocked when a voxel between ``floor`` and ``robot_height``
-        is occupied; blocked cells grow by the robot's radius, and so does the
-        edge of the area, which the robot cannot cross even where it has not
-        seen a wall. Unknown floor counts as passable (the planner is
-        optimistic; moves are checked).
+        is occupied; blocked cells grow by the robot's radius. Unknown floor
+        counts as passable (the planner is optimistic; moves are checked).
         """
         lo = max(1, int(np.ceil(floor / self.resolution)))  # the floor itself lands in layer 0
         hi = int(np.ceil(robot_height / self.resolution))
         blocked = (self.states()[:, :, lo:hi] == OCCUPIED).any(axis=2)
-        edged = np.pad(blocked, 1, constant_values=True)  # a ring just outside the area
-        return ~dilate(edged, robot_radius / self.resolution)[1:-1, 1:-1]
+        return ~dilate(blocked, robot_radius / self.resolution)
 
     def known_floor(self) -> np.ndarray:
         """(nx, ny) bool: columns whose lowest voxel layer above the floor has been seen."""
