@@ -206,20 +206,3 @@ def test_the_problem_file_reads_back_as_the_problem_the_planner_was_given(tmp_pa
     path = tmp_path / "fig4.pddl"
     path.write_text(write_problem(problem))
     assert read_problem(path, search_domain()) == to_pddl(problem)
-
-
-def test_no_goal_lies_closer_to_the_areas_edge_than_the_robot_can_stand():
-    """Nothing is mapped yet, so the walls are unseen: the points still keep the robot's
-    radius and margin from the edge of the area."""
-    from kbsearch.grid import away_from_edge
-    from kbsearch.tolerances import NAVIGATION_MARGIN_M
-
-    voxels = VoxelMap((4.0, 3.0))
-    points = inspection_points(np.random.default_rng(0), voxels, Pose2D(2.0, 1.5, 0.0), first=True)
-    margin = DEFAULT_ROBOT.radius + NAVIGATION_MARGIN_M
-    assert points
-    for p in points:
-        assert margin - voxels.resolution <= p.pose.x <= 4.0 - margin + voxels.resolution
-        assert margin - voxels.resolution <= p.pose.y <= 3.0 - margin + voxels.resolution
-    inside = away_from_edge((40, 30), 2.2)
-    assert not inside[:2].any() and not inside[-2:].any() and inside[2:-2, 2:-2].all()

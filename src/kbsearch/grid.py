@@ -180,13 +180,6 @@ def reachable_cells(grid: np.ndarray, start_cell) -> np.ndarray:
     return labels == labels[x, y]
 
 
-def away_from_edge(shape: tuple[int, int], margin_cells: float) -> np.ndarray:
-    """(nx, ny) bool: the cells whose centres lie ``margin_cells`` or more inside the
-    grid's edge: where a robot of that radius can stand, walls seen or not."""
-    along = [np.minimum(np.arange(n) + 0.5, n - np.arange(n) - 0.5) for n in shape]
-    return (along[0][:, None] >= margin_cells) & (along[1][None, :] >= margin_cells)
-
-
 def dilate(mask: np.ndarray, radius_cells: float) -> np.ndarray:
     """Grow a 2D mask by a disc of ``radius_cells``."""
     r = int(np.ceil(radius_cells))

@@ -25,7 +25,7 @@ from kbsearch.contingent.plantree import run_tree
 from kbsearch.errors import PlannerError, PlannerMissing
 from kbsearch.files import write_text_atomically
 from kbsearch.geometry import Pose2D, pose_from_2d
-from kbsearch.grid import away_from_edge, cell_centre, reachable_cells, with_way_out
+from kbsearch.grid import cell_centre, reachable_cells, with_way_out
 from kbsearch.kb import queries
 from kbsearch.mission.context import MissionContext
 from kbsearch.mission.environment import RobotEnvironment
@@ -129,8 +129,7 @@ def nearest_frontier(ctx: MissionContext, looked=(), apart: float = 0.6) -> Pose
     near_unknown[:-1] |= unknown[1:]
     near_unknown[:, 1:] |= unknown[:, :-1]
     near_unknown[:, :-1] |= unknown[:, 1:]
-    inside = away_from_edge(grid.shape, (ctx.spec.radius + NAVIGATION_MARGIN_M) / v.resolution)
-    cells = np.argwhere(reach & known & near_unknown & inside)
+    cells = np.argwhere(reach & known & near_unknown)
     if len(cells) == 0:
         return None
     centres = np.array([cell_centre(c, v.resolution) for c in cells])

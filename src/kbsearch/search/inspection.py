@@ -18,11 +18,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from kbsearch.geometry import Pose, Pose2D
-from kbsearch.grid import away_from_edge, cell_centre, reachable_cells, with_way_out
+from kbsearch.grid import cell_centre, reachable_cells, with_way_out
 from kbsearch.mapping import OCCUPIED, UNKNOWN, VoxelMap
 from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
 from kbsearch.shapes import Shape, inside_boxes, posed_boxes
-from kbsearch.tolerances import NAVIGATION_MARGIN_M
 from kbsearch.visibility import clear_view, sees_whole
 
 
@@ -191,9 +190,7 @@ def inspection_points(
     grid = with_way_out(voxels.navigation_grid(spec.radius + 0.05), start)
     if grid is None:
         return []
-    # goals where the footprint fits inside the area (paths may still pass nearer its edge)
-    footprint = (spec.radius + NAVIGATION_MARGIN_M) / voxels.resolution
-    reach = reachable_cells(grid, start) & away_from_edge(grid.shape, footprint)
+    reach = reachable_cells(grid, start)
     # Views of the open AoI keep clear of what is occupied: faces are seen whole only
     # from some way off.
     clear = reach & voxels.navigation_grid(settings.clearance)
