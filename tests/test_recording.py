@@ -192,3 +192,16 @@ def test_a_client_that_never_reads_does_not_slow_the_mission(recorded, tmp_path)
     assert mission.wait(timeout=10) == 0, mission.stderr.read()
     live = json.loads((tmp_path / "result.json").read_text())
     assert live["mission_time_s"] == result.mission_time_s
+
+
+def test_a_recording_that_fails_stops_itself_and_not_the_mission(tmp_path, monkeypatch, caplog):
+    from kbsearch.mission.recording import Recording
+
+    def broken(self, stamp, voxels):
+        raise OSError("no space left on device")
+
+    monkeypatch.setattr(Recording, "_grid", broken)
+    result = run_mission(MissionConfig(S1, "planned", 0, tmp_path, 900, False, pictures=False))
+    assert result.outcome == "found", result.error
+    assert "recording stopped: OSError: no space left on device" in caplog.text
+    assert (tmp_path / "result.json").exists() and (tmp_path / "mission.mcap").exists()

@@ -358,14 +358,19 @@ class Recording:
         self.result_channel.log(json.dumps(result).encode(), log_time=_ns(t))
 
     def close(self) -> None:
-        """Finish the file (renamed into place) and stop the server."""
-        if self.writer is not None:
-            self.writer.close()
-            self.writer = None
-            self.part.replace(self.path)
-        if self.server is not None:
-            self.server.stop()
-            self.server = None
+        """Finish the file (renamed into place) and stop the server. A file that cannot
+        be finished (a full disk) is left as ``mission.mcap.part``, with a warning: the
+        mission's own results are written all the same."""
+        writer, server, self.writer, self.server = self.writer, self.server, None, None
+        try:
+            if writer is not None:
+                writer.close()
+                self.part.replace(self.path)
+        except Exception as error:  # noqa: BLE001 - the SDK's errors are its own types
+            _log.warning("recording not finished: %s: %s", type(error).__name__, error)
+        finally:
+            if server is not None:
+                server.stop()
 
     def _colour(self, name: str, alpha: float) -> fm.Color:
         hex_colour = self.palette.get(name, "#888888").lstrip("#")
