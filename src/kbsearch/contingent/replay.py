@@ -36,9 +36,6 @@ class Verdict:
     steps: int  # steps replayed (up to and including the one that failed)
     failure: str = ""  # the first failing step and why, empty when valid
 
-    def as_dict(self) -> dict:
-        return {"valid": self.valid, "steps": self.steps, "failure": self.failure}
-
 
 class _Failed(Exception):
     pass

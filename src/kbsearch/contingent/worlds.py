@@ -96,9 +96,9 @@ class WorldsTranslation:
         self.needed = tuple(sorted(goal | preconditions, key=str))
         self.settable = frozenset(e.literal for a in problem.actions for e in a.effects)
         # Goal literals that no action can restore: a world where one is lost is doomed.
-        self.lasting = tuple(
-            lit for lit in problem.goal[0] if len(problem.goal) == 1 and lit not in self.settable
-        )
+        # (A disjunctive goal can be kept by another disjunct: no literal is lasting then.)
+        single = problem.goal[0] if len(problem.goal) == 1 else ()
+        self.lasting = tuple(lit for lit in single if lit not in self.settable)
         self.tasks: dict[tuple[State, ...], CopiesTask] = {}
         self.failed: dict[Belief, list[State]] = {}  # where a plan from a belief broke
 

@@ -32,6 +32,7 @@ from kbsearch.mission.output import PDDL_FOLDER, MissionResult, write_mission
 from kbsearch.mission.recording import NoRecording, Recording
 from kbsearch.perception import FaceDetector
 from kbsearch.robot import DEFAULT_ROBOT
+from kbsearch.tolerances import NAVIGATION_MARGIN_M
 from kbsearch.world.sim import SimulatedWorld
 
 STRATEGIES = {
@@ -224,7 +225,12 @@ def _recording(config: MissionConfig, loaded):
     if folder is not None:
         folder.mkdir(parents=True, exist_ok=True)
     recording = Recording(
-        folder, loaded.palette, loaded.library, config.live_port, config.live_host
+        folder,
+        loaded.palette,
+        loaded.library,
+        DEFAULT_ROBOT.radius + NAVIGATION_MARGIN_M,  # the grid the mission navigates by
+        config.live_port,
+        config.live_host,
     )
     if recording.port is not None:
         print(

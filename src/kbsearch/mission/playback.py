@@ -15,7 +15,7 @@ from mcap.exceptions import McapError
 from mcap.reader import make_reader
 from mcap_protobuf.decoder import DecoderFactory as ProtobufDecoders
 
-from kbsearch.mission.recording import FILE, RecordingError
+from kbsearch.mission.recording import FILE, ROBOT_FRAME, RecordingError
 
 
 class JsonDecoders(DecoderFactory):
@@ -105,15 +105,12 @@ def last_moment(path: Path) -> dict:
         scene = entity.id.split("/")[0]
         for triangles in entity.triangles:
             c = triangles.color
-            points = np.array(
-                [[p.x, p.y] for p in triangles.points[:2]]
-                + [[p.x, p.y] for p in triangles.points[4:6]]
-            )
+            # a face is the quad a-b-c, a-c-d (recording._quad): its corners a, b, c, d
+            points = np.array([[p.x, p.y] for p in (triangles.points[i] for i in (0, 1, 2, 5))])
             faces.append((scene, (c.r, c.g, c.b, c.a), points))
     robot = None
     if "/tf" in last:
-        base = next(t for t in last["/tf"].transforms if t.child_frame_id == "robot")
-        q = base.rotation
-        yaw = float(np.arctan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y**2 + q.z**2)))
+        base = next(t for t in last["/tf"].transforms if t.child_frame_id == ROBOT_FRAME)
+        yaw = 2 * float(np.arctan2(base.rotation.z, base.rotation.w))  # a turn about z alone
         robot = (base.translation.x, base.translation.y, yaw)
     return {"grid": cells, "cell_m": grid.cell_size.x, "faces": faces, "robot": robot}

@@ -89,6 +89,8 @@ class Recording:
 
     Args:
         folder: where the file goes; None to serve live only.
+        clearance: what the navigation grid keeps from anything occupied (m): the
+            robot's radius and margin, as the mission navigates.
         live_port: serve the channels over Foxglove's WebSocket protocol on this
             port (0: any free one); None for no server.
         host: the server's address; loopback unless the user asks otherwise.
@@ -99,10 +101,11 @@ class Recording:
         folder: Path | None,
         palette: dict[str, str],
         library,
+        clearance: float,
         live_port: int | None = None,
         host: str = "127.0.0.1",
     ):
-        self.palette, self.library = palette, library
+        self.palette, self.library, self.clearance = palette, library, clearance
         self.context = foxglove.Context()
         self.path = Path(folder) / FILE if folder is not None else None
         self.writer = self.server = None
@@ -205,7 +208,7 @@ class Recording:
             self.voxels.log(self._voxels(stamp, voxels), log_time=ns)
 
     def _grid(self, stamp, voxels) -> fm.Grid:
-        passable, known = voxels.navigation_grid(), voxels.known_floor()
+        passable, known = voxels.navigation_grid(self.clearance), voxels.known_floor()
         cells = np.empty(passable.shape + (4,), np.uint8)
         cells[...] = GRID_CELL["unknown"]
         cells[known & passable] = GRID_CELL["free"]
@@ -252,14 +255,10 @@ class Recording:
             self.face_count += 1
             alpha = 1.0 if face.complete else 0.35
             entities.append(
-                fm.SceneEntity(
-                    timestamp=stamp,
-                    frame_id=WORLD_FRAME,
-                    id=f"face-{self.face_count}",
-                    metadata=[
-                        fm.KeyValuePair(key="colour", value=face.colour),
-                        fm.KeyValuePair(key="complete", value=str(face.complete).lower()),
-                    ],
+                _entity(
+                    stamp,
+                    f"face-{self.face_count}",
+                    {"colour": face.colour, "complete": str(face.complete).lower()},
                     triangles=[_quad(face.corners, self._colour(face.colour, alpha))],
                 )
             )
@@ -279,14 +278,10 @@ class Recording:
                 placed = pose_from_2d(pose)
                 shape = self.library[shape_name]
                 entities.append(
-                    fm.SceneEntity(
-                        timestamp=stamp,
-                        frame_id=WORLD_FRAME,
-                        id=f"scene-{k}/object-{j}",
-                        metadata=[
-                            fm.KeyValuePair(key="scene", value=str(k)),
-                            fm.KeyValuePair(key="shape", value=shape_name),
-                        ],
+                    _entity(
+                        stamp,
+                        f"scene-{k}/object-{j}",
+                        {"scene": str(k), "shape": shape_name},
                         triangles=[
                             _quad(placed.apply(f.corners()), self._colour(f.colour, 0.8))
                             for f in shape.faces
@@ -318,15 +313,10 @@ class Recording:
                 texts.append(_text(at, f"observe {action.token}?", 0.6))
         for k, w in enumerate(problem.waypoints):
             texts.append(_text(w, f"w{k}", 0.3))
-        entity = fm.SceneEntity(
-            timestamp=stamp,
-            frame_id=WORLD_FRAME,
-            id="plan",
-            metadata=[
-                fm.KeyValuePair(key="round", value=str(number)),
-                fm.KeyValuePair(key="steps", value=str(len(tree.nodes))),
-                fm.KeyValuePair(key="observations", value=str(observes)),
-            ],
+        entity = _entity(
+            stamp,
+            "plan",
+            {"round": str(number), "steps": str(len(tree.nodes)), "observations": str(observes)},
             lines=lines,
             texts=texts,
         )
@@ -341,9 +331,7 @@ class Recording:
             for k, w in enumerate(problem.waypoints)
             if k in goal
         ]
-        points = fm.SceneEntity(
-            timestamp=stamp, frame_id=WORLD_FRAME, id="inspection-points", spheres=spheres
-        )
+        points = _entity(stamp, "inspection-points", {}, spheres=spheres)
         self.points_channel.log(fm.SceneUpdate(entities=[points]), log_time=_ns(t))
 
     @_guarded
@@ -385,6 +373,17 @@ def _ns(t: float) -> int:
 def _stamp(t: float) -> fm.Timestamp:
     ns = _ns(t)
     return fm.Timestamp(sec=ns // 1_000_000_000, nsec=ns % 1_000_000_000)
+
+
+def _entity(stamp, name: str, metadata: dict[str, str], **primitives) -> fm.SceneEntity:
+    """An entity of the world frame, kept until replaced, with its metadata as pairs."""
+    return fm.SceneEntity(
+        timestamp=stamp,
+        frame_id=WORLD_FRAME,
+        id=name,
+        metadata=[fm.KeyValuePair(key=k, value=v) for k, v in metadata.items()],
+        **primitives,
+    )
 
 
 def _jpeg(stamp, rgb: np.ndarray) -> fm.CompressedImage:
