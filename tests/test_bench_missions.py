@@ -6,12 +6,13 @@ import signal
 import subprocess
 import sys
 import time
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import pytest
 import yaml
 
-from conftest import run_cli
+from conftest import ROOT, run_cli
 from kbsearch.errors import KbsearchError
 from kbsearch.experiment import bench_missions
 from kbsearch.mission.output import MissionResult, read_results
@@ -141,35 +142,89 @@ def test_resuming_after_a_cut_line_keeps_the_new_trials_apart(tmp_path):
     assert [r.strategy for r in read_results(path)] == ["planned", "reactive"]
 
 
-def _children(pid: int) -> list[int]:
+def _workers(pid: int) -> list[int]:
+    """The pool workers of the sweep ``pid`` (not multiprocessing's resource tracker)."""
     path = Path(f"/proc/{pid}/task/{pid}/children")
-    return [int(c) for c in path.read_text().split()] if path.exists() else []
+    children = [int(c) for c in path.read_text().split()] if path.exists() else []
+    return [c for c in children if b"spawn_main" in _cmdline(c)]
+
+
+def _cmdline(pid: int) -> bytes:
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes()
+    except OSError:
+        return b""
 
 
 @pytest.mark.slow
 def test_a_sweep_survives_a_worker_killed_with_sigkill(tmp_path):
     """kill -9 of a pool child used to abort the sweep with BrokenProcessPool; now the
-    trials it took down run again, and the file holds one line for each trial."""
-    suite = _tiny_suite(tmp_path, (2.385, -0.756, 0.5))
+    trials it took down run again, and the file holds one line for each trial. The
+    missions (s1, a few seconds each) are still running when the worker is killed."""
+    suite = tmp_path / "suite.txt"
+    suite.write_text(f"{ROOT / 'sim/scenarios/paper/s1.yaml'}\n")
     process = subprocess.Popen(
         [sys.executable, "-m", "kbsearch", "bench", "missions", "--suite", str(suite)]
-        + ["--strategies", "reactive", "--trials", "1", "--jobs", "2", "--time-limit", "120"]
+        + ["--strategies", "reactive", "--trials", "3", "--jobs", "2", "--time-limit", "120"]
         + ["--out", str(tmp_path)],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
     )
     deadline = time.monotonic() + 60
-    while len(_children(process.pid)) < 2 and time.monotonic() < deadline:
+    while len(_workers(process.pid)) < 2 and time.monotonic() < deadline:
         time.sleep(0.05)
-    workers = _children(process.pid)
+    workers = _workers(process.pid)
     assert workers, "the sweep started no worker"
-    time.sleep(1.0)  # let the worker take its trial
+    time.sleep(1.0)  # let the workers take their trials
     os.kill(workers[0], signal.SIGKILL)
-    out, err = process.communicate(timeout=600)
+    out, err = process.communicate(timeout=300)
     assert process.returncode == 0, err[-2000:]
     rows = read_results(tmp_path / "missions.jsonl")
-    assert sorted(Path(r.scenario).name for r in rows) == ["tiny0.yaml", "tiny1.yaml", "tiny2.yaml"]
+    assert sorted(r.seed for r in rows) == [0, 1, 2]
+    assert all(r.outcome != "error" for r in rows), [r.error for r in rows]
+
+
+def _signals_in_a_mission() -> tuple:
+    from kbsearch.mission.context import StopRequest
+    from kbsearch.mission.executive import _signals_to
+
+    with _signals_to(StopRequest()):
+        return signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
+
+
+def test_a_pool_worker_leaves_its_signals_to_the_pool():
+    """A worker that took SIGTERM as a request to stop at the mission's next step lived
+    on after its pool broke, and the sweep waited for it for ever (CI, after a kill -9)."""
+    with ProcessPoolExecutor(1, initializer=bench_missions._ignore_ctrl_c) as pool:
+        ctrl_c, term = pool.submit(_signals_in_a_mission).result()
+    assert ctrl_c == signal.SIG_IGN and term == signal.SIG_DFL
+
+
+@pytest.mark.slow
+def test_ctrl_c_ends_a_sweep_at_once_and_records_no_trial_cut_short(tmp_path):
+    scenario = ROOT / "sim/scenarios/paper/s1.yaml"
+    suite = tmp_path / "suite.txt"
+    suite.write_text(f"{scenario}\n")
+    process = subprocess.Popen(
+        [sys.executable, "-m", "kbsearch", "bench", "missions", "--suite", str(suite)]
+        + ["--strategies", "reactive,planned", "--trials", "2", "--jobs", "2"]
+        + ["--out", str(tmp_path)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,  # its own process group, as at a terminal
+    )
+    deadline = time.monotonic() + 60
+    while len(_workers(process.pid)) < 2 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    time.sleep(1.0)
+    os.killpg(process.pid, signal.SIGINT)
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 130, err[-2000:]
+    rows = read_results(tmp_path / "missions.jsonl")
+    assert all(r.outcome != "error" for r in rows), [r.error for r in rows]
+    assert len(rows) < 4
 
 
 def test_resuming_with_other_options_is_refused_and_says_which(tmp_path):

@@ -12,6 +12,8 @@ twice (it is run once more first), and the sweep goes on.
 """
 
 import logging
+import multiprocessing
+import signal
 import statistics
 import sys
 import time
@@ -163,17 +165,28 @@ def _completed(tasks, jobs: int, options: TrialOptions, scheduler: str | None):
 def _in_processes(tasks, jobs: int, options: TrialOptions, tries: int = 2):
     """Run the trials in ``jobs`` processes. A worker that dies (killed, out of memory)
     breaks the pool and takes down every trial not finished: they run again in a new
-    pool, and a trial taken down ``tries`` times is recorded as an error."""
+    pool, and a trial taken down ``tries`` times is recorded as an error.
+
+    The workers are spawned, not forked: this process has threads (OpenBLAS's, OpenCV's,
+    a broken pool's), and a child forked while one of them held a lock can wait for it
+    for ever. Ctrl-C is the sweep's, not the workers': they ignore SIGINT, and a sweep
+    that stops (interrupted, or its consumer gone) ends them at once, so that no trial
+    cut short is recorded and none is waited for."""
     left, deaths = list(tasks), {}
+    spawn = multiprocessing.get_context("spawn")
     while left:
         broken = []
-        with ProcessPoolExecutor(max_workers=jobs) as pool:
+        with ProcessPoolExecutor(jobs, spawn, initializer=_ignore_ctrl_c) as pool:
             futures = {pool.submit(_trial, *task, options): task for task in left}
-            for future in as_completed(futures):
-                try:
-                    yield future.result()
-                except BrokenProcessPool:
-                    broken.append(futures[future])
+            try:
+                for future in as_completed(futures):
+                    try:
+                        yield future.result()
+                    except BrokenProcessPool:
+                        broken.append(futures[future])
+            except BaseException:
+                _end_workers(pool)
+                raise
         left = []
         for task in broken:
             deaths[task] = deaths.get(task, 0) + 1
@@ -182,6 +195,18 @@ def _in_processes(tasks, jobs: int, options: TrialOptions, tries: int = 2):
                 yield _failed(*task, options, f"the worker process died {tries} times")
             else:
                 left.append(task)
+
+
+def _ignore_ctrl_c() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _end_workers(pool: ProcessPoolExecutor) -> None:
+    """Stop ``pool`` without waiting for its trials (Python 3.14 has terminate_workers)."""
+    workers = list(pool._processes.values())  # noqa: SLF001 - no public way before 3.14
+    pool.shutdown(wait=False, cancel_futures=True)
+    for worker in workers:
+        worker.terminate()
 
 
 class Progress:

@@ -7,6 +7,7 @@ map.png and mission.gif. The result is written even when the mission
 fails or is interrupted, and every file is written atomically.
 """
 
+import multiprocessing
 import signal
 import sys
 import tempfile
@@ -246,9 +247,14 @@ def _recording(config: MissionConfig, loaded):
 
 @contextmanager
 def _signals_to(stop: StopRequest):
-    """Send SIGINT and SIGTERM to ``stop`` for the mission's run (in the main thread only;
-    elsewhere, as in a Dask worker's thread, signals are not this mission's)."""
-    if threading.current_thread() is not threading.main_thread():
+    """Send SIGINT and SIGTERM to ``stop`` for the mission's run, in a program's main
+    thread and process only. Elsewhere signals are not this mission's: a Dask worker's
+    thread shares them, and a pool worker's SIGTERM is its pool ending it, which must
+    not wait for the mission's next step."""
+    if (
+        threading.current_thread() is not threading.main_thread()
+        or multiprocessing.parent_process() is not None
+    ):
         yield
         return
     previous = {s: signal.signal(s, stop) for s in (signal.SIGINT, signal.SIGTERM)}
