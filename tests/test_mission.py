@@ -15,7 +15,9 @@ import yaml
 
 from conftest import ROOT, run_cli
 from kbsearch.geometry import Pose2D
+from kbsearch.cli import STRATEGY_NAMES
 from kbsearch.mission import MissionConfig, run_mission
+from kbsearch.mission.executive import STRATEGIES
 from kbsearch.mission.output import MissionResult
 
 # One TargetBox; from the start the robot sees its yellow right face and red front:
@@ -82,6 +84,20 @@ def test_a_one_object_scenario_is_found(one_object, tmp_path, strategy):
     if strategy == "planned":
         assert (out / "map.png").read_bytes()[:4] == b"\x89PNG"
         assert (out / "mission.gif").read_bytes()[:3] == b"GIF"
+
+
+@pytest.mark.slow
+def test_the_no_branch_ablation_finds_the_target_with_plans_that_observe_nothing(tmp_path):
+    path = tmp_path / "twins.yaml"
+    path.write_text(yaml.safe_dump(TWINS))
+    config = MissionConfig(path, "planned-no-branch", 0, None, 300, False, pictures=False)
+    result = run_mission(config)
+    assert result.outcome == "found", result.error
+    assert result.plans and all(p["observations"] == 0 for p in result.plans)
+
+
+def test_the_command_line_names_every_strategy_and_no_other():
+    assert set(STRATEGY_NAMES) == set(STRATEGIES)
 
 
 @pytest.mark.slow

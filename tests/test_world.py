@@ -242,6 +242,38 @@ def test_generated_scenarios_are_valid(library, objects):
     assert undiscernible_from(s, library) == []
 
 
+@pytest.mark.parametrize("layout", ["corridor", "dead-ends"])
+def test_generated_layouts_are_valid_in_a_larger_area(library, layout):
+    raw = generate_scenario(
+        6, np.random.default_rng(3), library, "g", aoi=(12.0, 8.0), layout=layout
+    )
+    s = check_scenario(raw, library)
+    assert s.aoi == (12.0, 8.0) and len(s.objects) == 6 and len(s.obstacles) >= 3
+    assert undiscernible_from(s, library) == []
+
+
+def test_an_unknown_layout_is_refused(library):
+    with pytest.raises(ScenarioError, match="unknown layout 'maze'"):
+        generate_scenario(3, np.random.default_rng(0), library, "g", layout="maze")
+
+
+def test_the_search_suite_spans_what_it_promises():
+    """24 scenarios, 3 to 14 objects, 9 x 7 up to 18 x 12 m, the three layouts, some with
+    shapes of their own; each loads, and its header is the command that made it."""
+    files = sorted((ROOT / "sim" / "scenarios" / "search").glob("search*.yaml"))
+    assert len(files) == 24
+    loaded = [open_scenario(f) for f in files]
+    counts = [len(x.scenario.objects) for x in loaded]
+    assert min(counts) == 3 and max(counts) == 14
+    areas = {tuple(x.scenario.aoi) for x in loaded}
+    assert (9.0, 7.0) in areas and (18.0, 12.0) in areas
+    headers = [f.read_text().splitlines()[0] for f in files]
+    assert all(h.startswith("# kbsearch scenario generate ") for h in headers)
+    assert all(any(f"--layout {k}" in h for h in headers) for k in ("corridor", "dead-ends"))
+    own = [x for x in loaded if "Lantern" in x.library]
+    assert any(x.scenario.target_object().shape == "Lantern" for x in own)
+
+
 def test_render_commands_write_pictures(tmp_path):
     s4 = ROOT / "sim" / "scenarios" / "paper" / "s4.yaml"
     for view in (["--top"], ["--pose", "1.2,2.7,0.0"]):

@@ -121,6 +121,20 @@ def _seconds(high: float):
     return parse
 
 
+def _area(text: str) -> tuple[float, float]:
+    """An argument type: the AoI as WIDTH,DEPTH in metres, each 4 to 100."""
+    try:
+        width, depth = (float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected WIDTH,DEPTH, found {text[:40]!r}") from None
+    if not all(4.0 <= v <= 100.0 for v in (width, depth)):
+        raise argparse.ArgumentTypeError(f"expected 4 to 100 m each side, found {text[:40]}")
+    return width, depth
+
+
+#: the keys of kbsearch.mission.executive.STRATEGIES, named here so that parsing the
+#: command line imports no simulator (a test checks that the two agree)
+STRATEGY_NAMES = ("planned", "planned-no-branch", "reactive", "frontier")
 SEED = _whole(0, 2**63 - 1)
 JOBS = _whole(1, 64)
 
@@ -169,13 +183,33 @@ def cmd_scenario_generate(args: argparse.Namespace) -> int:
     from kbsearch.files import write_text_atomically
     from kbsearch.kb import KnowledgeBase, queries
 
-    library = queries.shape_library(KnowledgeBase())
+    kb = KnowledgeBase()
+    kb.reset()
+    beside = (args.out.parent if args.out else Path.cwd()).resolve()
+    for name in args.shapes:
+        kb.load_shapes(beside / name)
+    library = queries.shape_library(kb)
     name = args.name or f"generated-{args.objects}-{args.seed}"
-    raw = generate_scenario(args.objects, np.random.default_rng(args.seed), library, name)
-    text = (
-        f"# kbsearch scenario generate --objects {args.objects} --seed {args.seed}\n"
-        + yaml.safe_dump(raw, sort_keys=False, default_flow_style=None)
+    raw = generate_scenario(
+        args.objects,
+        np.random.default_rng(args.seed),
+        library,
+        name,
+        target=args.target,
+        aoi=args.aoi,
+        layout=args.layout,
+        shapes=tuple(args.shapes),
     )
+    command = f"kbsearch scenario generate --objects {args.objects} --seed {args.seed}"
+    for flag, value, default in (
+        ("--aoi", ",".join(f"{v:g}" for v in args.aoi), "9,7"),
+        ("--layout", args.layout, "rows"),
+        ("--target", args.target, "TargetBox"),
+    ):
+        command += f" {flag} {value}" if value != default else ""
+    command += "".join(f" --shapes {name}" for name in args.shapes)
+    command += f" --name {args.name}" if args.name else ""
+    text = f"# {command}\n" + yaml.safe_dump(raw, sort_keys=False, default_flow_style=None)
     if args.out is None:
         sys.stdout.write(text)
     else:
@@ -252,7 +286,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
     from kbsearch.experiment.results import write_results
 
     strategies = tuple(args.strategies.split(","))
-    unknown = set(strategies) - {"planned", "reactive", "frontier"}
+    unknown = set(strategies) - set(STRATEGY_NAMES)
     if unknown:
         raise KbsearchError(f"unknown strategies {', '.join(sorted(unknown))[:80]}")
     target = args.target or ("missions" if args.suite else "all")
@@ -345,7 +379,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     run = sub.add_parser("run", help="run one search mission")
     run.add_argument("scenario", type=Path, nargs="?", help="default: sim/scenarios/paper/s4.yaml")
-    run.add_argument("--strategy", choices=["planned", "reactive", "frontier"], default="planned")
+    run.add_argument("--strategy", choices=STRATEGY_NAMES, default="planned")
     run.add_argument("--seed", type=SEED, default=0)
     run.add_argument("--out", type=Path, metavar="DIR")
     run.add_argument(
@@ -396,6 +430,18 @@ def build_parser() -> argparse.ArgumentParser:
     generate.add_argument("--objects", type=_whole(1, 60), required=True, metavar="N")
     generate.add_argument("--seed", type=SEED, required=True, metavar="S")
     generate.add_argument("--name")
+    generate.add_argument(
+        "--aoi", type=_area, default=(9.0, 7.0), metavar="W,D", help="the area, in metres"
+    )
+    generate.add_argument("--layout", default="rows", help="rows, corridor or dead-ends")
+    generate.add_argument("--target", default="TargetBox", metavar="SHAPE")
+    generate.add_argument(
+        "--shapes",
+        action="append",
+        default=[],
+        metavar="FILE",
+        help="a shape library of the scenario's own, beside --out (may be repeated)",
+    )
     generate.add_argument("--out", type=Path, metavar="FILE")
     generate.set_defaults(run=cmd_scenario_generate)
 
@@ -428,7 +474,7 @@ def build_parser() -> argparse.ArgumentParser:
         nargs="?",
         help="a component, or missions over a suite (the default with --suite; else all)",
     )
-    bench.add_argument("--suite", help="missions: paper (the default), scaling or a FILE")
+    bench.add_argument("--suite", help="missions: paper (the default), scaling, search or a FILE")
     bench.add_argument("--strategies", default="planned,reactive")
     bench.add_argument("--trials", type=_whole(1, 1000), default=5)
     bench.add_argument("--jobs", type=JOBS, default=2, help="local processes")

@@ -35,6 +35,7 @@ SUITES = {
     "paper": [f"paper/s{i}.yaml" for i in range(1, 9)],
     "scaling": [f"paper/s{i}.yaml" for i in range(1, 9)]
     + ["scale12.yaml", "scale16.yaml", "scale24.yaml"],
+    "search": [f"search/search{k:02d}.yaml" for k in range(1, 25)],
 }
 
 

@@ -1,6 +1,8 @@
-"""Generate scenarios with the paper's character: a 9 x 7 m AoI, corridors of grey
-containers that hide objects and block some routes, one target among distractors
-that share faces with it.
+"""Generate scenarios with the paper's character: corridors of grey containers that
+hide objects and block some routes, one target among distractors that share faces
+with it. The paper's are 9 x 7 m with rows of containers (``rows``); the search
+suite adds larger areas, one long corridor with few doors (``corridor``), and
+bays closed at one end (``dead-ends``).
 
 Every scenario is checked by the loader, every object must be reachable
 (some free floor within viewing distance of it connects to the robot's
@@ -53,6 +55,66 @@ def _corridors(rng: np.random.Generator, aoi) -> list[dict]:
     return obstacles
 
 
+def _container(x0: float, y0: float, x1: float, y1: float) -> dict:
+    """A container filling the rectangle (x0, y0)-(x1, y1), 1 m high."""
+    return {
+        "size": [round(float(x1 - x0), 2), round(float(y1 - y0), 2), CONTAINER_HEIGHT],
+        "pose": [round(float(x0 + x1) / 2, 3), round(float(y0 + y1) / 2, 3), 0.0],
+    }
+
+
+def _row(rng: np.random.Generator, y: float, x0: float, x1: float, doors: int) -> list[dict]:
+    """A row of containers along x from ``x0`` to ``x1`` with ``doors`` gaps of 0.9-1.3 m."""
+    gaps = sorted(rng.uniform(x0 + 0.8, x1 - 2.0, size=doors)) if x1 - x0 > 3.0 else []
+    obstacles, x = [], x0
+    for gap in gaps:
+        if gap - x >= 0.6:
+            obstacles.append(_container(x, y - CONTAINER_DEPTH / 2, gap, y + CONTAINER_DEPTH / 2))
+        x = max(x, gap + float(rng.uniform(0.9, 1.3)))
+    if x1 - x >= 0.6:
+        obstacles.append(_container(x, y - CONTAINER_DEPTH / 2, x1, y + CONTAINER_DEPTH / 2))
+    return obstacles
+
+
+def _corridor(rng: np.random.Generator, aoi) -> list[dict]:
+    """One long corridor along x, 1.1-1.5 m wide, with a door or two in each wall, and a
+    row with doors in the wider of the two halves beside it."""
+    w, h = aoi
+    middle, width = h * float(rng.uniform(0.4, 0.6)), float(rng.uniform(1.1, 1.5))
+    x0, x1 = float(rng.uniform(1.5, 2.2)), w - float(rng.uniform(0.7, 1.2))
+    walls = []
+    for y in (middle - width / 2 - CONTAINER_DEPTH / 2, middle + width / 2 + CONTAINER_DEPTH / 2):
+        walls += _row(rng, y, x0, x1, doors=int(rng.integers(1, 3)))
+    below, above = middle - width / 2 - CONTAINER_DEPTH, h - (middle + width / 2 + CONTAINER_DEPTH)
+    if max(below, above) > 3.0:
+        y = below / 2 if below > above else h - above / 2
+        walls += _row(rng, y, float(rng.uniform(1.4, 2.4)), w - 1.0, doors=2)
+    return walls
+
+
+def _dead_ends(rng: np.random.Generator, aoi) -> list[dict]:
+    """A row along x with one door, and containers across it every 2.2-3.2 m on either
+    side, each stopping 1.0-1.4 m short of the wall or, one in three, reaching it: the
+    bays between them are closed at the row, and a side passage ends at a full one."""
+    w, h = aoi
+    y = h * float(rng.uniform(0.4, 0.6))
+    walls = _row(rng, y, float(rng.uniform(1.5, 2.2)), w - 0.8, doors=1)
+    x = float(rng.uniform(2.4, 3.2))
+    while x < w - 1.2:
+        for side, wall in ((-1, 0.0), (1, h)):
+            edge = y + side * (CONTAINER_DEPTH / 2 + 0.01)  # clear of the row once rounded
+            gap = 0.01 if rng.random() < 1 / 3 else float(rng.uniform(1.0, 1.4))
+            end = wall - side * gap  # a full one 1 cm short, inside the AoI once rounded
+            if abs(end - edge) >= 0.8:
+                half = CONTAINER_DEPTH / 4
+                walls.append(_container(x - half, min(edge, end), x + half, max(edge, end)))
+        x += float(rng.uniform(2.2, 3.2))
+    return walls
+
+
+LAYOUTS = {"rows": _corridors, "corridor": _corridor, "dead-ends": _dead_ends}
+
+
 def _reachable(raw: dict, library: ShapeLibrary, robot: RobotSpec) -> bool:
     w, h = raw["aoi"]
     nx, ny = int(np.ceil(w / CELL)), int(np.ceil(h / CELL))
@@ -93,11 +155,18 @@ def generate_scenario(
     aoi=(9.0, 7.0),
     robot: RobotSpec = DEFAULT_ROBOT,
     attempts: int = 500,
+    layout: str = "rows",
+    shapes: tuple[str, ...] = (),
 ) -> dict:
     """Return a valid scenario, as the dict its YAML holds.
 
     Distractors are drawn from the other shapes, those sharing faces with
     the target twice as often.
+
+    Args:
+        layout: how the containers stand, one of :data:`LAYOUTS`.
+        shapes: the scenario's own shape libraries (file names beside it), already
+            in ``library``.
 
     Raises:
         ScenarioError: no valid layout was found in ``attempts`` tries.
@@ -106,6 +175,8 @@ def generate_scenario(
         raise ScenarioError("a scenario needs at least one object, the target")
     if target not in library:
         raise ScenarioError(f"unknown target shape {target!r}")
+    if layout not in LAYOUTS:
+        raise ScenarioError(f"unknown layout {layout!r}: one of {', '.join(LAYOUTS)}")
     target_faces = {
         (f.colour, round(f.width, 3), round(f.height, 3)) for f in library[target].faces
     }
@@ -131,9 +202,11 @@ def generate_scenario(
             ],
             "target": target,
             "objects": [],
-            "obstacles": _corridors(rng, aoi),
+            "obstacles": LAYOUTS[layout](rng, aoi),
         }
-        shapes = [target] + [
+        if shapes:
+            raw["shapes"] = list(shapes)
+        drawn = [target] + [
             others[i] for i in rng.choice(len(others), size=objects - 1, p=weights / weights.sum())
         ]
         placed = True
@@ -141,7 +214,7 @@ def generate_scenario(
             obstacle_footprint(o["size"], Pose2D(*o["pose"]), CLEARANCE) for o in raw["obstacles"]
         ]
         start = np.array(raw["robot"][:2])
-        for shape in shapes:
+        for shape in drawn:
             for _ in range(200):
                 pose = Pose2D(
                     round(float(rng.uniform(0.4, aoi[0] - 0.4)), 3),

@@ -9,6 +9,8 @@
   target may be somewhere the round's plan did not know of. A
   planner error falls back to the reactive choice for that round, and says
   so.
+- ``planned-no-branch``: ``planned`` without OBSERVE-FACE, so that each plan is
+  one fixed order: what branching is worth, measured.
 - ``reactive``: the same detector and a similar point generator, but no KB
   objects and no disambiguating face; it greedily visits the point with the
   greatest expected increase in area viewed.
@@ -17,6 +19,7 @@
 """
 
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -150,11 +153,13 @@ def nearest_frontier(ctx: MissionContext, looked=(), apart: float = 0.6) -> Pose
     return Pose2D(float(x), float(y), yaw)
 
 
-def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
+def planned(ctx: MissionContext, planner, pddl: Path, branch: bool = True, **_) -> None:
     """The paper's system: contingent plans over the scenes, replanned round by round.
 
     Args:
         pddl: the folder that keeps each round's generated problem.
+        branch: give the planner the OBSERVE-FACE actions; without them each plan is
+            one fixed order, over the routes open in every scene.
     """
     domain = search_domain()
     first, rounds = _nothing_known(ctx), 0
@@ -190,6 +195,8 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
             ctx.spec,
             first=tuple(i for i, p in enumerate(points) if p.telling),
         )
+        if not branch:
+            problem = replace(problem, tokens=())
         path = pddl / f"search-{rounds}.pddl"
         write_text_atomically(path, write_problem(problem))
         translation = compile_problem(problem, domain)
@@ -228,6 +235,11 @@ def planned(ctx: MissionContext, planner, pddl: Path, **_) -> None:
             ctx.record.plans[-1]["realised_s"] = ctx.mission_time() - began
         if run.reached == "replan":
             ctx.log(f"round {rounds}: the plan's branch ends in a replan ({run.reason})")
+
+
+def planned_no_branch(ctx: MissionContext, planner, pddl: Path, **_) -> None:
+    """The planned search with no observation to branch on (an ablation of ``planned``)."""
+    planned(ctx, planner, pddl, branch=False)
 
 
 def _keep_plan(
