@@ -114,3 +114,36 @@ def test_each_branch_after_an_observation_tours_the_edges_of_its_own_scenes(tmp_
     shorter = shorten_tails(tree, problem)
     assert validate(shorter, translation, states).valid
     assert plan_cost(shorter, translation, problem).per_scene_s == (3.0, 2.5)
+
+
+def test_the_knowledge_goal_branches_where_a_look_tells_the_target_and_pays(tmp_path):
+    """Two scenes put the target at two places; a face seen from w1, in scene 0 only,
+    tells them apart. Knowing the place is the goal, so the plan drives 1 s to w1, looks
+    and ends either way: 1 s expected, against the 3 s of the tour of every point."""
+    from kbsearch.contingent.planners import make_planner
+    from kbsearch.search.round import plan_tree, price
+
+    token = Token("t0", 1, "red", np.zeros(3), frozenset({0}))
+    line = _line_problem(scenes=2, tokens=[token])
+    problem = SearchProblem(
+        "knowledge",
+        line.waypoints,
+        line.edges,
+        (token,),
+        2,
+        (),
+        candidates=(frozenset({0}), frozenset({1})),
+    )
+    translation = _translation(problem, tmp_path)
+    planner_tree, tree = plan_tree(translation, problem, make_planner("fd"))
+    plan = price(planner_tree, tree, translation, problem)
+    assert tree.count("observe") == 1
+    assert plan.cost.per_scene_s == (1.0, 1.0) and plan.cost.expected_s == 1.0
+    assert plan.cost.fixed_order_s == 3.0
+    states = [scene_state(problem, translation, k) for k in range(2)]
+    assert validate(tree, translation, states).valid
+    # The paper's goal, every point sensed, leaves the look nothing to save.
+    paper = SearchProblem("paper", line.waypoints, line.edges, (token,), 2, ())
+    translation = _translation(paper, tmp_path)
+    planner_tree, tree = plan_tree(translation, paper, make_planner("fd"))
+    assert price(planner_tree, tree, translation, paper).cost.expected_s == 3.0

@@ -10,11 +10,17 @@
 ;   sense-view-cone   capture at an inspection point
 ;   observe-face      look for a face from a waypoint and branch on whether it
 ;                     is seen: a token stands for a face seen from a waypoint
+;   locate            the target is located: every scene still possible holds it
+;                     at one candidate place (the planner must know target-at)
 ;
+; The goal is every inspection point sensed (the paper's), or that or the target
+; located (the knowledge goal: a branch ends as soon as its observations have
+; told the target's place).
 ; Costs are travel times in seconds (a capture costs its 1 s dwell).
 (define (domain object-search)
-  (:requirements :strips :typing :negative-preconditions :action-costs)
-  (:types waypoint edge token scene)
+  (:requirements :strips :typing :negative-preconditions :disjunctive-preconditions
+                 :action-costs)
+  (:types waypoint edge token scene candidate)
   (:predicates
     (at ?w - waypoint)
     (connects ?e - edge ?from - waypoint ?to - waypoint)
@@ -23,7 +29,9 @@
     (sensed ?w - waypoint)
     (visible-from ?t - token ?w - waypoint)
     (seen ?t - token)
-    (scene ?s - scene))
+    (scene ?s - scene)
+    (target-at ?c - candidate)
+    (located))
   (:functions (travel-time ?e - edge) - number (total-cost) - number)
 
   (:action navigate
@@ -39,4 +47,9 @@
   (:action observe-face
     :parameters (?t - token ?w - waypoint)
     :precondition (and (at ?w) (visible-from ?t ?w))
-    :observe (seen ?t)))
+    :observe (seen ?t))
+
+  (:action locate
+    :parameters (?c - candidate)
+    :precondition (target-at ?c)
+    :effect (located)))

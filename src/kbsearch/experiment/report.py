@@ -184,24 +184,104 @@ def markdown(rows: list[MissionResult], oracle: dict[str, float | None] | None =
         lines += [f"| {name} | {_fmt(t)} |" for name, t in sorted(oracle.items())]
     lines += _where_time_goes(rows, oracle)
     lines += _plan_quality(rows)
-    if "planned" in strategies:
-        rng = np.random.default_rng(0)
-        lines += [
-            "",
-            "| paired | trials both found | time ratio | 95 % bootstrap interval "
-            "| ratio, failures at the limit |",
-            "|---|---|---|---|---|",
-        ]
-        for other in strategies:
-            if other == "planned":
-                continue
-            p = paired_ratio(rows, "planned", other, rng)
-            interval = f"{p.low:.2f} to {p.high:.2f}" if p.low is not None else "-"
-            lines.append(
-                f"| planned / {other} | {p.pairs} | {_fmt(p.ratio, 2)} | {interval} "
-                f"| {_fmt(p.weighted_ratio, 2)} |"
-            )
+    lines += _paired(rows, strategies)
+    lines += _against_oracle(rows, strategies, oracle)
+    lines += _branching(rows)
     return "\n".join(lines) + "\n"
+
+
+PLANNED = ("planned", "planned-paper", "planned-no-branch")
+
+
+def pairings(strategies) -> list[tuple[str, str]]:
+    """Which strategies the report pairs: each planned one against reactive, and
+    ``planned`` against each of its ablations and the other baselines."""
+    planned = [s for s in PLANNED if s in strategies]
+    pairs = [(s, "reactive") for s in planned if "reactive" in strategies]
+    if "planned" in strategies:
+        pairs += [("planned", s) for s in strategies if s != "planned" and s != "reactive"]
+    return pairs
+
+
+def slower_pairs(rows: list[MissionResult], a: str, b: str, by: float = 0.1) -> tuple[int, int]:
+    """Of the (scenario, seed) pairs that both found, how many ``a`` took more than
+    ``by`` longer than ``b`` in, and how many there are."""
+    times: dict[tuple, dict[str, float]] = {}
+    for r in rows:
+        if r.outcome == "found" and r.strategy in (a, b):
+            times.setdefault((scenario_name(r), r.seed), {})[r.strategy] = r.mission_time_s
+    both = [t for t in times.values() if a in t and b in t]
+    return sum(t[a] > (1 + by) * t[b] for t in both), len(both)
+
+
+def _paired(rows: list[MissionResult], strategies) -> list[str]:
+    pairs = pairings(strategies)
+    if not pairs:
+        return []
+    rng = np.random.default_rng(0)
+    lines = [
+        "",
+        "| paired | trials both found | time ratio | 95 % bootstrap interval "
+        "| ratio, failures at the limit | more than 10 % slower |",
+        "|---|---|---|---|---|---|",
+    ]
+    for a, b in pairs:
+        p = paired_ratio(rows, a, b, rng)
+        slower, both = slower_pairs(rows, a, b)
+        interval = f"{p.low:.2f} to {p.high:.2f}" if p.low is not None else "-"
+        lines.append(
+            f"| {a} / {b} | {p.pairs} | {_fmt(p.ratio, 2)} | {interval} "
+            f"| {_fmt(p.weighted_ratio, 2)} | {slower} of {both} |"
+        )
+    return lines
+
+
+def _against_oracle(rows: list[MissionResult], strategies, oracle: dict) -> list[str]:
+    """Per strategy, the median over its successes of the time over the oracle's."""
+    if not any(oracle.values()):
+        return []
+    lines = [
+        "",
+        "| strategy | successes with an oracle time | median time / oracle |",
+        "|---|---|---|",
+    ]
+    for s in strategies:
+        ratios = [
+            r.mission_time_s / oracle[scenario_name(r)]
+            for r in rows
+            if r.strategy == s and r.outcome == "found" and oracle.get(scenario_name(r))
+        ]
+        median = statistics.median(ratios) if ratios else None
+        lines.append(f"| {s} | {len(ratios)} | {_fmt(median, 2)} |")
+    return lines
+
+
+def _branching(rows: list[MissionResult]) -> list[str]:
+    """The rounds of the knowledge goal whose scenes put the target at two or more
+    places: how often the planner's plan branched, how often it was expected to take
+    less than the best fixed order, and how often it was run."""
+    lines = []
+    for strategy in PLANNED:
+        chosen = [
+            p["chosen"] for r in rows if r.strategy == strategy for p in r.plans if "chosen" in p
+        ]
+        told = [c for c in chosen if c.get("hypotheses", 0) >= 2]
+        if not told:
+            continue
+        if not lines:
+            lines = [
+                "",
+                "| strategy | rounds with 2+ target places | the plan branches "
+                "| expected below the fixed order | the branching plan run |",
+                "|---|---|---|---|---|",
+            ]
+        branched = [c for c in told if c["plan_observations"] > 0]
+        lines.append(
+            f"| {strategy} | {len(told)} | {len(branched)} "
+            f"| {sum(c['plan_below_fixed'] for c in told)} "
+            f"| {sum(c['run'] == 'plan' and c['plan_observations'] > 0 for c in told)} |"
+        )
+    return lines
 
 
 def _where_time_goes(rows: list[MissionResult], oracle: dict) -> list[str]:

@@ -7,7 +7,7 @@ import numpy as np
 from kbsearch.errors import PlannerError
 from kbsearch.geometry import Pose2D
 from kbsearch.mission.context import MissionContext
-from kbsearch.search.actions import Navigate, SenseViewCone, search_action
+from kbsearch.search.actions import Locate, Navigate, SenseViewCone, search_action
 from kbsearch.tolerances import NEW_CANDIDATE_M, SEEN_AS_TOKEN_M
 
 
@@ -30,6 +30,9 @@ class RobotEnvironment:
             return self.go_to(step.end)
         if isinstance(step, SenseViewCone):
             self.ctx.sense()
+            return True
+        if isinstance(step, Locate):  # what the plan knows; the KB says when it is so
+            self.ctx.log(f"the plan takes the target to be at candidate c{step.candidate}")
             return True
         raise PlannerError(f"the search plan cannot act with {action.name!r}")
 

@@ -38,6 +38,7 @@ from kbsearch.world.sim import SimulatedWorld
 
 STRATEGIES = {
     "planned": strategies.planned,
+    "planned-paper": strategies.planned_paper,
     "planned-no-branch": strategies.planned_no_branch,
     "reactive": strategies.reactive,
     "frontier": strategies.frontier,

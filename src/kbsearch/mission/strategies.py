@@ -4,11 +4,15 @@
   the best disambiguating face; a branching contingent plan over the scenes
   (built whole, stored in the KB, priced against the best fixed order)
   orders navigation, captures and face observations, and each OBSERVE-FACE
-  takes the branch that the observation selects; replan when a move fails,
+  takes the branch that the observation selects. Its goal is knowledge: a
+  branch ends when its observations tell the target's place, or when it has
+  sensed every inspection point. Replan when a move fails,
   a branch ends in a replan leaf, every point has been visited, or the
   target may be somewhere the round's plan did not know of. A
   planner error falls back to the reactive choice for that round, and says
   so.
+- ``planned-paper``: ``planned`` with the paper's goal, every inspection point
+  sensed, which no observation can shorten.
 - ``planned-no-branch``: ``planned`` without OBSERVE-FACE, so that each plan is
   one fixed order: what branching is worth, measured.
 - ``reactive``: the same detector and a similar point generator, but no KB
@@ -32,6 +36,7 @@ from kbsearch.grid import cell_centre, reachable_cells, with_way_out
 from kbsearch.kb import queries
 from kbsearch.mission.context import MissionContext
 from kbsearch.mission.environment import RobotEnvironment
+from kbsearch.search.cost import seconds_or_none
 from kbsearch.search.inspection import InspectionSettings, inspection_points
 from kbsearch.search.problem import write_problem
 from kbsearch.search.round import (
@@ -43,6 +48,7 @@ from kbsearch.search.round import (
     search_problem,
     write_plan,
 )
+from kbsearch.search.tours import fixed_order_plan
 from kbsearch.tolerances import NAVIGATION_MARGIN_M
 
 REACTIVE = InspectionSettings(known_object_weight=0.0, disambiguating_weight=0.0)
@@ -153,13 +159,18 @@ def nearest_frontier(ctx: MissionContext, looked=(), apart: float = 0.6) -> Pose
     return Pose2D(float(x), float(y), yaw)
 
 
-def planned(ctx: MissionContext, planner, pddl: Path, branch: bool = True, **_) -> None:
-    """The paper's system: contingent plans over the scenes, replanned round by round.
+def planned(
+    ctx: MissionContext, planner, pddl: Path, branch: bool = True, knowledge: bool = True, **_
+) -> None:
+    """Contingent plans over the scenes, replanned round by round (the paper's system).
 
     Args:
         pddl: the folder that keeps each round's generated problem.
         branch: give the planner the OBSERVE-FACE actions; without them each plan is
             one fixed order, over the routes open in every scene.
+        knowledge: the knowledge goal, met when the plan knows the target's place or
+            has sensed every inspection point; without it, the paper's goal, every
+            inspection point sensed.
     """
     domain = search_domain()
     first, rounds = _nothing_known(ctx), 0
@@ -194,6 +205,7 @@ def planned(ctx: MissionContext, planner, pddl: Path, branch: bool = True, **_) 
             geometry.intrinsics,
             ctx.spec,
             first=tuple(i for i, p in enumerate(points) if p.telling),
+            target=belief.target if knowledge else None,
         )
         if not branch:
             problem = replace(problem, tokens=())
@@ -227,7 +239,13 @@ def planned(ctx: MissionContext, planner, pddl: Path, branch: bool = True, **_) 
             ctx.log(f"round {rounds}: the planner failed ({reason}); the reactive choice instead")
             _visit_greedily(ctx, points)
             continue
-        _keep_plan(ctx, rounds, problem, translation, path, planner_tree, tree)
+        start = time.perf_counter()
+        plan = price(planner_tree, tree, translation, problem)
+        if knowledge:
+            plan = _cheaper(ctx, rounds, plan, problem, translation)
+        ctx.record.planning_s += time.perf_counter() - start
+        tree = plan.tree
+        _keep_plan(ctx, rounds, problem, path, plan)
         environment = RobotEnvironment(ctx, problem)
         try:
             run = run_tree(tree, translation, environment)
@@ -242,14 +260,34 @@ def planned_no_branch(ctx: MissionContext, planner, pddl: Path, **_) -> None:
     planned(ctx, planner, pddl, branch=False)
 
 
-def _keep_plan(
-    ctx: MissionContext, rounds: int, problem, translation, path: Path, planner_tree, tree
-) -> None:
-    """Price the round's plan (and the planner's own, before its tails were shortened),
-    store it in the KB, write it beside its problem, log it."""
-    start = time.perf_counter()
-    plan = price(planner_tree, tree, translation, problem)
-    ctx.record.planning_s += time.perf_counter() - start
+def planned_paper(ctx: MissionContext, planner, pddl: Path, **_) -> None:
+    """The planned search with the paper's goal, every inspection point sensed."""
+    planned(ctx, planner, pddl, knowledge=False)
+
+
+def _cheaper(ctx: MissionContext, rounds: int, plan, problem, translation):
+    """The round's plan, or the best fixed order where that is expected to take less:
+    FF weighs no costs, and a branch that goes out of its way to look may not pay."""
+    considered = {
+        "hypotheses": len(problem.candidates),
+        "plan_expected_s": seconds_or_none(plan.cost.expected_s),
+        "plan_observations": plan.tree.count("observe"),
+        "plan_below_fixed": bool(plan.cost.expected_s < plan.cost.fixed_order_s - 1e-6),
+    }
+    if plan.cost.expected_s <= plan.cost.fixed_order_s:
+        return replace(plan, chosen={"run": "plan", **considered})
+    fixed = fixed_order_plan(problem)
+    ctx.log(
+        f"round {rounds}: the plan's expected {plan.cost.expected_s:.1f} s is more than the "
+        f"best fixed order's {plan.cost.fixed_order_s:.1f} s: the fixed order instead"
+    )
+    fixed_plan = price(plan.planner_tree, fixed, translation, problem)
+    return replace(fixed_plan, chosen={"run": "fixed order", **considered})
+
+
+def _keep_plan(ctx: MissionContext, rounds: int, problem, path: Path, plan) -> None:
+    """Store the round's priced plan in the KB, write it beside its problem, log it."""
+    tree = plan.tree
     if plan.tails_shortened():
         ctx.record.tails_shortened += 1
     start = time.perf_counter()

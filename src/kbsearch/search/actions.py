@@ -1,11 +1,11 @@
 """The object-search domain's actions as typed values.
 
-The domain (planning/pddl/object-search/domain.pddl) has three actions; a
+The domain (planning/pddl/object-search/domain.pddl) has four actions; a
 ground action's name is its schema and arguments, as the contingent
 planner's grounding writes it ("navigate e3 w0 w2"). This module is the one
 place that reads or writes those names: the rest of the search, the mission
-and the KB see :class:`Navigate`, :class:`SenseViewCone` and
-:class:`ObserveFace`.
+and the KB see :class:`Navigate`, :class:`SenseViewCone`, :class:`ObserveFace`
+and :class:`Locate`.
 """
 
 from dataclasses import dataclass
@@ -13,7 +13,8 @@ from dataclasses import dataclass
 from kbsearch.errors import PlannerError
 
 
-def _waypoint(name: str) -> int:
+def _number(name: str) -> int:
+    """The number of an object of the problem: w3 is 3, c1 is 1."""
     return int(name[1:])
 
 
@@ -53,7 +54,18 @@ class ObserveFace:
         return f"observe-face {self.token} w{self.waypoint}"
 
 
-SearchAction = Navigate | SenseViewCone | ObserveFace
+@dataclass(frozen=True)
+class Locate:
+    """Take the target to be at candidate place ``candidate``: the plan knows it is there."""
+
+    candidate: int
+
+    @property
+    def name(self) -> str:
+        return f"locate c{self.candidate}"
+
+
+SearchAction = Navigate | SenseViewCone | ObserveFace | Locate
 
 
 def search_action(schema: str, args) -> SearchAction:
@@ -63,11 +75,13 @@ def search_action(schema: str, args) -> SearchAction:
         PlannerError: the action is not one of the domain's.
     """
     if schema == "navigate" and len(args) == 3:
-        return Navigate(args[0], _waypoint(args[1]), _waypoint(args[2]))
+        return Navigate(args[0], _number(args[1]), _number(args[2]))
     if schema == "sense-view-cone" and len(args) == 1:
-        return SenseViewCone(_waypoint(args[0]))
+        return SenseViewCone(_number(args[0]))
     if schema == "observe-face" and len(args) == 2:
-        return ObserveFace(args[0], _waypoint(args[1]))
+        return ObserveFace(args[0], _number(args[1]))
+    if schema == "locate" and len(args) == 1:
+        return Locate(_number(args[0]))
     raise PlannerError(f"the search plan has an unknown action {' '.join([schema, *args])!r}")
 
 

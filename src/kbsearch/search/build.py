@@ -61,10 +61,13 @@ def build_search_problem(
     occluders: np.ndarray | None = None,
     first: tuple[int, ...] = (),
     max_connecting: int = 4,
+    target: str | None = None,
 ) -> SearchProblem:
     """Build the contingent problem over ``scenes`` for visiting ``points``.
 
     Args:
+        target: the target's shape: the places where scenes hold it are the problem's
+            candidates (none without it).
         occluders: (N, 3) centres of the map's occupied voxels, which hide faces
             from a waypoint whatever the scene.
         first: indices into ``points`` of those to visit before the others.
@@ -126,8 +129,22 @@ def build_search_problem(
         dropped,
         connecting=tuple(range(len(points) + 1, len(waypoints))),
         first=tuple(i + 1 for i in first if i + 1 in keep),
+        candidates=_candidates(objects, members, target),
     )
     return _merged(problem)
+
+
+def _candidates(objects, members, target: str | None) -> tuple[frozenset[int], ...]:
+    """For each place where some scenes hold the target, those scenes; none where every
+    scene holds it at one place (it is located) or there are fewer than two scenes."""
+    holding: dict[tuple, set[int]] = {}
+    for k, held in enumerate(members):
+        for o in held:
+            if objects[o].shape.name == target:
+                holding.setdefault(objects[o].place, set()).add(k)
+    if len(members) < 2 or any(len(h) == len(members) for h in holding.values()):
+        return ()
+    return tuple(frozenset(holding[place]) for place in sorted(holding))
 
 
 def _around(objects, waypoints, grid, resolution: float, spec: RobotSpec, most: int):
@@ -158,8 +175,10 @@ def _merged(problem: SearchProblem) -> SearchProblem:
     problem quadratic in them."""
     signature: dict[tuple, list[int]] = {}
     for k in range(problem.scenes):
-        key = tuple(k in e.open_in for e in problem.edges) + tuple(
-            k in t.seen_in for t in problem.tokens
+        key = (
+            tuple(k in e.open_in for e in problem.edges)
+            + tuple(k in t.seen_in for t in problem.tokens)
+            + tuple(k in c for c in problem.candidates)
         )
         signature.setdefault(key, []).append(k)
     classes = tuple(tuple(c) for c in signature.values())
@@ -172,6 +191,7 @@ def _merged(problem: SearchProblem) -> SearchProblem:
         problem,
         edges=tuple(replace(e, open_in=remap(e.open_in)) for e in problem.edges),
         tokens=tuple(replace(t, seen_in=remap(t.seen_in)) for t in problem.tokens),
+        candidates=tuple(remap(c) for c in problem.candidates),
         scenes=len(classes),
         classes=classes,
     )

@@ -18,7 +18,7 @@ from kbsearch.contingent import execution, pddl
 from kbsearch.contingent.plantree import PlanTree
 from kbsearch.contingent.translation import Translation
 from kbsearch.search.problem import SearchProblem
-from kbsearch.search.tours import shortest_tour
+from kbsearch.search.tours import fixed_tour
 
 
 @dataclass(frozen=True)
@@ -39,6 +39,11 @@ def scene_state(problem: SearchProblem, translation: Translation, scene: int):
     true = {pddl.Atom("scene", (f"s{scene}",))} if problem.scenes > 1 else set()
     true |= {pddl.Atom("open", (e.name,)) for e in problem.edges if scene in e.open_in}
     true |= {pddl.Atom("seen", (t.name,)) for t in problem.tokens if scene in t.seen_in}
+    true |= {
+        pddl.Atom("target-at", (f"c{j}",))
+        for j, holding in enumerate(problem.candidates)
+        if scene in holding
+    }
     ground = translation.problem
     return execution.initial_state(ground, frozenset(true & ground.uncertain))
 
@@ -65,11 +70,9 @@ def travel_in(tree: PlanTree, translation: Translation, state) -> float:
 
 
 def fixed_order(problem: SearchProblem) -> tuple[float, tuple[int, ...]]:
-    """The cheapest tour from the robot through every inspection point kept, over edges
-    open in every scene, the problem's ``first`` points first: its travel time and its
-    waypoints, the robot's first."""
-    everywhere = frozenset(range(problem.scenes))
-    tour = shortest_tour(problem, 0, problem.goal_points(), everywhere, problem.first)
+    """The best fixed order (:func:`tours.fixed_tour`): its travel time and its waypoints,
+    the robot's first."""
+    tour = fixed_tour(problem)
     if tour is None:
         return math.inf, ()
     return tour.seconds, (0, *(point for point, _ in tour.legs))

@@ -54,6 +54,10 @@ class SearchProblem:
     # and no token tells apart are one to the planner. Empty: one each.
     classes: tuple[tuple[int, ...], ...] = ()
     first: tuple[int, ...] = ()  # inspection points that see a target face: visited first
+    # The places where some scenes hold the target, each with those scenes: with two or
+    # more scenes and no place that all of them agree on, the goal may be met by knowing
+    # the target's place (the knowledge goal) instead of by sensing every point.
+    candidates: tuple[frozenset[int], ...] = ()
 
     def weights(self) -> list[float]:
         """How many of the belief's scenes each of the problem's scenes stands for."""
@@ -65,6 +69,10 @@ class SearchProblem:
         skip = set(self.dropped) | set(self.connecting)
         return [k for k in range(1, len(self.waypoints)) if k not in skip]
 
+    def locates(self) -> bool:
+        """Whether the goal has the knowledge disjunct: the target's place may be told."""
+        return self.scenes > 1 and bool(self.candidates)
+
     def to_dict(self) -> dict:
         """The problem's geometry, for pictures and for readers of a mission's output."""
         return {
@@ -75,6 +83,7 @@ class SearchProblem:
             "dropped": list(self.dropped),
             "connecting": list(self.connecting),
             "first": list(self.first),
+            "candidates": [sorted(c) for c in self.candidates],
             "edges": [
                 {
                     "name": e.name,
@@ -120,6 +129,7 @@ def to_pddl(problem: SearchProblem) -> pddl.Problem:
     objects |= {e.name: "edge" for e in problem.edges}
     objects |= {t.name: "token" for t in problem.tokens}
     objects |= {f"s{k}": "scene" for k in everywhere}
+    objects |= {f"c{j}": "candidate" for j in range(len(problem.candidates))}
     goal = [f"w{k}" for k in problem.goal_points()]
     init: list[pddl.Formula] = [_atom("at", "w0")]
     init += [_atom("inspection-point", x) for x in goal]
@@ -140,15 +150,18 @@ def to_pddl(problem: SearchProblem) -> pddl.Problem:
                 init += [_tie(k, _atom("open", e.name), k in e.open_in) for k in everywhere]
         for t in problem.tokens:
             init += [_tie(k, _atom("seen", t.name), k in t.seen_in) for k in everywhere]
+        for j, holding in enumerate(problem.candidates):
+            init += [_tie(k, _atom("target-at", f"c{j}"), k in holding) for k in everywhere]
     else:
         init.append(_atom("scene", "s0"))
     init.append(pddl.Assign(_atom("total-cost"), 0.0))
+    sensed = pddl.And(tuple(_atom("sensed", x) for x in goal))
     return pddl.Problem(
         _clean(problem.name),
         "object-search",
         objects,
         tuple(init),
-        pddl.And(tuple(_atom("sensed", x) for x in goal)),
+        pddl.Or((_atom("located"), sensed)) if problem.locates() else sensed,
         metric="minimize (total-cost)",
     )
 

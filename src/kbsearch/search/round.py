@@ -27,7 +27,7 @@ from kbsearch.kb import Compound, PlString
 from kbsearch.mapping import OCCUPIED, VoxelMap
 from kbsearch.resources import pddl_dir
 from kbsearch.robot import Intrinsics, RobotSpec
-from kbsearch.search.actions import Navigate, ObserveFace, SenseViewCone, action_named
+from kbsearch.search.actions import Locate, Navigate, ObserveFace, SenseViewCone, action_named
 from kbsearch.search.build import build_search_problem
 from kbsearch.search.cost import PlanCost, plan_cost, seconds_or_none
 from kbsearch.search.problem import Scene, SearchProblem, to_pddl
@@ -54,11 +54,13 @@ def search_problem(
     intrinsics: Intrinsics,
     spec: RobotSpec,
     first: tuple[int, ...] = (),
+    target: str | None = None,
 ) -> SearchProblem:
     """Build the round's problem over ``scenes`` for visiting ``points`` in the map.
 
     Args:
         first: indices into ``points`` of those to visit before the others.
+        target: the target's shape, for the knowledge goal (none: the paper's goal).
     """
     return build_search_problem(
         name,
@@ -73,6 +75,7 @@ def search_problem(
         spec,
         occluders=voxels.voxel_centres(voxels.states() == OCCUPIED),
         first=first,
+        target=target,
     )
 
 
@@ -89,6 +92,9 @@ class RoundPlan:
     planner_tree: PlanTree
     cost: PlanCost
     planner_cost: PlanCost
+    # Where the cheaper of the plan and the best fixed order was run: which ("plan" or
+    # "fixed order"), and the plan's expected seconds and observations.
+    chosen: dict | None = None
 
     def summary(self, number: int, problem: SearchProblem) -> dict:
         """The figures of the round's plan, as the mission's result keeps them."""
@@ -103,7 +109,7 @@ class RoundPlan:
             "per_scene_s": [seconds_or_none(c) for c in self.cost.per_scene_s],
             "fixed_order_s": seconds_or_none(self.cost.fixed_order_s),
             "fixed_order": list(self.cost.fixed_order),
-        }
+        } | ({"chosen": self.chosen} if self.chosen else {})
 
     def tails_shortened(self) -> bool:
         return self.cost.expected_s < self.planner_cost.expected_s - 1e-6
@@ -151,7 +157,9 @@ def plan_term(problem: SearchProblem, plan: RoundPlan) -> Compound:
             steps.append(Compound("replan", (n, PlString(node.reason))))
             continue
         action = action_named(node.action)
-        if isinstance(action, Navigate):
+        if isinstance(action, Locate):  # the plan's goal: the target's place is known
+            steps.append(Compound("goal", (n,)))
+        elif isinstance(action, Navigate):
             at = (f"w{action.start}", f"w{action.end}")
             steps.append(Compound("navigate", (n, *at, seconds[action.edge], f"n{node.next}")))
         elif isinstance(action, SenseViewCone):

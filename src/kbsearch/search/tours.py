@@ -16,7 +16,7 @@ import math
 from dataclasses import dataclass
 
 from kbsearch.contingent.plantree import PlanNode, PlanTree
-from kbsearch.search.actions import Navigate, SenseViewCone, action_named
+from kbsearch.search.actions import Locate, Navigate, SenseViewCone, action_named
 from kbsearch.search.problem import SearchProblem
 
 EXACT_ORDERS_UP_TO = 7  # points; past this, the tour is the nearest point next
@@ -87,6 +87,26 @@ def shortest_tour(
     return Tour(seconds, tuple(legs))
 
 
+def fixed_tour(problem: SearchProblem) -> Tour | None:
+    """The best fixed order: the cheapest tour from the robot through every inspection
+    point kept, over the edges open in every scene, the problem's ``first`` points
+    first; None where there is no such tour (only observing can reach every point)."""
+    everywhere = frozenset(range(problem.scenes))
+    return shortest_tour(problem, 0, problem.goal_points(), everywhere, problem.first)
+
+
+def fixed_order_plan(problem: SearchProblem) -> PlanTree | None:
+    """The best fixed order as a plan with no observation; None where there is none."""
+    tour = fixed_tour(problem)
+    if tour is None:
+        return None
+    nodes = {0: PlanNode(0, "goal")}
+    for name in reversed(tour.steps()):
+        node = PlanNode(len(nodes), "act", action=name, next=len(nodes) - 1)
+        nodes[node.id] = node
+    return PlanTree(len(nodes) - 1, nodes)
+
+
 def _nearest_first(dist, start: int, points: list[int]) -> tuple[int, ...]:
     order, here, left = [], start, set(points)
     while left:
@@ -110,9 +130,12 @@ def shorten_tails(tree: PlanTree, problem: SearchProblem) -> PlanTree:
         return node.id
 
     def tail(node_id: int) -> bool:
-        """Whether only act nodes lie between here and a goal leaf."""
+        """Whether only act nodes lie between here and a goal leaf, and none locates the
+        target (a branch that knows the target's place has no points left to visit)."""
         node = tree.nodes[node_id]
         while node.kind == "act":
+            if isinstance(action_named(node.action), Locate):
+                return False
             node = tree.nodes[node.next]
         return node.kind == "goal"
 
