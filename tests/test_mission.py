@@ -14,8 +14,8 @@ import pytest
 import yaml
 
 from conftest import ROOT, run_cli
-from kbsearch.geometry import Pose2D
 from kbsearch.cli import STRATEGY_NAMES
+from kbsearch.geometry import Pose2D
 from kbsearch.mission import MissionConfig, run_mission
 from kbsearch.mission.executive import STRATEGIES
 from kbsearch.mission.output import MissionResult
