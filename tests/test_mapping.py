@@ -41,6 +41,16 @@ def test_free_up_to_the_container_and_unknown_behind_it(world):
     assert counts.free > 1000 and counts.occupied > 50
 
 
+def test_the_navigation_grid_keeps_the_robot_off_the_wall():
+    """Goals at (0.09, 2.90) or 0.01 m from the wall were sent, and bumped into it."""
+    voxels = VoxelMap((9.0, 7.0))
+    grid = voxels.navigation_grid(robot_radius=0.18)
+    centres = (np.arange(grid.shape[0]) + 0.5) * voxels.resolution
+    free_x = centres[grid[:, grid.shape[1] // 2]]
+    assert free_x.min() >= 0.18 and free_x.max() <= 9.0 - 0.18
+    assert free_x.min() < 0.18 + 2 * voxels.resolution  # and no further off than it must
+
+
 def test_the_navigation_grid_blocks_the_container_and_its_margin(world):
     voxels = VoxelMap(world.scenario.aoi)
     voxels.integrate(world.capture())

@@ -147,3 +147,33 @@ def test_the_knowledge_goal_branches_where_a_look_tells_the_target_and_pays(tmp_
     translation = _translation(paper, tmp_path)
     planner_tree, tree = plan_tree(translation, paper, make_planner("fd"))
     assert price(planner_tree, tree, translation, paper).cost.expected_s == 3.0
+
+
+def test_the_looking_tour_looks_where_it_passes_and_ends_when_the_place_is_told(tmp_path):
+    """The token is seen from w2, on the way along the line: the tour senses w1 and w2,
+    looks, and ends either way at 2 s, where the fixed order takes 3 s in both scenes."""
+    from kbsearch.search.tours import looking_tour_plan
+
+    token = Token("t0", 2, "red", np.zeros(3), frozenset({0}))
+    line = _line_problem(scenes=2, tokens=[token])
+    problem = SearchProblem(
+        "looking",
+        line.waypoints,
+        line.edges,
+        (token,),
+        2,
+        (),
+        candidates=(frozenset({0}), frozenset({1})),
+    )
+    translation = _translation(problem, tmp_path)
+    tree = looking_tour_plan(problem)
+    assert tree.count("observe") == 1
+    cost = plan_cost(tree, translation, problem)
+    assert cost.per_scene_s == (2.0, 2.0) and cost.fixed_order_s == 3.0
+    states = [scene_state(problem, translation, k) for k in range(2)]
+    assert validate(tree, translation, states).valid
+    # A token that splits no scene, or no place to tell: the looking tour is the fixed order.
+    plain = SearchProblem("plain", line.waypoints, line.edges, (token,), 2, ())
+    tree = looking_tour_plan(plain)
+    assert tree.count("observe") == 0
+    assert plan_cost(tree, _translation(plain, tmp_path), plain).per_scene_s == (3.0, 3.0)

@@ -38,7 +38,7 @@ class VoxelMap:
         pixel_step: int = 4,
         max_range: float = 4.5,
     ):
-        self.resolution, self.top = resolution, top
+        self.resolution, self.top, self.aoi = resolution, top, (float(aoi[0]), float(aoi[1]))
         self.shape = (
             int(np.ceil(aoi[0] / resolution)),
             int(np.ceil(aoi[1] / resolution)),
@@ -189,13 +189,19 @@ class VoxelMap:
         """(nx, ny) bool: True where the robot's centre may go.
 
         A column is blocked when a voxel between ``floor`` and ``robot_height``
-        is occupied; blocked cells grow by the robot's radius. Unknown floor
-        counts as passable (the planner is optimistic; moves are checked).
+        is occupied; blocked cells, and the AoI's edge, which is a wall, grow by the
+        robot's radius. Unknown floor counts as passable (the planner is optimistic;
+        moves are checked).
         """
         lo = max(1, int(np.ceil(floor / self.resolution)))  # the floor itself lands in layer 0
         hi = int(np.ceil(robot_height / self.resolution))
         blocked = (self.states()[:, :, lo:hi] == OCCUPIED).any(axis=2)
-        return ~dilate(blocked, robot_radius / self.resolution)
+        free = ~dilate(blocked, robot_radius / self.resolution)
+        x = (np.arange(free.shape[0]) + 0.5) * self.resolution
+        y = (np.arange(free.shape[1]) + 0.5) * self.resolution
+        free[(x < robot_radius) | (x > self.aoi[0] - robot_radius), :] = False
+        free[:, (y < robot_radius) | (y > self.aoi[1] - robot_radius)] = False
+        return free
 
     def known_floor(self) -> np.ndarray:
         """(nx, ny) bool: columns whose lowest voxel layer above the floor has been seen."""

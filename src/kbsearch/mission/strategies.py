@@ -48,7 +48,7 @@ from kbsearch.search.round import (
     search_problem,
     write_plan,
 )
-from kbsearch.search.tours import fixed_order_plan
+from kbsearch.search.tours import fixed_order_plan, looking_tour_plan
 from kbsearch.tolerances import NAVIGATION_MARGIN_M
 
 REACTIVE = InspectionSettings(known_object_weight=0.0, disambiguating_weight=0.0)
@@ -266,23 +266,30 @@ def planned_paper(ctx: MissionContext, planner, pddl: Path, **_) -> None:
 
 
 def _cheaper(ctx: MissionContext, rounds: int, plan, problem, translation):
-    """The round's plan, or the best fixed order where that is expected to take less:
-    FF weighs no costs, and a branch that goes out of its way to look may not pay."""
+    """Of the planner's plan, the best tour with a look at each token it passes, and the
+    best fixed order, the one expected to take least (the planner's on a tie): FF
+    weighs no costs, and a branch that goes out of its way to look may not pay."""
     considered = {
         "hypotheses": len(problem.candidates),
         "plan_expected_s": seconds_or_none(plan.cost.expected_s),
         "plan_observations": plan.tree.count("observe"),
         "plan_below_fixed": bool(plan.cost.expected_s < plan.cost.fixed_order_s - 1e-6),
     }
-    if plan.cost.expected_s <= plan.cost.fixed_order_s:
-        return replace(plan, chosen={"run": "plan", **considered})
-    fixed = fixed_order_plan(problem)
-    ctx.log(
-        f"round {rounds}: the plan's expected {plan.cost.expected_s:.1f} s is more than the "
-        f"best fixed order's {plan.cost.fixed_order_s:.1f} s: the fixed order instead"
-    )
-    fixed_plan = price(plan.planner_tree, fixed, translation, problem)
-    return replace(fixed_plan, chosen={"run": "fixed order", **considered})
+    options = [("plan", plan)]
+    for name, tree in (
+        ("looking tour", looking_tour_plan(problem)),
+        ("fixed order", fixed_order_plan(problem)),
+    ):
+        if tree is not None:
+            options.append((name, price(plan.planner_tree, tree, translation, problem)))
+    name, best = min(options, key=lambda option: option[1].cost.expected_s)
+    if name != "plan":
+        ctx.log(
+            f"round {rounds}: the {name}, expected {best.cost.expected_s:.1f} s with "
+            f"{best.tree.count('observe')} observations, instead of the plan's "
+            f"{plan.cost.expected_s:.1f} s"
+        )
+    return replace(best, chosen={"run": name, **considered})
 
 
 def _keep_plan(ctx: MissionContext, rounds: int, problem, path: Path, plan) -> None:

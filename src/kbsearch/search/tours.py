@@ -16,7 +16,7 @@ import math
 from dataclasses import dataclass
 
 from kbsearch.contingent.plantree import PlanNode, PlanTree
-from kbsearch.search.actions import Locate, Navigate, SenseViewCone, action_named
+from kbsearch.search.actions import Locate, Navigate, ObserveFace, SenseViewCone, action_named
 from kbsearch.search.problem import SearchProblem
 
 EXACT_ORDERS_UP_TO = 7  # points; past this, the tour is the nearest point next
@@ -105,6 +105,67 @@ def fixed_order_plan(problem: SearchProblem) -> PlanTree | None:
         node = PlanNode(len(nodes), "act", action=name, next=len(nodes) - 1)
         nodes[node.id] = node
     return PlanTree(len(nodes) - 1, nodes)
+
+
+def looking_tour_plan(problem: SearchProblem) -> PlanTree:
+    """The best tour with a look at each face token it passes.
+
+    Where the target's place may be told, each token seen from a waypoint the tour
+    reaches, that splits the scenes still possible, is observed there; a branch whose
+    looks tell the place locates the target and ends, and the others tour the points
+    left over the edges open in their own scenes. Looking costs no travel, and each
+    step follows the best tour of its branch's scenes, so where those tours are exact
+    (:data:`EXACT_ORDERS_UP_TO`) its travel is not above the best fixed order's in any
+    scene."""
+    looks: dict[int, list] = {}
+    for t in problem.tokens if problem.locates() else ():
+        looks.setdefault(t.waypoint, []).append(t)
+    nodes: dict[int, PlanNode] = {}
+
+    def new(kind: str, **fields) -> int:
+        node = PlanNode(len(nodes), kind, **fields)
+        nodes[node.id] = node
+        return node.id
+
+    def told(scenes: frozenset[int]) -> int | None:
+        return next((j for j, c in enumerate(problem.candidates) if scenes <= c), None)
+
+    def after_look(at: int, left: frozenset[int], scenes: frozenset[int], looked) -> int:
+        place = told(scenes)
+        if place is not None:
+            return new("act", action=Locate(place).name, next=new("goal"))
+        return plan_from(at, left, scenes, looked)
+
+    def plan_from(at: int, left: frozenset[int], scenes: frozenset[int], looked) -> int:
+        for t in looks.get(at, ()):
+            yes, no = scenes & t.seen_in, scenes - t.seen_in
+            if t.name not in looked and yes and no:
+                looked = looked | {t.name}
+                return new(
+                    "observe",
+                    action=ObserveFace(t.name, at).name,
+                    atom=f"seen {t.name}",
+                    if_true=after_look(at, left, yes, looked),
+                    if_false=after_look(at, left, no, looked),
+                )
+        if not left:
+            return new("goal")
+        tour = shortest_tour(problem, at, sorted(left), scenes, problem.first)
+        if tour is None:
+            return new("replan", reason="no way to the points left in these scenes")
+        point, moves = tour.legs[0]
+        then = new(
+            "act",
+            action=SenseViewCone(point).name,
+            next=plan_from(point, left - {point}, scenes, looked),
+        )
+        for edge, a, b in reversed(moves):
+            then = new("act", action=Navigate(edge, a, b).name, next=then)
+        return then
+
+    everywhere = frozenset(range(problem.scenes))
+    root = plan_from(0, frozenset(problem.goal_points()), everywhere, frozenset())
+    return PlanTree(root, nodes)
 
 
 def _nearest_first(dist, start: int, points: list[int]) -> tuple[int, ...]:
