@@ -227,6 +227,33 @@ def test_ctrl_c_ends_a_sweep_at_once_and_records_no_trial_cut_short(tmp_path):
     assert len(rows) < 4
 
 
+@pytest.mark.slow
+def test_sigterm_ends_a_sweep_and_its_workers_and_keeps_what_it_finished(tmp_path):
+    """A terminated sweep left its workers running trials for no one."""
+    suite = tmp_path / "suite.txt"
+    suite.write_text(f"{ROOT / 'sim/scenarios/paper/s1.yaml'}\n")
+    process = subprocess.Popen(
+        [sys.executable, "-m", "kbsearch", "bench", "missions", "--suite", str(suite)]
+        + ["--strategies", "reactive", "--trials", "4", "--jobs", "2", "--out", str(tmp_path)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    deadline = time.monotonic() + 60
+    while len(_workers(process.pid)) < 2 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    workers = _workers(process.pid)
+    time.sleep(1.0)
+    process.terminate()
+    process.communicate(timeout=60)
+    assert process.returncode == 128 + signal.SIGTERM
+    deadline = time.monotonic() + 30
+    while any(Path(f"/proc/{w}").exists() for w in workers) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not [w for w in workers if _cmdline(w)], "a worker outlived its sweep"
+    assert all(r.outcome != "error" for r in read_results(tmp_path / "missions.jsonl"))
+
+
 def test_resuming_with_other_options_is_refused_and_says_which(tmp_path):
     path = tmp_path / "missions.jsonl"
     row = {"scenario": "s1.yaml", "strategy": "planned", "seed": 0, "outcome": "found"}

@@ -16,9 +16,11 @@ import multiprocessing
 import signal
 import statistics
 import sys
+import threading
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
+from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -171,8 +173,8 @@ def _in_processes(tasks, jobs: int, options: TrialOptions, tries: int = 2):
     The workers are spawned, not forked: this process has threads (OpenBLAS's, OpenCV's,
     a broken pool's), and a child forked while one of them held a lock can wait for it
     for ever. Ctrl-C is the sweep's, not the workers': they ignore SIGINT, and a sweep
-    that stops (interrupted, or its consumer gone) ends them at once, so that no trial
-    cut short is recorded and none is waited for."""
+    that stops (interrupted, terminated, or its consumer gone) ends them at once, so
+    that no trial cut short is recorded, none is waited for and none is left running."""
     left, deaths = list(tasks), {}
     spawn = multiprocessing.get_context("spawn")
     while left:
@@ -200,6 +202,24 @@ def _in_processes(tasks, jobs: int, options: TrialOptions, tries: int = 2):
 
 def _ignore_ctrl_c() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+@contextmanager
+def _terminated_as_exit():
+    """SIGTERM to the sweep leaves it as an exit does, in the main thread: its workers
+    are ended, and the trials it finished are kept."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGTERM, _exit)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _exit(signum, frame) -> None:
+    raise SystemExit(128 + signum)
 
 
 def _end_workers(pool: ProcessPoolExecutor) -> None:
@@ -257,7 +277,7 @@ def run(
     tasks = _pending(out, suite, strategies, trials, resume, options)
     started = time.monotonic()
     bar = Progress(len(tasks)) if progress and tasks else None
-    with open(out, "a", encoding="utf-8") as stream:
+    with _terminated_as_exit(), open(out, "a", encoding="utf-8") as stream:
         if stream.tell() and not out.read_bytes().endswith(b"\n"):
             stream.write("\n")  # end a line cut short, so that it stays one bad line
         for result in _completed(tasks, jobs, options, scheduler):
