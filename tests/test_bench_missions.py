@@ -156,20 +156,18 @@ def _cmdline(pid: int) -> bytes:
         return b""
 
 
-@pytest.mark.slow
-def test_a_sweep_survives_a_worker_killed_with_sigkill(tmp_path):
-    """kill -9 of a pool child used to abort the sweep with BrokenProcessPool; now the
-    trials it took down run again, and the file holds one line for each trial. The
-    missions (s1, a few seconds each) are still running when the worker is killed."""
+def _s1_sweep(tmp_path, *options: str, **popen) -> tuple[subprocess.Popen, list[int]]:
+    """A sweep of s1's missions (a few seconds each) in two workers, with both started
+    and into their first trials: the process and its workers."""
     suite = tmp_path / "suite.txt"
     suite.write_text(f"{ROOT / 'sim/scenarios/paper/s1.yaml'}\n")
     process = subprocess.Popen(
         [sys.executable, "-m", "kbsearch", "bench", "missions", "--suite", str(suite)]
-        + ["--strategies", "reactive", "--trials", "3", "--jobs", "2", "--time-limit", "120"]
-        + ["--out", str(tmp_path)],
+        + ["--jobs", "2", "--out", str(tmp_path), *options],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
+        **popen,
     )
     deadline = time.monotonic() + 60
     while len(_workers(process.pid)) < 2 and time.monotonic() < deadline:
@@ -177,6 +175,16 @@ def test_a_sweep_survives_a_worker_killed_with_sigkill(tmp_path):
     workers = _workers(process.pid)
     assert workers, "the sweep started no worker"
     time.sleep(1.0)  # let the workers take their trials
+    return process, workers
+
+
+@pytest.mark.slow
+def test_a_sweep_survives_a_worker_killed_with_sigkill(tmp_path):
+    """kill -9 of a pool child used to abort the sweep with BrokenProcessPool; now the
+    trials it took down run again, and the file holds one line for each trial."""
+    process, workers = _s1_sweep(
+        tmp_path, "--strategies", "reactive", "--trials", "3", "--time-limit", "120"
+    )
     os.kill(workers[0], signal.SIGKILL)
     out, err = process.communicate(timeout=300)
     assert process.returncode == 0, err[-2000:]
@@ -203,22 +211,11 @@ def test_a_pool_worker_leaves_its_signals_to_the_pool():
 
 @pytest.mark.slow
 def test_ctrl_c_ends_a_sweep_at_once_and_records_no_trial_cut_short(tmp_path):
-    scenario = ROOT / "sim/scenarios/paper/s1.yaml"
-    suite = tmp_path / "suite.txt"
-    suite.write_text(f"{scenario}\n")
-    process = subprocess.Popen(
-        [sys.executable, "-m", "kbsearch", "bench", "missions", "--suite", str(suite)]
-        + ["--strategies", "reactive,planned", "--trials", "2", "--jobs", "2"]
-        + ["--out", str(tmp_path)],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
+    process, _ = _s1_sweep(
+        tmp_path,
+        *("--strategies", "reactive,planned", "--trials", "2"),
         start_new_session=True,  # its own process group, as at a terminal
     )
-    deadline = time.monotonic() + 60
-    while len(_workers(process.pid)) < 2 and time.monotonic() < deadline:
-        time.sleep(0.05)
-    time.sleep(1.0)
     os.killpg(process.pid, signal.SIGINT)
     _, err = process.communicate(timeout=60)
     assert process.returncode == 130, err[-2000:]
@@ -230,20 +227,7 @@ def test_ctrl_c_ends_a_sweep_at_once_and_records_no_trial_cut_short(tmp_path):
 @pytest.mark.slow
 def test_sigterm_ends_a_sweep_and_its_workers_and_keeps_what_it_finished(tmp_path):
     """A terminated sweep left its workers running trials for no one."""
-    suite = tmp_path / "suite.txt"
-    suite.write_text(f"{ROOT / 'sim/scenarios/paper/s1.yaml'}\n")
-    process = subprocess.Popen(
-        [sys.executable, "-m", "kbsearch", "bench", "missions", "--suite", str(suite)]
-        + ["--strategies", "reactive", "--trials", "4", "--jobs", "2", "--out", str(tmp_path)],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
-    deadline = time.monotonic() + 60
-    while len(_workers(process.pid)) < 2 and time.monotonic() < deadline:
-        time.sleep(0.05)
-    workers = _workers(process.pid)
-    time.sleep(1.0)
+    process, workers = _s1_sweep(tmp_path, "--strategies", "reactive", "--trials", "4")
     process.terminate()
     process.communicate(timeout=60)
     assert process.returncode == 128 + signal.SIGTERM

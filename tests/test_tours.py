@@ -1,5 +1,7 @@
 """Tours of the inspection points, and plans whose tails take the cheapest one."""
 
+from dataclasses import replace
+
 import numpy as np
 
 from kbsearch.contingent.plantree import PlanNode, PlanTree, validate
@@ -8,6 +10,8 @@ from kbsearch.search.cost import plan_cost, scene_state
 from kbsearch.search.problem import Edge, SearchProblem, Token
 from kbsearch.search.round import compile_problem, search_domain
 from kbsearch.search.tours import shorten_tails, shortest_tour
+
+TWO_PLACES = (frozenset({0}), frozenset({1}))
 
 
 def _line_problem(scenes: int = 1, tokens=()) -> SearchProblem:
@@ -125,15 +129,7 @@ def test_the_knowledge_goal_branches_where_a_look_tells_the_target_and_pays(tmp_
 
     token = Token("t0", 1, "red", np.zeros(3), frozenset({0}))
     line = _line_problem(scenes=2, tokens=[token])
-    problem = SearchProblem(
-        "knowledge",
-        line.waypoints,
-        line.edges,
-        (token,),
-        2,
-        (),
-        candidates=(frozenset({0}), frozenset({1})),
-    )
+    problem = replace(line, candidates=TWO_PLACES)  # the target at one place in each scene
     translation = _translation(problem, tmp_path)
     planner_tree, tree = plan_tree(translation, problem, make_planner("fd"))
     plan = price(planner_tree, tree, translation, problem)
@@ -142,11 +138,10 @@ def test_the_knowledge_goal_branches_where_a_look_tells_the_target_and_pays(tmp_
     assert plan.cost.fixed_order_s == 3.0
     states = [scene_state(problem, translation, k) for k in range(2)]
     assert validate(tree, translation, states).valid
-    # The paper's goal, every point sensed, leaves the look nothing to save.
-    paper = SearchProblem("paper", line.waypoints, line.edges, (token,), 2, ())
-    translation = _translation(paper, tmp_path)
-    planner_tree, tree = plan_tree(translation, paper, make_planner("fd"))
-    assert price(planner_tree, tree, translation, paper).cost.expected_s == 3.0
+    # The paper's goal, every point sensed (no candidates), leaves the look nothing to save.
+    translation = _translation(line, tmp_path)
+    planner_tree, tree = plan_tree(translation, line, make_planner("fd"))
+    assert price(planner_tree, tree, translation, line).cost.expected_s == 3.0
 
 
 def test_the_looking_tour_looks_where_it_passes_and_ends_when_the_place_is_told(tmp_path):
@@ -156,15 +151,7 @@ def test_the_looking_tour_looks_where_it_passes_and_ends_when_the_place_is_told(
 
     token = Token("t0", 2, "red", np.zeros(3), frozenset({0}))
     line = _line_problem(scenes=2, tokens=[token])
-    problem = SearchProblem(
-        "looking",
-        line.waypoints,
-        line.edges,
-        (token,),
-        2,
-        (),
-        candidates=(frozenset({0}), frozenset({1})),
-    )
+    problem = replace(line, candidates=TWO_PLACES)  # the target at one place in each scene
     translation = _translation(problem, tmp_path)
     tree = looking_tour_plan(problem)
     assert tree.count("observe") == 1
@@ -172,8 +159,7 @@ def test_the_looking_tour_looks_where_it_passes_and_ends_when_the_place_is_told(
     assert cost.per_scene_s == (2.0, 2.0) and cost.fixed_order_s == 3.0
     states = [scene_state(problem, translation, k) for k in range(2)]
     assert validate(tree, translation, states).valid
-    # A token that splits no scene, or no place to tell: the looking tour is the fixed order.
-    plain = SearchProblem("plain", line.waypoints, line.edges, (token,), 2, ())
-    tree = looking_tour_plan(plain)
+    # No place to tell (no candidates): the looking tour is the fixed order.
+    tree = looking_tour_plan(line)
     assert tree.count("observe") == 0
-    assert plan_cost(tree, _translation(plain, tmp_path), plain).per_scene_s == (3.0, 3.0)
+    assert plan_cost(tree, _translation(line, tmp_path), line).per_scene_s == (3.0, 3.0)
