@@ -87,13 +87,18 @@ def test_a_one_object_scenario_is_found(one_object, tmp_path, strategy):
 
 
 @pytest.mark.slow
-def test_the_no_branch_ablation_finds_the_target_with_plans_that_observe_nothing(tmp_path):
+@pytest.mark.parametrize("strategy", ["planned-knowledge", "planned-no-branch"])
+def test_each_ablation_finds_the_target_in_the_twins(tmp_path, strategy):
     path = tmp_path / "twins.yaml"
     path.write_text(yaml.safe_dump(TWINS))
-    config = MissionConfig(path, "planned-no-branch", 0, None, 300, False, pictures=False)
-    result = run_mission(config)
+    result = run_mission(MissionConfig(path, strategy, 0, None, 300, False, pictures=False))
     assert result.outcome == "found", result.error
-    assert result.plans and all(p["observations"] == 0 for p in result.plans)
+    assert result.plans
+    if strategy == "planned-no-branch":
+        assert all(p["observations"] == 0 for p in result.plans)
+    else:  # each round ran the cheapest of three plans, and says which
+        runs = {p["chosen"]["run"] for p in result.plans}
+        assert runs <= {"plan", "fixed order", "looking tour"}
 
 
 def test_the_command_line_names_every_strategy_and_no_other():

@@ -91,7 +91,9 @@ def test_markdown_lists_every_cell_and_the_oracle():
 
 def test_each_planned_strategy_is_paired_with_reactive_the_oracle_and_its_ablations():
     paper = [
-        dataclasses.replace(r, strategy="planned-paper") for r in ROWS if r.strategy == "planned"
+        dataclasses.replace(r, strategy="planned-knowledge")
+        for r in ROWS
+        if r.strategy == "planned"
     ]
     slow = dataclasses.replace(paper[0], mission_time_s=250.0)  # s1 seed 0: 250 s against 200 s
     chosen = {"run": "plan", "hypotheses": 2, "plan_observations": 1, "plan_below_fixed": True}
@@ -103,9 +105,9 @@ def test_each_planned_strategy_is_paired_with_reactive_the_oracle_and_its_ablati
     rows = [r for r in ROWS if r.strategy == "reactive"] + planned + [slow, *paper[1:]]
     text = markdown(rows, {"s1": 20.0, "s2": None})
     assert "| planned / reactive | 1 | 0.50 |" in text
-    assert "| planned-paper / reactive | 1 | 1.25 |" in text
-    assert "| 1 of 1 |" in text  # planned-paper more than 10 % slower than reactive in s1
-    assert "| planned / planned-paper | 2 |" in text
+    assert "| planned-knowledge / reactive | 1 | 1.25 |" in text
+    assert "| 1 of 1 |" in text  # planned-knowledge more than 10 % slower than reactive in s1
+    assert "| planned / planned-knowledge | 2 |" in text
     assert "| planned | 2 | 10.00 |" in text  # 100 and 300 s against 20 s: median 10
     assert "| planned | 6 | 6 | 6 | 6 |" in text  # two rounds in each of three missions
 

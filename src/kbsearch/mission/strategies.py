@@ -4,15 +4,18 @@
   the best disambiguating face; a branching contingent plan over the scenes
   (built whole, stored in the KB, priced against the best fixed order)
   orders navigation, captures and face observations, and each OBSERVE-FACE
-  takes the branch that the observation selects. Its goal is knowledge: a
-  branch ends when its observations tell the target's place, or when it has
-  sensed every inspection point. Replan when a move fails,
+  takes the branch that the observation selects; its goal is the paper's,
+  every inspection point sensed. Replan when a move fails,
   a branch ends in a replan leaf, every point has been visited, or the
   target may be somewhere the round's plan did not know of. A
   planner error falls back to the reactive choice for that round, and says
   so.
-- ``planned-paper``: ``planned`` with the paper's goal, every inspection point
-  sensed, which no observation can shorten.
+- ``planned-knowledge``: ``planned`` with the knowledge goal: a branch ends
+  when its observations tell the target's place, or when it has sensed every
+  point; each round runs the cheapest in expectation of the planner's plan,
+  the best tour with a look at each token it passes, and the best fixed
+  order. Measured slower than ``planned`` on the paper suite, so not the
+  default (README, Decisions).
 - ``planned-no-branch``: ``planned`` without OBSERVE-FACE, so that each plan is
   one fixed order: what branching is worth, measured.
 - ``reactive``: the same detector and a similar point generator, but no KB
@@ -160,7 +163,7 @@ def nearest_frontier(ctx: MissionContext, looked=(), apart: float = 0.6) -> Pose
 
 
 def planned(
-    ctx: MissionContext, planner, pddl: Path, branch: bool = True, knowledge: bool = True, **_
+    ctx: MissionContext, planner, pddl: Path, branch: bool = True, knowledge: bool = False, **_
 ) -> None:
     """Contingent plans over the scenes, replanned round by round (the paper's system).
 
@@ -169,7 +172,7 @@ def planned(
         branch: give the planner the OBSERVE-FACE actions; without them each plan is
             one fixed order, over the routes open in every scene.
         knowledge: the knowledge goal, met when the plan knows the target's place or
-            has sensed every inspection point; without it, the paper's goal, every
+            has sensed every inspection point, instead of the paper's goal, every
             inspection point sensed.
     """
     domain = search_domain()
@@ -260,15 +263,18 @@ def planned_no_branch(ctx: MissionContext, planner, pddl: Path, **_) -> None:
     planned(ctx, planner, pddl, branch=False)
 
 
-def planned_paper(ctx: MissionContext, planner, pddl: Path, **_) -> None:
-    """The planned search with the paper's goal, every inspection point sensed."""
-    planned(ctx, planner, pddl, knowledge=False)
+def planned_knowledge(ctx: MissionContext, planner, pddl: Path, **_) -> None:
+    """The planned search with the knowledge goal: a branch ends when it knows where the
+    target is."""
+    planned(ctx, planner, pddl, knowledge=True)
 
 
 def _cheaper(ctx: MissionContext, rounds: int, plan, problem, translation):
-    """Of the planner's plan, the best tour with a look at each token it passes, and the
-    best fixed order, the one expected to take least (the planner's on a tie): FF
-    weighs no costs, and a branch that goes out of its way to look may not pay."""
+    """Of the planner's plan, the best fixed order and the best tour with a look at each
+    token it passes, the one expected to take least, and of those the one with the
+    fewest observations (each a turn and a capture the costs leave out), the planner's
+    first: FF weighs no costs, and a branch that goes out of its way to look may not
+    pay."""
     considered = {
         "hypotheses": len(problem.candidates),
         "plan_expected_s": seconds_or_none(plan.cost.expected_s),
@@ -277,12 +283,15 @@ def _cheaper(ctx: MissionContext, rounds: int, plan, problem, translation):
     }
     options = [("plan", plan)]
     for name, tree in (
-        ("looking tour", looking_tour_plan(problem)),
         ("fixed order", fixed_order_plan(problem)),
+        ("looking tour", looking_tour_plan(problem)),
     ):
         if tree is not None:
             options.append((name, price(plan.planner_tree, tree, translation, problem)))
-    name, best = min(options, key=lambda option: option[1].cost.expected_s)
+    name, best = min(
+        options,
+        key=lambda option: (round(option[1].cost.expected_s, 6), option[1].tree.count("observe")),
+    )
     if name != "plan":
         ctx.log(
             f"round {rounds}: the {name}, expected {best.cost.expected_s:.1f} s with "
