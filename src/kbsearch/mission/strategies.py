@@ -271,10 +271,10 @@ def planned_knowledge(ctx: MissionContext, planner, pddl: Path, **_) -> None:
 
 def _cheaper(ctx: MissionContext, rounds: int, plan, problem, translation):
     """Of the planner's plan, the best fixed order and the best tour with a look at each
-    token it passes, the one expected to take least, and of those the one with the
-    fewest observations (each a turn and a capture the costs leave out), the planner's
-    first: FF weighs no costs, and a branch that goes out of its way to look may not
-    pay."""
+    token it passes, the one expected to take least; among equals, the one with the
+    fewest observations (each costs a turn and a capture that the plan's costs leave
+    out), and the planner's before the others. FF weighs no costs, and a branch that
+    goes out of its way to look may not pay."""
     considered = {
         "hypotheses": len(problem.candidates),
         "plan_expected_s": seconds_or_none(plan.cost.expected_s),
