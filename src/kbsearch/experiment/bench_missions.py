@@ -224,7 +224,7 @@ def _exit(signum, frame) -> None:
 
 def _end_workers(pool: ProcessPoolExecutor) -> None:
     """Stop ``pool`` without waiting for its trials (Python 3.14 has terminate_workers)."""
-    workers = list(pool._processes.values())  # noqa: SLF001 - no public way before 3.14
+    workers = list((pool._processes or {}).values())  # noqa: SLF001 - no public way before 3.14
     pool.shutdown(wait=False, cancel_futures=True)
     for worker in workers:
         worker.terminate()
