@@ -186,8 +186,8 @@ def cmd_scenario_generate(args: argparse.Namespace) -> int:
     kb = KnowledgeBase()
     kb.reset()
     beside = (args.out.parent if args.out else Path.cwd()).resolve()
-    for name in args.shapes:
-        kb.load_shapes(beside / name)
+    for library_file in args.shapes:
+        kb.load_shapes(beside / library_file)
     library = queries.shape_library(kb)
     name = args.name or f"generated-{args.objects}-{args.seed}"
     raw = generate_scenario(
@@ -207,7 +207,7 @@ def cmd_scenario_generate(args: argparse.Namespace) -> int:
         ("--target", args.target, "TargetBox"),
     ):
         command += f" {flag} {value}" if value != default else ""
-    command += "".join(f" --shapes {name}" for name in args.shapes)
+    command += "".join(f" --shapes {library_file}" for library_file in args.shapes)
     command += f" --name {args.name}" if args.name else ""
     text = f"# {command}\n" + yaml.safe_dump(raw, sort_keys=False, default_flow_style=None)
     if args.out is None:

@@ -92,8 +92,8 @@ class RoundPlan:
     planner_tree: PlanTree
     cost: PlanCost
     planner_cost: PlanCost
-    # Where the cheaper of the plan and the best fixed order was run: which ("plan" or
-    # "fixed order"), and the plan's expected seconds and observations.
+    # Where the cheapest of several plans was run (planned-knowledge): which ("plan",
+    # "fixed order" or "looking tour"), and the planner's plan's figures beside it.
     chosen: dict | None = None
 
     def summary(self, number: int, problem: SearchProblem) -> dict:

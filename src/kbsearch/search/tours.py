@@ -87,6 +87,24 @@ def shortest_tour(
     return Tour(seconds, tuple(legs))
 
 
+class _Nodes:
+    """The nodes of a plan being built, numbered as they are made."""
+
+    def __init__(self) -> None:
+        self.nodes: dict[int, PlanNode] = {}
+
+    def new(self, kind: str, **fields) -> int:
+        node = PlanNode(len(self.nodes), kind, **fields)
+        self.nodes[node.id] = node
+        return node.id
+
+    def chain(self, actions: list[str], then: int) -> int:
+        """Act nodes that do ``actions`` in turn and go on to node ``then``: the first."""
+        for name in reversed(actions):
+            then = self.new("act", action=name, next=then)
+        return then
+
+
 def fixed_tour(problem: SearchProblem) -> Tour | None:
     """The best fixed order: the cheapest tour from the robot through every inspection
     point kept, over the edges open in every scene, the problem's ``first`` points
@@ -100,11 +118,8 @@ def fixed_order_plan(problem: SearchProblem) -> PlanTree | None:
     tour = fixed_tour(problem)
     if tour is None:
         return None
-    nodes = {0: PlanNode(0, "goal")}
-    for name in reversed(tour.steps()):
-        node = PlanNode(len(nodes), "act", action=name, next=len(nodes) - 1)
-        nodes[node.id] = node
-    return PlanTree(len(nodes) - 1, nodes)
+    plan = _Nodes()
+    return PlanTree(plan.chain(tour.steps(), plan.new("goal")), plan.nodes)
 
 
 def looking_tour_plan(problem: SearchProblem) -> PlanTree:
@@ -120,12 +135,8 @@ def looking_tour_plan(problem: SearchProblem) -> PlanTree:
     looks: dict[int, list] = {}
     for t in problem.tokens if problem.locates() else ():
         looks.setdefault(t.waypoint, []).append(t)
-    nodes: dict[int, PlanNode] = {}
-
-    def new(kind: str, **fields) -> int:
-        node = PlanNode(len(nodes), kind, **fields)
-        nodes[node.id] = node
-        return node.id
+    plan = _Nodes()
+    new = plan.new
 
     def told(scenes: frozenset[int]) -> int | None:
         return next((j for j, c in enumerate(problem.candidates) if scenes <= c), None)
@@ -154,18 +165,13 @@ def looking_tour_plan(problem: SearchProblem) -> PlanTree:
         if tour is None:
             return new("replan", reason="no way to the points left in these scenes")
         point, moves = tour.legs[0]
-        then = new(
-            "act",
-            action=SenseViewCone(point).name,
-            next=plan_from(point, left - {point}, scenes, looked),
-        )
-        for edge, a, b in reversed(moves):
-            then = new("act", action=Navigate(edge, a, b).name, next=then)
-        return then
+        then = plan_from(point, left - {point}, scenes, looked)
+        steps = [Navigate(edge, a, b).name for edge, a, b in moves] + [SenseViewCone(point).name]
+        return plan.chain(steps, then)
 
     everywhere = frozenset(range(problem.scenes))
     root = plan_from(0, frozenset(problem.goal_points()), everywhere, frozenset())
-    return PlanTree(root, nodes)
+    return PlanTree(root, plan.nodes)
 
 
 def _nearest_first(dist, start: int, points: list[int]) -> tuple[int, ...]:
@@ -183,12 +189,8 @@ def shorten_tails(tree: PlanTree, problem: SearchProblem) -> PlanTree:
     unfolded, since each branch knows its own scenes."""
     tokens = {t.name: t for t in problem.tokens}
     goal_points = set(problem.goal_points())
-    nodes: dict[int, PlanNode] = {}
-
-    def new(kind: str, **fields) -> int:
-        node = PlanNode(len(nodes), kind, **fields)
-        nodes[node.id] = node
-        return node.id
+    plan = _Nodes()
+    new = plan.new
 
     def tail(node_id: int) -> bool:
         """Whether only act nodes lie between here and a goal leaf, and none locates the
@@ -199,12 +201,6 @@ def shorten_tails(tree: PlanTree, problem: SearchProblem) -> PlanTree:
                 return False
             node = tree.nodes[node.next]
         return node.kind == "goal"
-
-    def emit(tour: Tour) -> int:
-        next_id = new("goal")
-        for name in reversed(tour.steps()):
-            next_id = new("act", action=name, next=next_id)
-        return next_id
 
     def walk(node_id: int, at: int, sensed: frozenset[int], scenes: frozenset[int]) -> int:
         node = tree.nodes[node_id]
@@ -220,7 +216,7 @@ def shorten_tails(tree: PlanTree, problem: SearchProblem) -> PlanTree:
         if tail(node_id):
             tour = shortest_tour(problem, at, sorted(goal_points - sensed), scenes, problem.first)
             if tour is not None:
-                return emit(tour)
+                return plan.chain(tour.steps(), new("goal"))
         action = action_named(node.action)
         if isinstance(action, Navigate):
             at = action.end
@@ -229,4 +225,4 @@ def shorten_tails(tree: PlanTree, problem: SearchProblem) -> PlanTree:
         return new("act", action=node.action, next=walk(node.next, at, sensed, scenes))
 
     root = walk(tree.root, 0, frozenset(), frozenset(range(problem.scenes)))
-    return PlanTree(root, nodes, tree.planner_calls, tree.planner_s)
+    return PlanTree(root, plan.nodes, tree.planner_calls, tree.planner_s)
