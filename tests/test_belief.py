@@ -138,6 +138,20 @@ def test_a_face_no_scene_survives_keeps_the_belief(belief, library):
     update = belief.add_view([inside], camera_looking_at([4, 3, 0.2], [5.5, 3.0]))
     assert update.unexplained == 1 and scene_shapes(belief) == before
     assert belief.unexplained_faces() == 1
+    [(face, why)] = update.rejected
+    assert why == "passed" and np.allclose(face.corners, inside.corners)  # the scenes refused it
+
+
+def test_an_unexplained_face_says_which_test_stopped_its_match(belief, library):
+    """A red face of a size no shape has fails at "size"; a red front where a yellow face
+    was seen before, on the same plane, fails at "contradicted"."""
+    camera = camera_looking_at([4, 3, 0.2], [5.5, 3.0])
+    front = seen(library, "TargetBox", Pose2D(4.0, 3.0, 0.0), "front")
+    odd = dataclasses.replace(part_of(front, 0.3), complete=True)
+    assert [why for _, why in belief.add_view([odd], camera).rejected] == ["size"]
+    yellow = dataclasses.replace(part_of(front, 0.6), colour="yellow", complete=False)
+    belief.add_view([yellow], camera)
+    assert [why for _, why in belief.add_view([front], camera).rejected] == ["contradicted"]
 
 
 def test_visibility_prunes_a_scene_whose_face_was_not_seen(belief, library):
@@ -264,5 +278,6 @@ def test_a_face_no_rebuild_explains_is_rebuilt_for_only_once(belief, library):
     floating = dataclasses.replace(floating, corners=floating.corners + [0.0, 0.0, 1.0])
     camera = camera_looking_at([4, 3, 1.2], [3.5, 5.0])
     for _ in range(6):
-        assert belief.add_view([floating], camera).unexplained == 1
+        update = belief.add_view([floating], camera)
+        assert update.unexplained == 1 and [why for _, why in update.rejected] == ["floor"]
     assert belief.revisions == 1

@@ -9,6 +9,7 @@ from kbsearch.loading import open_scenario
 from kbsearch.perception import FaceDetector
 from kbsearch.resources import sim_dir
 from kbsearch.robot import Intrinsics, RGBDFrame
+from kbsearch.tolerances import KB
 from kbsearch.world.sim import SimulatedWorld
 
 PALETTE = {
@@ -110,6 +111,34 @@ def test_a_face_at_the_near_range_limit_is_incomplete(detector):
     face = (-0.1, 0.1, 0.42, 0.58, hex_rgb("yellow"))
     assert [f.complete for f in detector.detect(synthetic([(0.52, *face)]))] == [False]
     assert [f.complete for f in detector.detect(synthetic([(0.7, *face)]))] == [True]
+
+
+def turned(x, width, turn_deg, z0=0.1, z1=0.5, colour="red", wall_x=6.0):
+    """Ray-cast one vertical rectangle centred at (x, 0), turned ``turn_deg`` from facing
+    the camera about its vertical axis, before a grey wall."""
+    vs, us = np.mgrid[0 : K.height, 0 : K.width]
+    ry, rz = -((us + 0.5 - K.cx) / K.fx), -((vs + 0.5 - K.cy) / K.fy)
+    t = np.radians(turn_deg)
+    normal = np.array([-np.cos(t), np.sin(t)])  # towards the camera, in the floor plane
+    along = np.array([np.sin(t), np.cos(t)])
+    depth = x * normal[0] / (normal[0] + ry * normal[1])  # the ray (1, ry, rz) meets the plane
+    u = (depth - x) * along[0] + depth * ry * along[1]
+    z = 0.5 + rz * depth
+    inside = (np.abs(u) <= width / 2) & (z >= z0) & (z <= z1) & (depth > 0) & (depth < wall_x)
+    rgb = np.full((K.height, K.width, 3), 128, np.uint8)
+    rgb[inside] = hex_rgb(colour)
+    return RGBDFrame(rgb, np.where(inside, depth, wall_x).astype(np.float32), K, CAMERA, 0.0)
+
+
+def test_a_face_seen_far_and_at_a_grazing_angle_is_incomplete(detector):
+    """One pixel of a face 3 m away, turned 75 degrees, spans 4 cm of its width: more than
+    half the KB's size tolerance, so its width could be off by more than the tolerance and
+    it is not complete. Turned 30 degrees, or 1.2 m away, a pixel spans under 2 cm: the
+    face is complete, and its width within the KB's tolerance."""
+    assert [f.complete for f in detector.detect(turned(3.0, 0.4, 75))] == [False]
+    for x, turn in ((3.0, 30), (1.2, 75)):
+        [face] = detector.detect(turned(x, 0.4, turn))
+        assert face.complete and abs(face.width - 0.4) <= KB["size_tolerance"], face.width
 
 
 def test_two_faces_of_one_colour_side_by_side(detector):

@@ -152,6 +152,22 @@ def test_depth_matches_the_distance_to_a_wall(library, palette):
     assert np.isnan(far.depth[5, 160])  # and so is the sky
 
 
+def test_a_face_nearer_than_the_range_is_no_window_in_a_large_world(library, palette):
+    """In a 30 x 20 m world, a container 0.3 m in front of the camera gives no depth (it is
+    nearer than the camera's range); it is not clipped away to show what lies behind."""
+    w = world(
+        library,
+        palette,
+        aoi=[30.0, 20.0],
+        robot=[1.0, 5.0, 0.0],
+        objects=[{"shape": "TargetBox", "pose": [4.0, 5.0, 0.0]}],
+        obstacles=[{"size": [0.2, 2.0, 1.0], "pose": [1.55, 5.0, 0.0]}],
+    )
+    ahead = w.capture().depth[100:140, 140:180]
+    assert 0.25 < 1.45 - w.camera_pose().position[0] < 0.5
+    assert np.isnan(ahead).all()
+
+
 def test_intrinsics_project_the_camera_axis_to_the_centre(library, palette):
     k = world(library, palette).intrinsics()
     assert (k.cx, k.cy) == (160, 120)
@@ -242,7 +258,7 @@ def test_generated_scenarios_are_valid(library, objects):
     assert undiscernible_from(s, library) == []
 
 
-@pytest.mark.parametrize("layout", ["corridor", "dead-ends"])
+@pytest.mark.parametrize("layout", ["corridor", "dead-ends", "warehouse"])
 def test_generated_layouts_are_valid_in_a_larger_area(library, layout):
     raw = generate_scenario(
         6, np.random.default_rng(3), library, "g", aoi=(12.0, 8.0), layout=layout
@@ -272,6 +288,25 @@ def test_the_search_suite_spans_what_it_promises():
     assert all(any(f"--layout {k}" in h for h in headers) for k in ("corridor", "dead-ends"))
     own = [x for x in loaded if "Lantern" in x.library]
     assert any(x.scenario.target_object().shape == "Lantern" for x in own)
+
+
+def test_the_warehouse_suite_spans_what_it_promises():
+    """6 scenarios, 30 to 50 objects, 20 x 15 up to 30 x 20 m, racks in rows with cross
+    aisles (each rack row cut at the same places), some with the search suite's shapes."""
+    files = sorted((ROOT / "sim" / "scenarios" / "warehouse").glob("warehouse*.yaml"))
+    assert len(files) == 6
+    loaded = [open_scenario(f) for f in files]
+    counts = [len(x.scenario.objects) for x in loaded]
+    assert min(counts) == 30 and max(counts) == 50
+    areas = {tuple(x.scenario.aoi) for x in loaded}
+    assert (20.0, 15.0) in areas and (30.0, 20.0) in areas
+    assert all("--layout warehouse" in f.read_text().splitlines()[0] for f in files)
+    assert any("Lantern" in x.library for x in loaded)
+    for x in loaded:
+        rows = {}
+        for o in x.scenario.obstacles:
+            rows.setdefault(round(o.pose.y, 2), []).append(round(o.pose.x - o.size[0] / 2, 2))
+        assert len(rows) >= 3 and len({tuple(sorted(v)) for v in rows.values()}) == 1
 
 
 def test_render_commands_write_pictures(tmp_path):

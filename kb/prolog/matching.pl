@@ -1,5 +1,6 @@
 :- module(kb_matching,
           [ face_candidate/2,           % +ObservedFace, -Candidate
+            face_rejection/2,           % +ObservedFace, -Test
             shape_contradicted/3,       % +Shape, +Pose, +ObservedFaces
             same_pose/2,                % +PoseA, +PoseB
             same_placement/3,           % +Shape, +PoseA, +PoseB
@@ -30,6 +31,7 @@ object frame in the world, snapped to the floor (yaw only).
 
 :- use_module(library(semweb/rdf11)).
 :- use_module(library(lists), [member/2, nth0/3]).
+:- use_module(library(apply), [foldl/4]).
 :- use_module(shapes, [shape_face/2, face_colour/2, face_size/3, face_corners/2,
                         face_placement/2]).
 :- use_module(poses, [pose_rotate/3, pose2d_pose/2, pose_apply/3, pose_compose/3,
@@ -52,7 +54,38 @@ option_(Name, Value) :-
 %
 %   Candidate is a pose of a shape that explains the complete observed face.
 
-face_candidate(Observed, candidate(Shape, Face, Pose, Residual)) :-
+face_candidate(Observed, Candidate) :-
+    candidate_test(Observed, Candidate, passed).
+
+%!  face_rejection(+ObservedFace, -Test) is det.
+%
+%   Why the complete ObservedFace has no candidate: the test that stopped
+%   the match that came furthest. Test is one of size (no shape face has
+%   its colour and size), fit (the corners fit no face tightly), floor
+%   (the fitted object does not stand upright on the floor), aoi,
+%   free_space (the map saw the object's space free), contradicted (a
+%   face seen before lies on it in another colour), or passed: a candidate
+%   passed every test, so the scenes refused it (it collides in each).
+
+face_rejection(Observed, Test) :-
+    findall(T, candidate_test(Observed, _, T), Tests),
+    (   Tests == []
+    ->  Test = size
+    ;   foldl(further, Tests, fit, Test)
+    ).
+
+further(Test, Best, Further) :-
+    nth0(I, [fit, floor, aoi, free_space, contradicted, passed], Test),
+    nth0(J, [fit, floor, aoi, free_space, contradicted, passed], Best),
+    (   I > J
+    ->  Further = Test
+    ;   Further = Best
+    ).
+
+%   candidate_test(+Observed, -Candidate, -Outcome): one match of Observed to
+%   a shape face of its colour and size, and the first test it fails, or
+%   passed (then Candidate is bound).
+candidate_test(Observed, candidate(Shape, Face, Pose, Residual), Outcome) :-
     observed_face_complete(Observed),
     observed_face_colour(Observed, Colour),
     observed_face_size(Observed, W, H),
@@ -65,14 +98,29 @@ face_candidate(Observed, candidate(Shape, Face, Pose, Residual)) :-
     shift(Model, Shift, Shifted),
     pose_fit(Shifted, Seen, Fitted, Residual),
     option_(residual_tolerance, MaxResidual),
-    Residual =< MaxResidual,
-    on_floor(Fitted, Pose),
-    inside_aoi(Shape, Pose),
-    free_space_overlap(Shape, Pose, Free),
-    option_(free_space_limit, MaxFree),
-    Free =< MaxFree,
-    findall(F, is_observed_face(F), Faces),
-    \+ shape_contradicted(Shape, Pose, Faces).
+    (   Residual > MaxResidual
+    ->  Outcome = fit
+    ;   on_floor(Fitted, Pose0)
+    ->  placement_test(Shape, Pose0, Outcome),
+        (   Outcome == passed
+        ->  Pose = Pose0
+        ;   true
+        )
+    ;   Outcome = floor
+    ).
+
+placement_test(Shape, Pose, Outcome) :-
+    (   \+ inside_aoi(Shape, Pose)
+    ->  Outcome = aoi
+    ;   free_space_overlap(Shape, Pose, Free),
+        option_(free_space_limit, MaxFree),
+        Free > MaxFree
+    ->  Outcome = free_space
+    ;   findall(F, is_observed_face(F), Faces),
+        shape_contradicted(Shape, Pose, Faces)
+    ->  Outcome = contradicted
+    ;   Outcome = passed
+    ).
 
 %!  shape_contradicted(+Shape, +Pose, +ObservedFaces) is semidet.
 %

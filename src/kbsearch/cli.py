@@ -433,7 +433,7 @@ def build_parser() -> argparse.ArgumentParser:
     generate.add_argument(
         "--aoi", type=_area, default=(9.0, 7.0), metavar="W,D", help="the area, in metres"
     )
-    generate.add_argument("--layout", default="rows", help="rows, corridor or dead-ends")
+    generate.add_argument("--layout", default="rows", help="rows, corridor, dead-ends or warehouse")
     generate.add_argument("--target", default="TargetBox", metavar="SHAPE")
     generate.add_argument(
         "--shapes",

@@ -38,6 +38,7 @@ SUITES = {
     "scaling": [f"paper/s{i}.yaml" for i in range(1, 9)]
     + ["scale12.yaml", "scale16.yaml", "scale24.yaml"],
     "search": [f"search/search{k:02d}.yaml" for k in range(1, 25)],
+    "warehouse": [f"warehouse/warehouse{k:02d}.yaml" for k in range(1, 7)],
 }
 
 

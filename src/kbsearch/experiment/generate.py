@@ -2,7 +2,8 @@
 hide objects and block some routes, one target among distractors that share faces
 with it. The paper's are 9 x 7 m with rows of containers (``rows``); the search
 suite adds larger areas, one long corridor with few doors (``corridor``), and
-bays closed at one end (``dead-ends``).
+bays closed at one end (``dead-ends``); the warehouse suite, racks with aisles
+and cross aisles (``warehouse``).
 
 Every scenario is checked by the loader, every object must be reachable
 (some free floor within viewing distance of it connects to the robot's
@@ -112,7 +113,34 @@ def _dead_ends(rng: np.random.Generator, aoi) -> list[dict]:
     return walls
 
 
-LAYOUTS = {"rows": _corridors, "corridor": _corridor, "dead-ends": _dead_ends}
+def _warehouse(rng: np.random.Generator, aoi) -> list[dict]:
+    """Racks along x, two containers deep, with aisles of 1.6-2.2 m between them; cross
+    aisles of 1.4-1.8 m cut every rack at the same places, every 4-7 m; a free strip
+    along each wall of the AoI."""
+    w, h = aoi
+    depth = 2 * CONTAINER_DEPTH
+    x0, x1 = float(rng.uniform(1.8, 2.4)), w - float(rng.uniform(1.2, 1.8))
+    cuts, x = [], x0 + float(rng.uniform(4.0, 7.0))
+    while x < x1 - 3.0:
+        gap = float(rng.uniform(1.4, 1.8))
+        cuts.append((x, x + gap))
+        x += gap + float(rng.uniform(4.0, 7.0))
+    racks, y = [], float(rng.uniform(1.4, 2.0))
+    while y + depth <= h - 1.2:
+        start = x0
+        for a, b in [*cuts, (x1, x1)]:
+            racks.append(_container(start, y, a, y + depth))
+            start = b
+        y += depth + float(rng.uniform(1.6, 2.2))
+    return racks
+
+
+LAYOUTS = {
+    "rows": _corridors,
+    "corridor": _corridor,
+    "dead-ends": _dead_ends,
+    "warehouse": _warehouse,
+}
 
 
 def _reachable(raw: dict, library: ShapeLibrary, robot: RobotSpec) -> bool:

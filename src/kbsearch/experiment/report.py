@@ -187,6 +187,7 @@ def markdown(rows: list[MissionResult], oracle: dict[str, float | None] | None =
     lines += _paired(rows, strategies)
     lines += _against_oracle(rows, strategies, oracle)
     lines += _branching(rows)
+    lines += _belief(rows)
     return "\n".join(lines) + "\n"
 
 
@@ -280,6 +281,46 @@ def _branching(rows: list[MissionResult]) -> list[str]:
             f"| {strategy} | {len(told)} | {len(branched)} "
             f"| {sum(c['plan_below_fixed'] for c in told)} "
             f"| {sum(c['run'] == 'plan' and c['plan_observations'] > 0 for c in told)} |"
+        )
+    return lines
+
+
+def kb_growth(row: MissionResult) -> float | None:
+    """The KB time per observation in a mission's last quarter over its first."""
+    quarters = row.kb_ms_per_observation
+    return quarters[3] / quarters[0] if len(quarters) == 4 and quarters[0] > 0 else None
+
+
+def _belief(rows: list[MissionResult]) -> list[str]:
+    """Per strategy: the faces no scene explained (and their causes, held against the
+    truth), the rebuilds, the largest scene count, the trials whose scenes met the cap,
+    and how the KB's time per observation grew from a mission's first quarter to its
+    last."""
+    lines = [
+        "",
+        "| strategy | face observations | unexplained | trials with a rebuild "
+        "| most rebuilds | scenes max | at the cap | KB last/first quarter, median (max) "
+        "| causes of the unexplained |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for strategy in sorted({r.strategy for r in rows}):
+        mine = [r for r in rows if r.strategy == strategy]
+        observations = sum(r.observations for r in mine)
+        unexplained = sum(r.unexplained_faces for r in mine)
+        causes: dict[str, int] = {}
+        for r in mine:
+            for cause, n in r.unexplained_causes.items():
+                causes[cause] = causes.get(cause, 0) + n
+        growth = [g for g in map(kb_growth, mine) if g is not None]
+        share = f" ({100 * unexplained / observations:.1f} %)" if observations else ""
+        lines.append(
+            f"| {strategy} | {observations} | {unexplained}{share} "
+            f"| {sum(r.belief_rebuilds > 0 for r in mine)}/{len(mine)} "
+            f"| {max(r.belief_rebuilds for r in mine)} | {max(r.scenes_max for r in mine)} "
+            f"| {sum(not r.belief_exact for r in mine)} "
+            f"| {_fmt(statistics.median(growth) if growth else None, 2)} "
+            f"({_fmt(max(growth) if growth else None, 2)}) "
+            f"| {', '.join(f'{c} {n}' for c, n in sorted(causes.items(), key=lambda x: -x[1]))} |"
         )
     return lines
 

@@ -32,6 +32,9 @@ class ViewUpdate:
     pruned: int  # scenes deleted by visibility
     scenes: int  # scenes after the view
     seconds: float  # wall time of the update, callbacks included
+    #: the unexplained faces, each with why (face_rejection/2): "size", "fit", "floor",
+    #: "aoi", "free_space", "contradicted", or "passed" (a candidate every scene refused)
+    rejected: tuple[tuple[ObservedFace, str], ...] = ()
 
 
 def _yaw(pose: Pose) -> float:
@@ -92,7 +95,9 @@ class Belief:
         )
         for message in update["R"]:
             _log.warning("ignored a face: %s", message)
+        rejected = ()
         if update["U"]:
+            rejected = self._rejections(update["A"])
             self._revise_if_wedged()
             scenes = self.scene_count()
         else:
@@ -104,7 +109,17 @@ class Belief:
             update["P"],
             scenes,
             time.perf_counter() - start,
+            rejected,
         )
+
+    def _rejections(self, faces: list[str]) -> tuple[tuple[ObservedFace, str], ...]:
+        """Which of ``faces`` (observed face individuals) are unexplained, and why."""
+        rows = self.kb.ask(
+            "member(F, %p), unexplained_face(F), face_rejection(F, T), "
+            "observed_face_colour(F, C), observed_face_corners(F, K)",
+            faces,
+        )
+        return tuple((ObservedFace.from_corners(r["C"], r["K"]), r["T"]) for r in rows)
 
     # ---- recovering from a false face ------------------------------------------------
 

@@ -71,6 +71,9 @@ class Record:
     thumbnails: list[np.ndarray] = field(default_factory=list)
     observations: int = 0
     unexplained: int = 0
+    #: each unexplained face: (mission time, the face, why the KB refused it, camera pose)
+    rejected: list[tuple] = field(default_factory=list)
+    kb_views: list[tuple[int, float]] = field(default_factory=list)  # (faces, KB s) a view
     plans: list[dict] = field(default_factory=list)  # each round's plan: size and cost
     tails_shortened: int = 0  # rounds whose plan took a cheaper tour after its last observation
 
@@ -146,16 +149,8 @@ class MissionContext:
         self.voxels.integrate(frame)
         r.perception_s += time.perf_counter() - start
         self._note_target_sight(faces)
-        rebuilds = self.belief.revisions
-        update = self.belief.add_view(faces, frame.camera)
-        r.kb_s += update.seconds
-        if self.belief.revisions > rebuilds:
-            self.log("a face seen again and again was unexplained: the scenes were rebuilt")
+        update = self._update_belief(faces, frame.camera)
         r.captures += 1
-        r.observations += update.faces
-        r.unexplained += update.unexplained
-        r.scenes_max = max(r.scenes_max, update.scenes)
-        r.scenes_over_time.append((self.mission_time(), update.scenes))
         pose = self.robot.pose()
         self._record_view(frame, pose, faces, update, capture=True)
         r.views.append(pose)
@@ -282,16 +277,28 @@ class MissionContext:
         self.record.perception_s += time.perf_counter() - start
         self._note_target_sight(faces)
         if any(f.complete for f in faces):
-            update = self.belief.add_view(faces, frame.camera)
-            self.record.kb_s += update.seconds
-            self.record.observations += update.faces
-            self.record.unexplained += update.unexplained
-            self.record.scenes_max = max(self.record.scenes_max, update.scenes)
-            self.record.scenes_over_time.append((self.mission_time(), update.scenes))
+            update = self._update_belief(faces, frame.camera)
             self._record_view(frame, self.robot.pose(), faces, update, capture=False)
             self.check_target()
         else:  # faces the KB was not given are not the mission's
             self._record_view(frame, self.robot.pose(), [], None, capture=False)
+
+    def _update_belief(self, faces, camera):
+        """Give the belief one view's faces, and record what it did."""
+        r = self.record
+        rebuilds = self.belief.revisions
+        update = self.belief.add_view(faces, camera)
+        r.kb_s += update.seconds
+        if self.belief.revisions > rebuilds:
+            self.log("a face seen again and again was unexplained: the scenes were rebuilt")
+        t = self.mission_time()
+        r.observations += update.faces
+        r.unexplained += update.unexplained
+        r.rejected += [(t, face, why, camera) for face, why in update.rejected]
+        r.kb_views.append((update.faces, update.seconds))
+        r.scenes_max = max(r.scenes_max, update.scenes)
+        r.scenes_over_time.append((t, update.scenes))
+        return update
 
     def _record_view(self, frame, pose: Pose2D, faces, update, capture: bool) -> None:
         """Give the recording a view: its frame, the map, its faces and, when the view

@@ -22,12 +22,11 @@ import numpy as np
 
 from kbsearch.contingent.planners import make_planner
 from kbsearch.errors import KbsearchError
-from kbsearch.geometry import pose_from_2d
 from kbsearch.kb.belief import Belief
 from kbsearch.kb.callbacks import GeometryContext
 from kbsearch.loading import open_scenario
 from kbsearch.mapping import VoxelMap
-from kbsearch.mission import strategies
+from kbsearch.mission import strategies, unexplained
 from kbsearch.mission.context import MissionContext, MissionOver, MissionStopped, StopRequest
 from kbsearch.mission.output import PDDL_FOLDER, MissionResult, write_mission
 from kbsearch.mission.recording import NoRecording, Recording
@@ -128,28 +127,26 @@ class Mission:
                 except Exception as exc:  # noqa: BLE001 - any failure still writes a result
                     error = f"{type(exc).__name__}: {exc}"
                     ctx.log("error: " + "".join(traceback.format_exception_only(exc)).strip())
-                self.result = self._result(
-                    ctx, error, time.perf_counter() - started, len(scenario.objects)
-                )
+                self.result = self._result(ctx, error, time.perf_counter() - started, loaded)
                 recording.scenes(ctx.mission_time(), ctx.belief.scenes())
                 recording.result(ctx.mission_time(), self.result.as_dict())
             if c.out is not None:
                 self._write(ctx, loaded)
         return self.result
 
-    def _result(
-        self, ctx: MissionContext, error: str | None, wall: float, objects: int
-    ) -> MissionResult:
+    def _result(self, ctx: MissionContext, error: str | None, wall: float, loaded) -> MissionResult:
         r, c = ctx.record, self.config
         outcome = "error" if error else (ctx.outcome or "timeout")
         compute = ctx.compute_s()
         mission_time = ctx.mission_time()
         found = ctx.found_at
+        faces = unexplained.true_faces(loaded.scenario.objects, loaded.library)
+        diagnosed = [unexplained.diagnose(*entry, faces) for entry in r.rejected]
         return MissionResult(
             scenario=str(c.scenario),
             strategy=c.strategy,
             seed=c.seed,
-            objects=objects,
+            objects=len(loaded.scenario.objects),
             outcome=outcome,
             error=error,
             mission_time_s=mission_time,
@@ -173,6 +170,9 @@ class Mission:
             captures=r.captures,
             observations=r.observations,
             unexplained_faces=r.unexplained,
+            unexplained_causes=unexplained.causes(diagnosed),
+            unexplained=diagnosed,
+            kb_ms_per_observation=_per_quarter(r.kb_views),
             path_length_m=r.path_length_m,
             blocked_moves=r.blocked_moves,
             first_target_sight_s=r.first_target_sight_s,
@@ -210,11 +210,23 @@ class Mission:
 
 def _true_faces(scenario, library) -> tuple:
     """The true target's faces, (colour, centre) in the world: ground truth for the record."""
-    target = scenario.target_object()
-    pose = pose_from_2d(target.pose)
     return tuple(
-        (f.colour, pose.apply(f.corners()).mean(axis=0)) for f in library[target.shape].faces
+        (f.colour, f.centre) for f in unexplained.true_faces([scenario.target_object()], library)
     )
+
+
+def _per_quarter(views: list[tuple[int, float]]) -> list[float]:
+    """KB milliseconds per face observation in each quarter of a mission's observations,
+    from each view's (faces, KB seconds); empty when it observed fewer than four faces."""
+    faces = np.array([n for n, _ in views], float)
+    if faces.sum() < 4:
+        return []
+    seconds = np.array([s for _, s in views])
+    quarter = np.minimum((4 * (np.cumsum(faces) - faces) / faces.sum()).astype(int), 3)
+    return [
+        round(1000 * seconds[quarter == q].sum() / max(faces[quarter == q].sum(), 1), 3)
+        for q in range(4)
+    ]
 
 
 @contextmanager

@@ -63,6 +63,13 @@ class MissionResult:
     captures: int = 0
     observations: int = 0
     unexplained_faces: int = 0
+    #: the unexplained faces by cause (kbsearch.mission.unexplained: ground truth, for
+    #: the report only)
+    unexplained_causes: dict[str, int] = field(default_factory=dict)
+    #: each unexplained face, its view and its cause
+    unexplained: list[dict] | None = None
+    #: KB time (ms) per face observation in each quarter of the mission's observations
+    kb_ms_per_observation: list[float] = field(default_factory=list)
     path_length_m: float = 0.0
     blocked_moves: int = 0  # moves the bumper stopped
     #: mission time of the first detection of a face of the true target (ground truth,
@@ -76,10 +83,12 @@ class MissionResult:
     wall_s: float = 0.0
 
     def as_dict(self) -> dict:
-        """The result as a JSON object (without ``scenes_over_time`` when it is None)."""
+        """The result as a JSON object (without ``scenes_over_time`` and ``unexplained``
+        when they are None)."""
         out = asdict(self)
-        if out["scenes_over_time"] is None:
-            del out["scenes_over_time"]
+        for key in ("scenes_over_time", "unexplained"):
+            if out[key] is None:
+                del out[key]
         return out
 
     @classmethod

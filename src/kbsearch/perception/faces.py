@@ -11,7 +11,10 @@
    horizontal one takes the minimum-area rectangle.
 5. Mark the face complete only when all four edges were seen: inside the
    image, within the camera's range at both ends (a face running nearer than
-   0.5 m has no depth there), at most 80 degrees from the normal, and not
+   0.5 m has no depth there), at most 80 degrees from the normal, near
+   enough and square enough on that one pixel spans at most 2.5 cm of each
+   side (half the KB's size tolerance: farther or more grazing, a side's
+   length is off by more than the tolerance one time in ten), and not
    against something nearer and in front of the face's plane (the floor and a
    coplanar neighbour hide nothing). Strips thinner than 12 cm are not
    complete: where two colours meet, the blend makes a thin strip of a third
@@ -27,6 +30,7 @@ import numpy as np
 
 from kbsearch.observations import ObservedFace
 from kbsearch.robot import RGBDFrame
+from kbsearch.tolerances import KB
 
 
 @dataclass(frozen=True)
@@ -51,6 +55,9 @@ class DetectorSettings:
     near_margin: float = 0.05  # m: a corner this near the minimum range may be cut by it
     range_margin: float = 0.15  # m: a corner this near the maximum range may be cut by it
     min_complete_side: float = 0.12  # m: thinner strips are colour fringes at an edge
+    #: m of face one pixel spans along a side, at most, for the face to be complete: half
+    #: the KB's size tolerance, so each side is measured to within two pixels
+    max_pixel_footprint: float = KB["size_tolerance"] / 2
 
 
 def _hex_hue(hex_rgb: str) -> float:
@@ -240,10 +247,15 @@ class FaceDetector:
             ]
         )
         facing = np.dot(normal, eye - middle) / max(np.linalg.norm(eye - middle), 1e-9)
+        # what one pixel spans of the face along each side: d / (f sin(side, ray))
+        ray = (middle - eye) / max(np.linalg.norm(middle - eye), 1e-9)
+        slant = np.sqrt(np.maximum(1.0 - np.array([e1 @ ray, e2 @ ray]) ** 2, 1e-9))
+        footprint = distance / (frame.intrinsics.fx * slant)
         complete = bool(
             invalid_share <= self.settings.max_invalid_share
             and min(a, b) * 2 >= self.settings.min_complete_side
             and facing >= np.cos(np.radians(self.settings.max_view_angle_deg))
+            and footprint.max() <= self.settings.max_pixel_footprint
             and self.edges_seen(frame, depth, corners, normal, mask)
         )
         return ObservedFace(
