@@ -19,6 +19,9 @@ from kbsearch.world.scenario import Scenario
 _MJ_TO_CV = np.diag([1.0, -1.0, -1.0])
 
 
+NEAR_CLIP_M = 0.01  # m from the camera: MuJoCo draws nothing nearer
+
+
 def _hidden_share(seg: np.ndarray, uv: np.ndarray, geom: int, inset: float = 1.0) -> float:
     """The share of pixels inside a convex outline (uv, pixels), ``inset`` pixels in from
     it, where the segmentation shows something other than ``geom``."""
@@ -64,6 +67,11 @@ class SimulatedWorld:
     ):
         self.scenario, self.library, self.spec, self.rng = scenario, library, spec, rng
         self.model = build_spec(scenario, library, palette, spec).compile()
+        # MuJoCo's near clipping plane is a share of the model's extent: 0.3 m in the
+        # paper's worlds, 1 m in a 30 x 20 m one. What lies nearer is not drawn, and the
+        # camera would see through it to the inside of its far side. A fixed centimetre
+        # leaves the near surface in the depth image (where the range rule drops it).
+        self.model.vis.map.znear = NEAR_CLIP_M / self.model.stat.extent
         self.data = mujoco.MjData(self.model)
         self._qpos = [self.model.joint(n).qposadr[0] for n in ("robot_x", "robot_y", "robot_yaw")]
         self._robot_geom = self.model.geom("robot_base").id
