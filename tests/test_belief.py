@@ -187,10 +187,10 @@ def test_a_callback_exception_names_the_callback(kb, library):
         [seen(library, "TargetBox", Pose2D(4.0, 3.0, 0.0), "left")],
         camera_looking_at([4, 3, 0.2], [4.0, 5.0]),
     )
-    with pytest.raises(CallbackError) as caught:
+    with pytest.raises(CallbackError) as caught:  # near enough that the two may touch
         belief.add_view(
-            [seen(library, "TargetBox", Pose2D(6.0, 3.0, 0.0), "left")],
-            camera_looking_at([6, 3, 0.2], [6.0, 5.0]),
+            [seen(library, "TargetBox", Pose2D(4.45, 3.0, 0.0), "left")],
+            camera_looking_at([4.45, 3, 0.2], [4.45, 5.0]),
         )
     assert caught.value.callback == "py_collide"
 

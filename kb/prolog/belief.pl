@@ -54,6 +54,7 @@ default(aoi_margin, 0.1).               % m
 default(max_scenes, 500).
 default(contradiction_tolerance, 0.05). % m, off a shape face's plane; in from its edges
 default(seen_face_distance, 0.25).      % m, a predicted face counts as seen this near
+default(view_range, 4.5).               % m, the camera's depth range
 
 %!  belief_configure(+Options) is det.
 %

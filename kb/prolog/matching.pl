@@ -38,7 +38,7 @@ object frame in the world, snapped to the floor (yaw only).
                        point_distance/3, vector_dot/3]).
 :- use_module(observations, [observed_face_complete/1, observed_face_colour/2,
                              observed_face_size/3, observed_face_corners/2,
-                             observed_face_centre/3, is_observed_face/1]).
+                             observed_face_centre/3, observed_faces_near/3]).
 :- use_module(callbacks, [pose_fit/4, free_space_overlap/3]).
 :- use_module(belief, [belief_option/1]).
 
@@ -116,7 +116,9 @@ placement_test(Shape, Pose, Outcome) :-
         option_(free_space_limit, MaxFree),
         Free > MaxFree
     ->  Outcome = free_space
-    ;   findall(F, is_observed_face(F), Faces),
+    ;   Pose = pose(Position, _),
+        contradiction_reach(Reach),
+        observed_faces_near(Position, Reach, Faces),
         shape_contradicted(Shape, Pose, Faces)
     ->  Outcome = contradicted
     ;   Outcome = passed
@@ -134,7 +136,8 @@ shape_contradicted(Shape, Pose, Observed) :-
     seen_plane(Seen, Colour, Centre, Normal, Side),
     Side >= 2*Tol,                      % slivers at a face's edge are colour fringes
     point_distance(Position, Centre, Near),
-    Near =< 1.5,
+    contradiction_reach(Reach),
+    Near =< Reach,
     shape_face(Shape, Face),
     face_colour(Face, Other),
     Other \== Colour,
@@ -142,6 +145,10 @@ shape_contradicted(Shape, Pose, Observed) :-
     pose_compose(Pose, Placement, Frame),
     lies_on(Frame, Face, Centre, Normal, Tol),
     !.
+
+%   A seen face whose centre is farther than this (m) from a shape's origin
+%   lies on none of its faces.
+contradiction_reach(1.5).
 
 seen_plane(Face, Colour, Centre, Normal, Side) :-
     (   seen_plane_memo(Face, Colour0, Centre0, Normal0, Side0)

@@ -7,7 +7,9 @@
             observed_face_complete/1,   % ?Face
             observed_face_centre/3,     % +Face, -Centre, -Normal
             observed_face_use/2,        % +Face, +Object
-            face_used_by/2              % ?Face, ?Object
+            face_used_by/2,             % ?Face, ?Object
+            observed_faces_near/3,      % +Point, +Radius, -Faces
+            observed_faces_index/0
           ]).
 
 /** <module> Observed faces
@@ -20,7 +22,8 @@ explains an observed face is recorded with kbs:usedBy.
 The corners are kept as a term beside the store, where matching reads
 them; the store holds them as a literal (twelve numbers in one string) for
 snapshots and the OWL export, read again only for a face loaded from a
-snapshot.
+snapshot. Faces are indexed by place, a grid of 1 m cells on the floor, so
+that the faces near a point are found without walking every face seen.
 */
 
 :- use_module(library(semweb/rdf11)).
@@ -46,10 +49,12 @@ snapshot.
     face_used_by(r, r).
 
 :- dynamic corners_term/3.              % Face, Literal text, Corners
+:- dynamic face_place/3.                % CellX, CellY, Face: the cell of its centre
 
-%   The corners kept as terms go with the ABox.
+%   The corners kept as terms and the place index go with the ABox.
 kb_belief:belief_reset_hook :-
-    retractall(corners_term(_, _, _)).
+    retractall(corners_term(_, _, _)),
+    retractall(face_place(_, _, _)).
 
 %!  observed_face_create(+Colour, +Corners, +Options, -Face) is det.
 %
@@ -81,6 +86,7 @@ observed_face_create(Colour, Corners, Options, Face) :-
     retractall(corners_term(Face, _, _)),
     assertz(corners_term(Face, Text, Corners)),
     rdf_assert(Face, kbs:complete, Complete^^xsd:boolean, Graph),
+    index_face(Face),
     corners_size(Corners, Width, Height),
     kb_assert_number(Face, kbs:width, Width),
     kb_assert_number(Face, kbs:height, Height),
@@ -174,6 +180,38 @@ observed_face_centre(Face, Centre, Normal) :-
 
 add_quarter([X,Y,Z], [X0,Y0,Z0], [X1,Y1,Z1]) :-
     X1 is X0 + X/4, Y1 is Y0 + Y/4, Z1 is Z0 + Z/4.
+
+%!  observed_faces_near(+Point, +Radius, -Faces) is det.
+%
+%   Faces holds every observed face whose centre lies within Radius (m) of
+%   Point in the floor plane, and maybe others near them: those of the
+%   index's cells that the disc touches. Callers test the distance.
+
+observed_faces_near([X, Y|_], Radius, Faces) :-
+    cell(X - Radius, CX0), cell(X + Radius, CX1),
+    cell(Y - Radius, CY0), cell(Y + Radius, CY1),
+    findall(Face,
+            ( between(CX0, CX1, CX), between(CY0, CY1, CY), face_place(CX, CY, Face) ),
+            Faces).
+
+%!  observed_faces_index is det.
+%
+%   Index by place every observed face not yet indexed, such as those a
+%   snapshot brought in.
+
+observed_faces_index :-
+    forall(( is_observed_face(Face), \+ face_place(_, _, Face) ),
+           index_face(Face)).
+
+index_face(Face) :-
+    (   observed_face_centre(Face, [X, Y, _], _)
+    ->  cell(X, CX), cell(Y, CY),
+        assertz(face_place(CX, CY, Face))
+    ;   true
+    ).
+
+cell(Coordinate, Cell) :-
+    Cell is floor(Coordinate).
 
 %!  observed_face_use(+Face, +Object) is det.
 %

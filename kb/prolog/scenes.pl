@@ -38,11 +38,11 @@ as terms. The belief's options and flags are in kb_belief.
 :- use_module(library(lists), [member/2, append/3]).
 :- use_module(library(pairs), [group_pairs_by_key/2, pairs_keys/2]).
 :- use_module(library(ordsets), [ord_intersection/3]).
-:- use_module(library(apply), [maplist/2, maplist/3, partition/4, exclude/3]).
+:- use_module(library(apply), [maplist/2, maplist/3, partition/4, exclude/3, include/3]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(ontology, [kb_new_individual/2, kb_abox_graph/1, kb_message_text/2]).
 :- use_module(poses, [point_distance/3]).
-:- use_module(shapes, [face_colour/2]).
+:- use_module(shapes, [face_colour/2, shape_reach/2]).
 :- use_module(objects, [object_create/3, object_shape/2, object_pose/2,
                         object_face_centre/4]).
 :- use_module(observations, [observed_face_create/4, observed_face_use/2,
@@ -229,6 +229,8 @@ relation(A, B, Relation) :-
         object_shape(B, SB), object_pose(B, PB),
         (   SA == SB, same_placement(SA, PA, PB)
         ->  R0 = same
+        ;   out_of_reach(SA, PA, SB, PB)
+        ->  R0 = apart
         ;   shapes_collide(SA, PA, SB, PB)
         ->  R0 = collide
         ;   R0 = apart
@@ -236,6 +238,11 @@ relation(A, B, Relation) :-
         assertz(collision_memo(A, B, R0))
     ),
     Relation = R0.
+
+out_of_reach(SA, pose([XA, YA|_], _), SB, pose([XB, YB|_], _)) :-
+    shape_reach(SA, RA),
+    shape_reach(SB, RB),
+    (XA-XB)**2 + (YA-YB)**2 > (RA+RB)**2.
 
 pairs_keys_sorted(Results, Scenes) :-
     findall(Os, member(Os-_, Results), Scenes0),
@@ -292,7 +299,8 @@ scene_prune_view(Camera, Observed, Pruned) :-
             ( setof(O1, S1^scene_object(S1, O1), All), member(O, All),
               object_shape(O, Shape), object_pose(O, Pose) ),
             Objects),
-    objects_in_view(Camera, Objects, InView0),
+    include(within_view_range(Camera), Objects, Near),
+    objects_in_view(Camera, Near, InView0),
     sort(InView0, InView),
     %   Scenes that agree on the objects in view predict the same faces.
     findall(Key-S, ( is_scene(S), scene_objects(S, Os), ord_intersection(Os, InView, Key) ),
@@ -311,6 +319,14 @@ scene_prune_view(Camera, Observed, Pruned) :-
         Pruned = Pruned0
     ;   Pruned = 0
     ).
+
+%   The object may be in view: it is not so far from the camera, in the floor
+%   plane, that its bounding sphere (within its reach and a metre of height of
+%   its origin) lies beyond the camera's range.
+within_view_range(pose([CX, CY|_], _), o(_, Shape, pose([X, Y|_], _))) :-
+    belief_option(view_range(Range)),
+    shape_reach(Shape, Reach),
+    (X-CX)**2 + (Y-CY)**2 =< (Range + 2*Reach + 1.0)**2.
 
 group_contradicted(_Camera, Key, Objects, Observed) :-
     member(O, Key),

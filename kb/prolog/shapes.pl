@@ -10,6 +10,7 @@
             face_size/3,                % ?Face, ?Width, ?Height
             face_placement/2,           % ?Face, -Pose
             face_corners/2,             % +Face, -Corners
+            shape_reach/2,              % +Shape, -Radius
 
             is_colour/1,                % ?Colour
             colour_iri/2,               % ?Colour, ?IRI
@@ -31,6 +32,7 @@ or face of non-positive size reaches the rest of the KB.
 
 :- use_module(library(semweb/rdf11)).
 :- use_module(library(lists), [member/2, last/2]).
+:- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(library(error), [must_be/2]).
 :- use_module(ontology, [kb_number/3, kb_add_base_graph/1, kb_file_error/3]).
 :- use_module(poses, [rdf_pose/2, pose_apply/3]).
@@ -175,6 +177,20 @@ face_corners(Face, Corners) :-
     maplist(pose_apply(Pose),
             [[NX,NY,0.0], [X,NY,0.0], [X,Y,0.0], [NX,Y,0.0]],
             Corners).
+
+%!  shape_reach(+Shape, -Radius) is det.
+%
+%   Radius (m) of the smallest circle about the object frame's origin, in
+%   the floor plane, that holds the whole shape: two shapes whose origins
+%   lie farther apart than the sum of their reaches cannot touch.
+
+:- table shape_reach/2.
+
+shape_reach(Shape, Radius) :-
+    aggregate_all(max(R),
+                  ( shape_face(Shape, Face), face_corners(Face, Corners),
+                    member([X, Y, _], Corners), R is sqrt(X*X + Y*Y) ),
+                  Radius).
 
 %!  is_colour(?Colour) is nondet.
 %

@@ -21,6 +21,7 @@ file is run.
 
 :- multifile prolog:message//1.
 :- use_module(ontology, [kb_base_graph/1, kb_abox_graph/1, kb_file_error/3]).
+:- use_module(observations, [observed_faces_index/0]).
 
 %!  snapshot_triple(?S, ?P, ?O) is nondet.
 %
@@ -68,7 +69,8 @@ snapshot_load(File) :-
     ),
     kb_abox_graph(Graph),
     forall(member(rdf(S, P, O), Triples),
-           rdf_db:rdf_assert(S, P, O, Graph)).
+           rdf_db:rdf_assert(S, P, O, Graph)),
+    observed_faces_index.
 
 %   The datatypes the KB writes, and what their text must be.
 well_typed(Type, Lexical) :-

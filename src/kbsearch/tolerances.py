@@ -31,6 +31,7 @@ KB = {
     "aoi_margin": 0.1,  # m
     "contradiction_tolerance": 0.05,  # m, off a shape face's plane; in from its edges
     "seen_face_distance": 0.25,  # m, a predicted face counts as seen this near
+    "view_range": 4.5,  # m, the camera's depth range (visibility.in_view_cone's)
 }
 
 #: m kept between the robot's footprint and what the map holds, wherever a path is planned

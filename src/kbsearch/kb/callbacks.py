@@ -22,6 +22,7 @@ from kbsearch.geometry import Pose, quaternion_to_matrix, rigid_fit
 from kbsearch.mapping import OCCUPIED
 from kbsearch.robot import DEFAULT_ROBOT, Intrinsics
 from kbsearch.shapes import Shape
+from kbsearch.tolerances import KB
 from kbsearch.visibility import in_view_cone, predicted_faces
 
 
@@ -113,7 +114,8 @@ def make_callbacks(current: Callable[[], GeometryContext]) -> dict:
         inside = []
         for obj, shape, obj_position, obj_quaternion in objects:
             s = context.shapes[_text(shape)]
-            if in_view_cone(camera, context.intrinsics, s, _pose(obj_position, obj_quaternion)):
+            pose = _pose(obj_position, obj_quaternion)
+            if in_view_cone(camera, context.intrinsics, s, pose, KB["view_range"]):
                 inside.append(Atom(_text(obj)))
         out.unify(inside)
         return True
