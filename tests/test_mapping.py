@@ -72,10 +72,12 @@ def test_integration_is_idempotent_per_voxel_and_frame(world):
     world.teleport(Pose2D(1.0, 3.5, 0.0))
 
 
-def test_a_box_too_near_for_depth_is_not_seen_free(world):
-    """A frame whose depth is all missing (a box nearer than the camera's least range)
-    frees the space for navigation, but does not show the KB a box there to be free; a
-    box in space rays with depth ran through does."""
+def test_a_box_too_near_for_depth_is_marked_and_not_seen_free(world):
+    """A frame whose depth is all missing (a box nearer than the camera's least range):
+    the rays that would have met the floor within the range met something nearer, so each
+    marks the voxel at the least range occupied and frees nothing; the rays above the
+    floor's reach free their space for navigation. Neither shows the KB a box there to be
+    free; a box in space rays with depth ran through does."""
     from kbsearch.geometry import pose_from_2d, quaternion_to_matrix
 
     voxels = VoxelMap(world.scenario.aoi)
@@ -83,10 +85,15 @@ def test_a_box_too_near_for_depth_is_not_seen_free(world):
     frame = world.capture()
     blind = dataclasses.replace(frame, depth=np.full_like(frame.depth, np.nan))
     voxels.integrate(blind)
+    eye = frame.camera.position
+    low = eye + 0.5 * np.array([1.0, 0.0, -0.3])  # half a metre out on a ray to the floor
+    assert voxels.state_at(np.array([low]))[0] == OCCUPIED
+    assert not voxels.navigation_grid()[int(low[0] / 0.1), int(low[1] / 0.1)]
+    assert voxels.state_at(np.array([[2.0, 3.5, 0.3]]))[0] == UNKNOWN  # behind it
+    assert voxels.state_at(np.array([[2.0, 3.5, 0.8]]))[0] == FREE  # above the floor's reach
     box = [(np.array([0.0, 0.0, 0.2]), np.array([0.25, 0.15, 0.2]))]
     near = pose_from_2d(Pose2D(2.0, 3.5, 0.0))
     turn = quaternion_to_matrix(near.quaternion)
-    assert voxels.state_at(np.array([[2.0, 3.5, 0.3]]))[0] == FREE
     assert voxels.free_share(box, turn, near.position) == 0.0
     voxels.integrate(frame)  # the container at 3.7 m returns depth: rays run through
     assert voxels.free_share(box, turn, near.position) > 0.5  # the KB's limit is 0.25

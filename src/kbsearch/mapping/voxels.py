@@ -6,8 +6,11 @@ Python loop over pixels): voxels along a ray up to its end are free, the
 voxel at its end is occupied, and nothing beyond the camera's range is
 touched. A ray with no depth is taken as free to the range limit, but it is
 counted apart: it may have met something nearer than the camera's least
-range, so it does not show the space free to the KB. A voxel is occupied
-once hit more often than a third of the times a ray has passed through it.
+range, so it does not show the space free to the KB. A ray with no depth that
+would have met the floor within the range did meet something nearer than the
+least range: it marks the voxel at that least range occupied (the farthest
+the thing can be) and nothing free. A voxel is occupied once hit more often
+than a third of the times a ray has passed through it.
 """
 
 from dataclasses import dataclass
@@ -36,6 +39,7 @@ class VoxelMap:
         resolution: float = 0.1,
         top: float = 2.0,
         pixel_step: int = 4,
+        min_range: float = 0.5,
         max_range: float = 4.5,
     ):
         self.resolution, self.top, self.aoi = resolution, top, (float(aoi[0]), float(aoi[1]))
@@ -48,7 +52,7 @@ class VoxelMap:
         self.passes = np.zeros(self.shape, np.uint16)  # by rays that returned a depth
         self.blind = np.zeros(self.shape, np.uint16)  # by rays that returned none
         self.felt = np.zeros(self.shape, bool)  # what the bumper felt, below the camera's view
-        self.pixel_step, self.max_range = pixel_step, max_range
+        self.pixel_step, self.min_range, self.max_range = pixel_step, min_range, max_range
 
     # ---- integration -----------------------------------------------------------------
 
@@ -66,6 +70,12 @@ class VoxelMap:
         rotation = frame.camera.matrix()[:3, :3]
         origin = frame.camera.position
         directions = rays @ rotation.T  # world direction per unit of camera z
+        # the camera z at which each ray meets the floor (inf if it never does): with no
+        # depth there although the floor lies in the range, something nearer blocked it
+        down = directions[:, 2] < -1e-9
+        floor = np.where(down, -origin[2] / np.where(down, directions[:, 2], -1.0), np.inf)
+        near = ~hit & (floor > self.min_range + 0.05) & (floor < self.max_range - 0.15)
+        self._add(self.hits, origin + directions[near] * self.min_range)
         ends = origin + directions * length[:, None]
         # Free space: samples every 0.75 voxel from the camera to a voxel before the end.
         travel = length * np.linalg.norm(directions, axis=1)
@@ -78,7 +88,7 @@ class VoxelMap:
             )
             before = (travel[:, None] * t[None, :]) < (travel[:, None] - self.resolution)
             self._add(self.passes, samples[before & hit[:, None]])
-            self._add(self.blind, samples[before & ~hit[:, None]])
+            self._add(self.blind, samples[before & ~(hit | near)[:, None]])
         self._add(self.hits, ends[hit])
 
     def _add(self, counts: np.ndarray, points: np.ndarray) -> None:
