@@ -23,7 +23,14 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 #: result.json fields that measure the wall clock, not the mission
-WALL_CLOCK = ("wall_s", "planning_s", "perception_s", "kb_s", "kb_ms_per_observation")
+WALL_CLOCK = (
+    "wall_s",
+    "planning_s",
+    "perception_s",
+    "kb_s",
+    "kb_ms_per_observation",
+    "round_planning_s",
+)
 SUITES = {"paper": sorted((ROOT / "sim" / "scenarios" / "paper").glob("s*.yaml"))}
 
 

@@ -77,8 +77,13 @@ def test_a_one_object_scenario_is_found(one_object, tmp_path, strategy):
         "scenes_max",
         "captures",
         "path_length_m",
+        "unexplained",
+        "unexplained_causes",
     ):
         assert key in saved
+    assert len(saved["kb_ms_per_observation"]) in (0, 4)
+    if strategy == "planned":  # each planned round's compute, beside its plan
+        assert len(saved["round_planning_s"]) == len(saved["plans"])
     assert (out / "events.log").read_text().strip()
     assert (out / "kb.ttl").stat().st_size > 0
     if strategy == "planned":

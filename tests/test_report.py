@@ -221,3 +221,36 @@ def test_the_report_says_where_the_time_went():
     # first sight 50 s on average; then 60 and 240 s to locate: 150 s
     assert "| s1 | planned | 50.0 | 150.0 | 1.0 | 20.0 | 20.0 |" in text
     assert "| s2 | planned | - | - | 0.0 | 0.0 | - |" in text
+
+
+def test_the_report_says_how_the_belief_held_up():
+    """Per strategy: the unexplained share and causes, trials with a rebuild, the largest
+    scene count, trials at the cap, how the KB's time per observation grew, and rounds."""
+    from dataclasses import replace
+
+    rows = [
+        replace(
+            ROWS[0],
+            observations=300,
+            unexplained_faces=3,
+            unexplained_causes={"partial": 2, "belief": 1},
+            belief_rebuilds=1,
+            scenes_max=40,
+            kb_ms_per_observation=[10.0, 11.0, 12.0, 15.0],
+            round_planning_s=[0.5, 1.5],
+        ),
+        replace(
+            ROWS[1],
+            observations=100,
+            unexplained_faces=1,
+            unexplained_causes={"partial": 1},
+            belief_exact=False,
+            kb_ms_per_observation=[10.0, 10.0, 10.0, 25.0],
+            round_planning_s=[0.7],
+        ),
+    ]
+    text = markdown(rows)
+    assert (
+        "| planned | 400 | 4 (1.0 %) | 1/2 | 1 | 40 | 1 | 2.00 (2.50) | 0.70 (1.50) "
+        "| partial 3, belief 1 |" in text
+    )

@@ -300,8 +300,8 @@ def _belief(rows: list[MissionResult]) -> list[str]:
         "",
         "| strategy | face observations | unexplained | trials with a rebuild "
         "| most rebuilds | scenes max | at the cap | KB last/first quarter, median (max) "
-        "| causes of the unexplained |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| a round's planning, median (max) s | causes of the unexplained |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for strategy in sorted({r.strategy for r in rows}):
         mine = [r for r in rows if r.strategy == strategy]
@@ -312,6 +312,7 @@ def _belief(rows: list[MissionResult]) -> list[str]:
             for cause, n in r.unexplained_causes.items():
                 causes[cause] = causes.get(cause, 0) + n
         growth = [g for g in map(kb_growth, mine) if g is not None]
+        rounds = [t for r in mine for t in r.round_planning_s]
         share = f" ({100 * unexplained / observations:.1f} %)" if observations else ""
         lines.append(
             f"| {strategy} | {observations} | {unexplained}{share} "
@@ -320,6 +321,8 @@ def _belief(rows: list[MissionResult]) -> list[str]:
             f"| {sum(not r.belief_exact for r in mine)} "
             f"| {_fmt(statistics.median(growth) if growth else None, 2)} "
             f"({_fmt(max(growth) if growth else None, 2)}) "
+            f"| {_fmt(statistics.median(rounds) if rounds else None, 2)} "
+            f"({_fmt(max(rounds) if rounds else None, 2)}) "
             f"| {', '.join(f'{c} {n}' for c, n in sorted(causes.items(), key=lambda x: -x[1]))} |"
         )
     return lines

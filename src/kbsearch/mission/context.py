@@ -75,6 +75,7 @@ class Record:
     rejected: list[tuple] = field(default_factory=list)
     kb_views: list[tuple[int, float]] = field(default_factory=list)  # (faces, KB s) a view
     plans: list[dict] = field(default_factory=list)  # each round's plan: size and cost
+    round_planning_s: list[float] = field(default_factory=list)  # each planned round's
     tails_shortened: int = 0  # rounds whose plan took a cheaper tour after its last observation
 
 

@@ -180,6 +180,7 @@ class Mission:
             target_found_at=list(found) if found else None,
             scenes_over_time=r.scenes_over_time,
             plans=r.plans,
+            round_planning_s=[round(t, 4) for t in r.round_planning_s],
             tails_shortened=r.tails_shortened,
             wall_s=wall,
         )

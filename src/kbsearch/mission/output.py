@@ -79,6 +79,8 @@ class MissionResult:
     target_found_at: list[float] | None = None
     scenes_over_time: list | None = None  # [(mission time, scenes)]; results files omit it
     plans: list[dict] = field(default_factory=list)  # each round's plan: size and cost
+    #: the compute (s) of each round that was planned: its problem, its plan, their price
+    round_planning_s: list[float] = field(default_factory=list)
     tails_shortened: int = 0
     wall_s: float = 0.0
 

@@ -182,7 +182,7 @@ def planned(
         rounds += 1
         if rounds > 1:
             ctx.record.replans += 1
-        began = ctx.mission_time()
+        began, planning_before = ctx.mission_time(), ctx.record.planning_s
         start = time.perf_counter()
         belief, library = ctx.belief, ctx.belief.library
         scenes = sorted(belief.scenes(), key=len)[:PLANNING_SCENES]
@@ -248,6 +248,7 @@ def planned(
             plan = _cheaper(ctx, rounds, plan, problem, translation)
         ctx.record.planning_s += time.perf_counter() - start
         tree = plan.tree
+        ctx.record.round_planning_s.append(ctx.record.planning_s - planning_before)
         _keep_plan(ctx, rounds, problem, path, plan)
         environment = RobotEnvironment(ctx, problem)
         try:
