@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from kbsearch.geometry import Pose2D
+from kbsearch.grid import dilate
 from kbsearch.kb import KnowledgeBase, queries
 from kbsearch.mapping import FREE, OCCUPIED, UNKNOWN, VoxelMap
 from kbsearch.world.scenario import check_scenario
@@ -97,3 +98,20 @@ def test_a_box_too_near_for_depth_is_marked_and_not_seen_free(world):
     assert voxels.free_share(box, turn, near.position) == 0.0
     voxels.integrate(frame)  # the container at 3.7 m returns depth: rays run through
     assert voxels.free_share(box, turn, near.position) > 0.5  # the KB's limit is 0.25
+
+
+def test_a_robot_squeezed_within_a_margin_leaves_the_way_it_fits():
+    """The robot stands in a gap between two walls, within both margins. The nearest cell
+    free of every margin lies across the lower wall; the way out goes along the gap, where
+    nothing stands, not through the wall."""
+    from kbsearch.grid import plan_path
+
+    walls = np.zeros((40, 20), bool)
+    walls[:30, 8] = walls[:30, 11] = True  # a gap of two cells, y = 0.9 to 1.1 m
+    grid = ~dilate(walls, 2.5)  # every cell of the gap lies within a margin
+    start, goal = Pose2D(0.55, 0.95, 0.0), Pose2D(3.8, 1.0, 0.0)
+    assert not grid[5, 9]
+    along = plan_path(grid, start, goal, 0.1, ~walls)
+    assert int(along[0].y / 0.1) in (9, 10) and along[-1] == goal
+    across = plan_path(grid, start, goal, 0.1)  # the nearest free cell, in a straight line
+    assert int(across[0].y / 0.1) < 8

@@ -61,39 +61,74 @@ def line_free(grid: np.ndarray, a, b) -> bool:
     return bool(grid[xs, ys].all())
 
 
-def with_way_out(grid: np.ndarray, start) -> np.ndarray | None:
+def with_way_out(grid: np.ndarray, start, passable: np.ndarray | None = None):
     """A copy of ``grid`` where the robot's cell ``start`` is free and, when it stands
-    inside an obstacle's margin (it got there, so it fits), joined by a straight line to
-    the nearest free cell (4-connected, as A* cuts no corners); None when there is
-    none near."""
+    inside an obstacle's margin (it got there, so it fits), joined to the nearest free
+    cell: along the fewest cells of ``passable`` (where nothing stands, such as the map
+    with no margin), else by a straight line (4-connected, as A* cuts no corners); None
+    when there is no free cell near."""
     free = grid.copy()
-    if not free[start]:
-        out = nearest_free(grid, start)
-        if out is None:
-            return None
-        n = int(max(abs(out[0] - start[0]), abs(out[1] - start[1]))) + 1
-        last = start
-        for t in np.linspace(0.0, 1.0, n + 1):
-            a = int(round(start[0] + t * (out[0] - start[0])))
-            b = int(round(start[1] + t * (out[1] - start[1])))
-            free[a, b] = free[last[0], b] = True  # 4-connected: A* cuts no corners
-            last = (a, b)
+    if free[start]:
+        return free
+    way = _way_through(grid, start, passable) if passable is not None else None
+    if way is not None:
+        for cell in way:
+            free[cell] = True
+        return free
+    out = nearest_free(grid, start)
+    if out is None:
+        return None
+    n = int(max(abs(out[0] - start[0]), abs(out[1] - start[1]))) + 1
+    last = start
+    for t in np.linspace(0.0, 1.0, n + 1):
+        a = int(round(start[0] + t * (out[0] - start[0])))
+        b = int(round(start[1] + t * (out[1] - start[1])))
+        free[a, b] = free[last[0], b] = True  # 4-connected: A* cuts no corners
+        last = (a, b)
     return free
 
 
+def _way_through(grid: np.ndarray, start, passable: np.ndarray, most: int = 400):
+    """The cells from ``start`` to the nearest free cell of ``grid`` through ``passable``
+    ones (breadth first, 4-connected), or None past ``most`` cells."""
+    came = {start: None}
+    queue = [start]
+    for cell in queue:
+        if grid[cell]:
+            way = []
+            while cell is not None:
+                way.append(cell)
+                cell = came[cell]
+            return way
+        if len(queue) > most:
+            return None
+        x, y = cell
+        for nxt in ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)):
+            inside = 0 <= nxt[0] < grid.shape[0] and 0 <= nxt[1] < grid.shape[1]
+            if inside and nxt not in came and passable[nxt]:
+                came[nxt] = cell
+                queue.append(nxt)
+    return None
+
+
 def plan_path(
-    grid: np.ndarray, start: Pose2D, goal: Pose2D, resolution: float = 0.1
+    grid: np.ndarray,
+    start: Pose2D,
+    goal: Pose2D,
+    resolution: float = 0.1,
+    passable: np.ndarray | None = None,
 ) -> list[Pose2D] | None:
     """Return waypoints from ``start`` to ``goal`` (ending at its yaw), or None.
 
-    The start cell may be blocked (the robot stands near an obstacle); the
-    goal is moved to the nearest free cell.
+    The start cell may be blocked (the robot stands near an obstacle): the way out
+    goes through ``passable`` cells when given (see :func:`with_way_out`). The goal is
+    moved to the nearest free cell.
     """
     s = to_cell(start.x, start.y, resolution)
     g = nearest_free(grid, to_cell(goal.x, goal.y, resolution))
     if g is None or not (0 <= s[0] < grid.shape[0] and 0 <= s[1] < grid.shape[1]):
         return None
-    free = with_way_out(grid, s)
+    free = with_way_out(grid, s, passable)
     if free is None:
         return None
     cells = _astar(free, s, g)

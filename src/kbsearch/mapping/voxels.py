@@ -203,15 +203,19 @@ class VoxelMap:
         robot's radius. Unknown floor counts as passable (the planner is optimistic;
         moves are checked).
         """
-        lo = max(1, int(np.ceil(floor / self.resolution)))  # the floor itself lands in layer 0
-        hi = int(np.ceil(robot_height / self.resolution))
-        blocked = (self.states()[:, :, lo:hi] == OCCUPIED).any(axis=2)
-        free = ~dilate(blocked, robot_radius / self.resolution)
+        free = ~dilate(self.obstacles(robot_height, floor), robot_radius / self.resolution)
         x = (np.arange(free.shape[0]) + 0.5) * self.resolution
         y = (np.arange(free.shape[1]) + 0.5) * self.resolution
         free[(x < robot_radius) | (x > self.aoi[0] - robot_radius), :] = False
         free[:, (y < robot_radius) | (y > self.aoi[1] - robot_radius)] = False
         return free
+
+    def obstacles(self, robot_height: float = 0.45, floor: float = 0.05) -> np.ndarray:
+        """(nx, ny) bool: columns with an occupied voxel between ``floor`` and
+        ``robot_height``, where the robot's body cannot be."""
+        lo = max(1, int(np.ceil(floor / self.resolution)))  # the floor itself lands in layer 0
+        hi = int(np.ceil(robot_height / self.resolution))
+        return (self.states()[:, :, lo:hi] == OCCUPIED).any(axis=2)
 
     def known_floor(self) -> np.ndarray:
         """(nx, ny) bool: columns whose lowest voxel layer above the floor has been seen."""

@@ -206,7 +206,8 @@ class MissionContext:
         start = time.perf_counter()
         grid = self.voxels.navigation_grid(self.spec.radius + NAVIGATION_MARGIN_M)
         here = self.robot.pose()
-        path = plan_path(grid, here, goal, self.voxels.resolution)
+        # out of an obstacle's margin the way the robot came: where no obstacle stands
+        path = plan_path(grid, here, goal, self.voxels.resolution, ~self.voxels.obstacles())
         self.record.planning_s += time.perf_counter() - start
         if path is None:
             self.log(f"no path to ({goal.x:.2f}, {goal.y:.2f})")
