@@ -21,16 +21,9 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from kbsearch.mission.output import WALL_CLOCK_FIELDS
+
 ROOT = Path(__file__).resolve().parents[1]
-#: result.json fields that measure the wall clock, not the mission
-WALL_CLOCK = (
-    "wall_s",
-    "planning_s",
-    "perception_s",
-    "kb_s",
-    "kb_ms_per_observation",
-    "round_planning_s",
-)
 SUITES = {"paper": sorted((ROOT / "sim" / "scenarios" / "paper").glob("s*.yaml"))}
 
 
@@ -59,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
 
 def _result(path: Path, ignore=()) -> dict:
     result = json.loads(path.read_text())
-    for key in (*WALL_CLOCK, *ignore):
+    for key in (*WALL_CLOCK_FIELDS, *ignore):
         result.pop(key, None)
     return result
 

@@ -18,7 +18,7 @@ from kbsearch.cli import STRATEGY_NAMES
 from kbsearch.geometry import Pose2D
 from kbsearch.mission import MissionConfig, run_mission
 from kbsearch.mission.executive import STRATEGIES
-from kbsearch.mission.output import MissionResult
+from kbsearch.mission.output import WALL_CLOCK_FIELDS, MissionResult
 
 # One TargetBox; from the start the robot sees its yellow right face and red front:
 # only the target has both, so the first capture can settle it.
@@ -132,7 +132,7 @@ def test_the_same_seed_without_compute_time_gives_the_same_result(tmp_path):
         )
         assert done.returncode in (0, 1), done.stderr
         result = json.loads((tmp_path / f"r{k}" / "result.json").read_text())
-        for key in ("wall_s", "planning_s", "perception_s", "kb_s", "compute_share"):
+        for key in WALL_CLOCK_FIELDS:
             result.pop(key)
         results.append(result)
     assert results[0] == results[1]

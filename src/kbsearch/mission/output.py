@@ -20,6 +20,17 @@ from kbsearch.files import write_text_atomically
 _log = logging.getLogger(__name__)
 
 OUTCOMES = ("found", "false_find", "timeout", "error")
+#: the fields of a result that measure the wall clock, not the mission: they differ
+#: between two runs of one mission, with or without compute counted
+WALL_CLOCK_FIELDS = (
+    "wall_s",
+    "planning_s",
+    "perception_s",
+    "kb_s",
+    "compute_share",
+    "kb_ms_per_observation",
+    "round_planning_s",
+)
 _REQUIRED = ("scenario", "strategy", "seed", "outcome", "mission_time_s")  # of a result
 
 
