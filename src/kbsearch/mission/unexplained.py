@@ -86,19 +86,12 @@ class TrueFace:
 
 def true_faces(objects, library) -> list[TrueFace]:
     """Every face of ``objects`` (a scenario's placed objects), in the world."""
-    out = []
-    for obj in objects:
-        pose = pose_from_2d(obj.pose)
-        for face in library[obj.shape].faces:
-            out.append(
-                TrueFace(
-                    obj.shape,
-                    face.iri.rsplit("#", 1)[-1].rsplit("/", 1)[-1],
-                    face.colour,
-                    pose.apply(face.corners()),
-                )
-            )
-    return out
+    return [
+        TrueFace(obj.shape, face.iri.rsplit("#", 1)[-1], face.colour, pose.apply(face.corners()))
+        for obj in objects
+        for pose in (pose_from_2d(obj.pose),)
+        for face in library[obj.shape].faces
+    ]
 
 
 def _under(seen: ObservedFace, truth: TrueFace) -> bool:
