@@ -273,16 +273,22 @@ def test_an_unknown_layout_is_refused(library):
         generate_scenario(3, np.random.default_rng(0), library, "g", layout="maze")
 
 
+def _suite(name: str, size: int, objects: tuple[int, int], areas: tuple) -> tuple:
+    """A generated suite's files and scenarios, checked for their number, their fewest and
+    most objects and their smallest and largest areas."""
+    files = sorted((ROOT / "sim" / "scenarios" / name).glob(f"{name}*.yaml"))
+    assert len(files) == size
+    loaded = [open_scenario(f) for f in files]
+    counts = [len(x.scenario.objects) for x in loaded]
+    assert (min(counts), max(counts)) == objects
+    assert set(areas) <= {tuple(x.scenario.aoi) for x in loaded}
+    return files, loaded
+
+
 def test_the_search_suite_spans_what_it_promises():
     """24 scenarios, 3 to 14 objects, 9 x 7 up to 18 x 12 m, the three layouts, some with
     shapes of their own; each loads, and its header is the command that made it."""
-    files = sorted((ROOT / "sim" / "scenarios" / "search").glob("search*.yaml"))
-    assert len(files) == 24
-    loaded = [open_scenario(f) for f in files]
-    counts = [len(x.scenario.objects) for x in loaded]
-    assert min(counts) == 3 and max(counts) == 14
-    areas = {tuple(x.scenario.aoi) for x in loaded}
-    assert (9.0, 7.0) in areas and (18.0, 12.0) in areas
+    files, loaded = _suite("search", 24, (3, 14), ((9.0, 7.0), (18.0, 12.0)))
     headers = [f.read_text().splitlines()[0] for f in files]
     assert all(h.startswith("# kbsearch scenario generate ") for h in headers)
     assert all(any(f"--layout {k}" in h for h in headers) for k in ("corridor", "dead-ends"))
@@ -293,13 +299,7 @@ def test_the_search_suite_spans_what_it_promises():
 def test_the_warehouse_suite_spans_what_it_promises():
     """6 scenarios, 30 to 50 objects, 20 x 15 up to 30 x 20 m, racks in rows with cross
     aisles (each rack row cut at the same places), some with the search suite's shapes."""
-    files = sorted((ROOT / "sim" / "scenarios" / "warehouse").glob("warehouse*.yaml"))
-    assert len(files) == 6
-    loaded = [open_scenario(f) for f in files]
-    counts = [len(x.scenario.objects) for x in loaded]
-    assert min(counts) == 30 and max(counts) == 50
-    areas = {tuple(x.scenario.aoi) for x in loaded}
-    assert (20.0, 15.0) in areas and (30.0, 20.0) in areas
+    files, loaded = _suite("warehouse", 6, (30, 50), ((20.0, 15.0), (30.0, 20.0)))
     assert all("--layout warehouse" in f.read_text().splitlines()[0] for f in files)
     assert any("Lantern" in x.library for x in loaded)
     for x in loaded:
