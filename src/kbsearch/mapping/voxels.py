@@ -53,6 +53,7 @@ class VoxelMap:
         self.blind = np.zeros(self.shape, np.uint16)  # by rays that returned none
         self.felt = np.zeros(self.shape, bool)  # what the bumper felt, below the camera's view
         self.pixel_step, self.min_range, self.max_range = pixel_step, min_range, max_range
+        self._read: dict[str, np.ndarray] = {}  # what was read of the map since it changed
 
     # ---- integration -----------------------------------------------------------------
 
@@ -90,6 +91,7 @@ class VoxelMap:
             self._add(self.passes, samples[before & hit[:, None]])
             self._add(self.blind, samples[before & ~(hit | near)[:, None]])
         self._add(self.hits, ends[hit])
+        self._read.clear()
 
     def _add(self, counts: np.ndarray, points: np.ndarray) -> None:
         """Count each voxel that ``points`` fall in once (one count per voxel per frame)."""
@@ -117,24 +119,34 @@ class VoxelMap:
         index = (grid / self.resolution).astype(np.int32)
         index = index[((index >= 0) & (index < np.array(self.shape))).all(axis=1)]
         self.felt[tuple(index.T)] = True
+        self._read.clear()
 
     def forget_felt(self) -> int:
         """Forget what the bumper felt (it may wall the robot in); return the voxels freed."""
         count = int(self.felt.sum())
         self.felt[:] = False
+        self._read.clear()
         return count
 
     # ---- reading the map -------------------------------------------------------------
 
     def states(self) -> np.ndarray:
-        """(nx, ny, nz) of UNKNOWN, FREE and OCCUPIED."""
-        state = np.full(self.shape, UNKNOWN, np.uint8)
-        state[(self.passes > 0) | (self.blind > 0)] = FREE
-        state[self._occupied()] = OCCUPIED
-        return state
+        """(nx, ny, nz) of UNKNOWN, FREE and OCCUPIED (read-only; kept until the map
+        changes, as an inspection round reads it thousands of times)."""
+        if "states" not in self._read:
+            state = np.full(self.shape, UNKNOWN, np.uint8)
+            state[(self.passes > 0) | (self.blind > 0)] = FREE
+            state[self._occupied()] = OCCUPIED
+            state.flags.writeable = False
+            self._read["states"] = state
+        return self._read["states"]
 
     def _occupied(self) -> np.ndarray:
-        return ((self.hits > 0) & (3 * self.hits >= self.passes + self.blind)) | self.felt
+        if "occupied" not in self._read:
+            occupied = ((self.hits > 0) & (3 * self.hits >= self.passes + self.blind)) | self.felt
+            occupied.flags.writeable = False
+            self._read["occupied"] = occupied
+        return self._read["occupied"]
 
     def counts(self) -> MapCounts:
         s = self.states()
@@ -164,7 +176,9 @@ class VoxelMap:
         outer part, so it may be free though the box is there. 0.0 when no voxel lies
         wholly inside.
         """
-        seen_free = (self.passes > 0) & ~self._occupied()
+        if "seen_free" not in self._read:
+            self._read["seen_free"] = (self.passes > 0) & ~self._occupied()
+        seen_free = self._read["seen_free"]
         r = self.resolution
         margin = np.array([r / np.sqrt(2), r / np.sqrt(2), r / 2])  # a voxel turned about z
         states = []
