@@ -15,7 +15,7 @@ import yaml
 
 from conftest import ROOT, run_cli
 from kbsearch.cli import STRATEGY_NAMES
-from kbsearch.geometry import Pose2D
+from kbsearch.geometry import Pose2D, pose_from_2d
 from kbsearch.mission import MissionConfig, run_mission
 from kbsearch.mission.executive import STRATEGIES
 from kbsearch.mission.output import WALL_CLOCK_FIELDS, MissionResult
@@ -360,3 +360,42 @@ def test_a_mission_folder_reads_back_as_the_result_and_events_it_was_written_wit
         read_mission(tmp_path / "m")
     with pytest.raises(ResultsError, match="no result.json"):
         read_mission(tmp_path / "none")
+
+
+def test_no_target_is_located_while_the_cap_has_dropped_scenes(tmp_path):
+    """TargetBox's green side, which three shapes share, with room for one scene: the cap
+    keeps one and drops the others. The scene kept puts the target there, but the belief
+    is no longer exact, so the mission goes on. With room for all, the side and the red
+    front leave one scene, exact, and the target is located."""
+    from kbsearch.kb.belief import Belief
+    from kbsearch.mission.context import MissionOver
+    from kbsearch.observations import ObservedFace
+
+    scenario = {
+        "aoi": [9.0, 7.0],
+        "robot": [1.0, 1.0, 0.0],
+        "target": "TargetBox",
+        "objects": [{"shape": "TargetBox", "pose": [4.5, 3.5, 0.0]}],
+        "obstacles": [],
+    }
+
+    def side(library, name):
+        face = next(f for f in library["TargetBox"].faces if f.iri.endswith("_" + name))
+        corners = pose_from_2d(Pose2D(4.5, 3.5, 0.0)).apply(face.corners())
+        return ObservedFace.from_corners(face.colour, corners)
+
+    with _mission_context(tmp_path / "one.yaml", scenario) as ctx:
+        old, camera = ctx.belief, ctx.robot.camera_pose()
+        for cap, sides in ((1, ["left"]), (500, ["left", "front"])):
+            ctx.belief = Belief(old.kb, old.library, "TargetBox", (9.0, 7.0), cap, old.geometry)
+            for name in sides:
+                ctx.belief.add_view([side(old.library, name)], camera)
+            assert ctx.belief.target_location() is not None
+            assert ctx.belief.exact() == (cap == 500)
+            if cap == 1:
+                ctx.check_target()  # goes on
+                assert ctx.outcome is None
+            else:
+                with pytest.raises(MissionOver):
+                    ctx.check_target()
+                assert ctx.outcome == "found"

@@ -181,8 +181,10 @@ class MissionContext:
                 return
 
     def check_target(self) -> None:
+        """End the mission when every scene puts the target at one place. Not while the
+        cap has dropped scenes: those kept agreeing proves nothing of those dropped."""
         start = time.perf_counter()
-        located = self.belief.target_location()
+        located = self.belief.target_location() if self.belief.exact() else None
         self.record.kb_s += time.perf_counter() - start
         if located is None:
             return
