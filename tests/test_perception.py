@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from kbsearch.experiment.bench_perception import Tally, corner_error, figures, score_world
-from kbsearch.geometry import Pose, matrix_to_quaternion
+from kbsearch.experiment.bench_perception import Tally, figures, score_world
+from kbsearch.geometry import Pose, corner_error, matrix_to_quaternion
 from kbsearch.loading import open_scenario
 from kbsearch.perception import FaceDetector
 from kbsearch.resources import sim_dir

@@ -74,9 +74,13 @@ face_rejection(Observed, Test) :-
     ;   foldl(further, Tests, fit, Test)
     ).
 
+%   The tests a match goes through, in order.
+tests([fit, floor, aoi, free_space, contradicted, passed]).
+
 further(Test, Best, Further) :-
-    nth0(I, [fit, floor, aoi, free_space, contradicted, passed], Test),
-    nth0(J, [fit, floor, aoi, free_space, contradicted, passed], Best),
+    tests(Tests),
+    nth0(I, Tests, Test),
+    nth0(J, Tests, Best),
     (   I > J
     ->  Further = Test
     ;   Further = Best

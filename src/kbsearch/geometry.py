@@ -124,6 +124,14 @@ def _edge_normals(polygon: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return (normals if area2 >= 0 else -normals), polygon[keep]
 
 
+def corner_error(found: np.ndarray, truth: np.ndarray) -> float:
+    """Mean corner distance (m) of two (4, 3) rectangles after the best cyclic shift of
+    the found corners."""
+    return min(
+        float(np.linalg.norm(np.roll(found, k, axis=0) - truth, axis=1).mean()) for k in range(4)
+    )
+
+
 def width_across(polygon: np.ndarray) -> float:
     """The narrowest width of a convex polygon: for each edge, how far the polygon
     reaches from the edge's line; the least of those.

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kbsearch.geometry import Pose2D, pose_from_2d, width_across
+from kbsearch.geometry import Pose2D, corner_error, pose_from_2d, width_across
 from kbsearch.loading import open_scenario
 from kbsearch.mapping import VoxelMap
 from kbsearch.perception import FaceDetector
@@ -40,13 +40,6 @@ class Tally:
     def __post_init__(self):
         self.corner_errors: list[tuple[float, float]] = []  # (distance to camera, error)
         self.detect_ms: list[float] = []
-
-
-def corner_error(found: np.ndarray, truth: np.ndarray) -> float:
-    """Mean corner distance (m) after the best cyclic shift of the found corners."""
-    return min(
-        float(np.linalg.norm(np.roll(found, k, axis=0) - truth, axis=1).mean()) for k in range(4)
-    )
 
 
 def _truth_faces(world: SimulatedWorld):

@@ -130,23 +130,30 @@ class VoxelMap:
 
     # ---- reading the map -------------------------------------------------------------
 
+    def _kept(self, name: str, read) -> np.ndarray:
+        """``read()``, kept read-only until the map changes (an inspection round reads the
+        map thousands of times)."""
+        if name not in self._read:
+            self._read[name] = read()
+            self._read[name].flags.writeable = False
+        return self._read[name]
+
     def states(self) -> np.ndarray:
-        """(nx, ny, nz) of UNKNOWN, FREE and OCCUPIED (read-only; kept until the map
-        changes, as an inspection round reads it thousands of times)."""
-        if "states" not in self._read:
+        """(nx, ny, nz) of UNKNOWN, FREE and OCCUPIED (read-only)."""
+
+        def read():
             state = np.full(self.shape, UNKNOWN, np.uint8)
             state[(self.passes > 0) | (self.blind > 0)] = FREE
             state[self._occupied()] = OCCUPIED
-            state.flags.writeable = False
-            self._read["states"] = state
-        return self._read["states"]
+            return state
+
+        return self._kept("states", read)
 
     def _occupied(self) -> np.ndarray:
-        if "occupied" not in self._read:
-            occupied = ((self.hits > 0) & (3 * self.hits >= self.passes + self.blind)) | self.felt
-            occupied.flags.writeable = False
-            self._read["occupied"] = occupied
-        return self._read["occupied"]
+        return self._kept(
+            "occupied",
+            lambda: ((self.hits > 0) & (3 * self.hits >= self.passes + self.blind)) | self.felt,
+        )
 
     def counts(self) -> MapCounts:
         s = self.states()
@@ -176,9 +183,7 @@ class VoxelMap:
         outer part, so it may be free though the box is there. 0.0 when no voxel lies
         wholly inside.
         """
-        if "seen_free" not in self._read:
-            self._read["seen_free"] = (self.passes > 0) & ~self._occupied()
-        seen_free = self._read["seen_free"]
+        seen_free = self._kept("seen_free", lambda: (self.passes > 0) & ~self._occupied())
         r = self.resolution
         margin = np.array([r / np.sqrt(2), r / np.sqrt(2), r / 2])  # a voxel turned about z
         states = []

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kbsearch.geometry import Pose, pose_from_2d
+from kbsearch.geometry import Pose, corner_error, pose_from_2d
 from kbsearch.observations import ObservedFace
 from kbsearch.tolerances import KB
 
@@ -94,9 +94,14 @@ def true_faces(objects, library) -> list[TrueFace]:
     ]
 
 
+def _alike(seen: ObservedFace, truth: TrueFace) -> bool:
+    """Whether ``seen`` has the colour of ``truth`` and faces its way."""
+    return truth.colour == seen.colour and seen.normal @ truth.normal >= 0.9
+
+
 def _under(seen: ObservedFace, truth: TrueFace) -> bool:
     """Whether ``seen`` lies on ``truth``: its plane and side, its centre inside it."""
-    if truth.colour != seen.colour or seen.normal @ truth.normal < 0.9:
+    if not _alike(seen, truth):
         return False
     x, y, z = truth.local(seen.corners.mean(axis=0)[None])[0]
     w, h = truth.size
@@ -105,7 +110,7 @@ def _under(seen: ObservedFace, truth: TrueFace) -> bool:
 
 def _covered(seen: ObservedFace, truth: TrueFace) -> bool:
     """Whether ``seen`` reaches well into ``truth`` (a neighbour it may have merged)."""
-    if truth.colour != seen.colour or seen.normal @ truth.normal < 0.9:
+    if not _alike(seen, truth):
         return False
     local = truth.local(seen.corners)
     if np.abs(local[:, 2]).max() > ON_PLANE_M:
@@ -141,11 +146,7 @@ def diagnose(t: float, seen: ObservedFace, why: str, camera: Pose, faces: list[T
     local = truth.local(seen.corners)[:, :2]
     extent = local.max(axis=0) - local.min(axis=0)  # along the true face's width, height
     w, h = truth.size
-    # the seen corners against the true ones, in the correspondence that fits best
-    error = min(
-        float(np.linalg.norm(np.roll(truth.corners, k, axis=0) - seen.corners, axis=1).mean())
-        for k in range(4)
-    )
+    error = corner_error(seen.corners, truth.corners)
     entry |= {
         "true_face": truth.face,
         "size_true": [round(w, 3), round(h, 3)],

@@ -246,9 +246,9 @@ class FaceDetector:
                 middle - a * e1 + b * e2,
             ]
         )
-        facing = np.dot(normal, eye - middle) / max(np.linalg.norm(eye - middle), 1e-9)
-        # what one pixel spans of the face along each side: d / (f sin(side, ray))
         ray = (middle - eye) / max(np.linalg.norm(middle - eye), 1e-9)
+        facing = -np.dot(normal, ray)
+        # what one pixel spans of the face along each side: d / (f sin(side, ray))
         slant = np.sqrt(np.maximum(1.0 - np.array([e1 @ ray, e2 @ ray]) ** 2, 1e-9))
         footprint = distance / (frame.intrinsics.fx * slant)
         complete = bool(
