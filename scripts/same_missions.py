@@ -5,7 +5,8 @@ strategy and seed give the same ``events.log`` and ``result.json`` (less the
 wall-clock fields). This script runs a set of missions with the code of the
 checkout it sits in, and compares two such runs.
 
-    python scripts/same_missions.py run OUT [--suite paper] [--seeds 0 1] [--jobs 2]
+    python scripts/same_missions.py run OUT [--suite paper|warehouse] [--seeds 0 1]
+        [--strategies planned reactive] [--time-limit S] [--jobs 2]
     python scripts/same_missions.py compare BEFORE AFTER [--ignore KEY,KEY]
 
 To take the "before" run from an older commit, check it out beside this one
@@ -24,16 +25,24 @@ from pathlib import Path
 from kbsearch.mission.output import WALL_CLOCK_FIELDS
 
 ROOT = Path(__file__).resolve().parents[1]
-SUITES = {"paper": sorted((ROOT / "sim" / "scenarios" / "paper").glob("s*.yaml"))}
+SCENARIOS = ROOT / "sim" / "scenarios"
+SUITES = {
+    "paper": sorted((SCENARIOS / "paper").glob("s*.yaml")),
+    "warehouse": sorted((SCENARIOS / "warehouse").glob("warehouse*.yaml")),
+}
 
 
-def _mission(out: Path, scenario: Path, strategy: str, seed: int) -> tuple[str, int]:
+def _mission(
+    out: Path, scenario: Path, strategy: str, seed: int, time_limit: float | None
+) -> tuple[str, int]:
     name = f"{scenario.stem}-{strategy}-{seed}"
     command = [
         sys.executable, "-m", "kbsearch", "run", str(scenario.relative_to(ROOT)),
         "--strategy", strategy, "--seed", str(seed), "--out", str(out / name),
         "--no-compute-time", "--no-pictures",
     ]  # fmt: skip
+    if time_limit is not None:
+        command += ["--time-limit", str(time_limit)]
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
     done = subprocess.run(command, cwd=ROOT, env=env, capture_output=True, text=True)
     return name, done.returncode
@@ -45,7 +54,7 @@ def run(args: argparse.Namespace) -> int:
     ]
     args.out.mkdir(parents=True, exist_ok=True)
     with ThreadPoolExecutor(args.jobs) as pool:
-        for name, status in pool.map(lambda j: _mission(args.out, *j), jobs):
+        for name, status in pool.map(lambda j: _mission(args.out, *j, args.time_limit), jobs):
             print(f"{name}: exit {status}", flush=True)
     return 0
 
@@ -101,6 +110,7 @@ def main() -> int:
     r.add_argument("--seeds", type=int, nargs="+", default=[0, 1])
     r.add_argument("--strategies", nargs="+", default=["planned", "reactive"])
     r.add_argument("--jobs", type=int, default=2)
+    r.add_argument("--time-limit", type=float, help="of each mission (warehouse: a few rounds)")
     r.set_defaults(run=run)
     c = sub.add_parser("compare", help="compare two runs")
     c.add_argument("before", type=Path)

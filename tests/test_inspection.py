@@ -206,3 +206,40 @@ def test_the_problem_file_reads_back_as_the_problem_the_planner_was_given(tmp_pa
     path = tmp_path / "fig4.pddl"
     path.write_text(write_problem(problem))
     assert read_problem(path, search_domain()) == to_pddl(problem)
+
+
+def test_the_cheap_tests_first_never_drop_what_the_exact_ones_keep():
+    """The boxes near a cone hold every cone point any box holds, and the many-poses test
+    of a face is False only where the exact one is: they make rounds fast, not different."""
+    from kbsearch.geometry import pose_from_2d
+    from kbsearch.search.inspection import InspectionSettings, cone_points, cone_rays
+    from kbsearch.shapes import boxes_near, inside_boxes, posed_boxes
+    from kbsearch.visibility import may_see_whole
+
+    rng = np.random.default_rng(3)
+    library = queries.shape_library(KnowledgeBase())
+    names = sorted(library)
+    objects = [
+        (library[names[k % len(names)]], pose_from_2d(Pose2D(*rng.uniform(0, 20, 2), yaw)))
+        for k, yaw in enumerate(rng.uniform(-np.pi, np.pi, 60))
+    ]
+    boxes = posed_boxes(objects, grow=0.05)
+    rays, ranges = cone_rays(DEFAULT_ROBOT, InspectionSettings())
+    some = 0
+    for x, y, yaw in rng.uniform([0, 0, -np.pi], [20, 20, np.pi], (40, 3)):
+        points = cone_points(Pose2D(x, y, yaw), rays, ranges, DEFAULT_ROBOT.camera_height)
+        flat = points.reshape(-1, 3)
+        eye = np.array([x, y, DEFAULT_ROBOT.camera_height])
+        near = boxes_near(boxes, eye, float(ranges[-1]))
+        assert not near or len(near[0]) < len(boxes[0])
+        every = inside_boxes(flat, boxes)
+        assert np.array_equal(inside_boxes(flat, near), every)
+        some += int(every.any())
+    assert some > 0
+    xy = rng.uniform(2.0, 9.0, (4000, 2))
+    yaws = np.arctan2(3.5 - xy[:, 1], 6.0 - xy[:, 0]) + rng.normal(0, 0.3, len(xy))
+    maybe = may_see_whole(xy, yaws, FACE, DEFAULT_ROBOT)
+    poses = [Pose2D(*p, t) for p, t in zip(xy, yaws, strict=True)]
+    exact = np.array([sees_whole(pose, FACE, DEFAULT_ROBOT) for pose in poses])
+    assert exact.any() and not (exact & ~maybe).any()
+    assert (~maybe).sum() > len(xy) / 4  # it does rule poses out

@@ -93,6 +93,17 @@ def posed_boxes(objects: list[tuple[Shape, Pose]], grow: float = 0.0) -> tuple:
     )
 
 
+def boxes_near(boxes, centre: np.ndarray, reach: float) -> tuple:
+    """The :func:`posed_boxes` that a point within ``reach`` of ``centre`` can lie in:
+    those whose position is within ``reach`` and the box's own radius of it."""
+    if not boxes:
+        return ()
+    lo, hi, rotation, position = boxes
+    radius = np.linalg.norm(np.maximum(np.abs(lo), np.abs(hi)), axis=1)
+    near = np.linalg.norm(position - centre, axis=1) <= reach + radius + 1e-6
+    return (lo[near], hi[near], rotation[near], position[near]) if near.any() else ()
+
+
 def inside_boxes(points: np.ndarray, boxes) -> np.ndarray:
     """(N,) whether each (N, 3) point lies in one of the :func:`posed_boxes`."""
     if not boxes:

@@ -157,36 +157,74 @@ def clear_view(
     origin, u, v = corners[0], corners[1] - corners[0], corners[3] - corners[0]
     normal = np.cross(u, v)
     normal /= np.linalg.norm(normal)
+    rays = []  # every target's samples at once: the test is whether any is blocked
     for target in np.vstack([corners, corners.mean(axis=0)]):
         n = int(float(np.linalg.norm(target - eye)) / (resolution / 2))
-        if n < 2:
-            continue
-        samples = eye + np.outer(np.linspace(0.0, 1.0, n), target - eye)
-        index = (samples / resolution).astype(int)
-        # Layer 0 is the floor, which rays to a face's lower corners graze.
-        index = index[((index >= 0) & (index < occupied.shape)).all(axis=1) & (index[:, 2] > 0)]
-        offset = (index + 0.5) * resolution - origin
-        a = offset @ u / np.dot(u, u)
-        b = offset @ v / np.dot(v, v)
-        grow_u, grow_v = near_face / np.linalg.norm(u), near_face / np.linalg.norm(v)
-        own = (
-            (np.abs(offset @ normal) <= near_face)
-            & (a >= -grow_u)
-            & (a <= 1 + grow_u)
-            & (b >= -grow_v)
-            & (b <= 1 + grow_v)
-        )
-        if occupied[tuple(index[~own].T)].any():
-            return False
-    return True
+        if n >= 2:
+            rays.append(eye + np.outer(np.linspace(0.0, 1.0, n), target - eye))
+    if not rays:
+        return True
+    index = (np.concatenate(rays) / resolution).astype(int)
+    # Layer 0 is the floor, which rays to a face's lower corners graze.
+    index = index[((index >= 0) & (index < occupied.shape)).all(axis=1) & (index[:, 2] > 0)]
+    offset = (index + 0.5) * resolution - origin
+    a = offset @ u / np.dot(u, u)
+    b = offset @ v / np.dot(v, v)
+    grow_u, grow_v = near_face / np.linalg.norm(u), near_face / np.linalg.norm(v)
+    own = (
+        (np.abs(offset @ normal) <= near_face)
+        & (a >= -grow_u)
+        & (a <= 1 + grow_u)
+        & (b >= -grow_v)
+        & (b <= 1 + grow_v)
+    )
+    return not occupied[tuple(index[~own].T)].any()
+
+
+SEES_WHOLE_MARGIN_DEG = 3.0
+SEES_WHOLE_MAX_ANGLE_DEG = 60.0
+
+
+def _half_angles(spec: RobotSpec, margin_deg: float) -> tuple[float, float]:
+    """The camera's horizontal and vertical half angles of view, less ``margin_deg``."""
+    half_v = np.radians(spec.fov_vertical_deg / 2 - margin_deg)
+    half_h = np.arctan(
+        np.tan(np.radians(spec.fov_vertical_deg / 2)) * spec.width / spec.height_px
+    ) - np.radians(margin_deg)
+    return half_h, half_v
+
+
+def may_see_whole(xy: np.ndarray, yaws: np.ndarray, corners: np.ndarray, spec: RobotSpec):
+    """(N,) False where a camera at floor point ``xy[i]`` facing ``yaws[i]`` cannot see the
+    face whole by :func:`sees_whole`'s tests (each with a hair's slack, so never False
+    where it can): a test of many poses at once, before the exact one."""
+    slack = 1e-9
+    eye = np.column_stack([xy, np.full(len(xy), spec.camera_height)])
+    rel = corners[None] - eye[:, None]  # (N, 4, 3)
+    c, s = np.cos(yaws)[:, None], np.sin(yaws)[:, None]
+    forward = rel[..., 0] * c + rel[..., 1] * s
+    left = -rel[..., 0] * s + rel[..., 1] * c
+    half_h, half_v = _half_angles(spec, SEES_WHOLE_MARGIN_DEG)
+    normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])
+    view = eye - corners.mean(axis=0)
+    facing = view @ normal >= np.cos(np.radians(SEES_WHOLE_MAX_ANGLE_DEG)) * np.linalg.norm(
+        normal
+    ) * np.linalg.norm(view, axis=1) - slack * (1 + np.linalg.norm(view, axis=1))
+    return (
+        (forward >= 0.9 - slack).all(axis=1)
+        & (np.linalg.norm(rel, axis=2) <= spec.max_range - 0.6 + slack).all(axis=1)
+        & (np.abs(np.arctan2(left, forward)) <= half_h + slack).all(axis=1)
+        & (np.abs(np.arctan2(rel[..., 2], forward)) <= half_v + slack).all(axis=1)
+        & facing
+    )
 
 
 def sees_whole(
     pose: Pose2D,
     corners: np.ndarray,
     spec: RobotSpec,
-    margin_deg: float = 3.0,
-    max_angle_deg: float = 60.0,
+    margin_deg: float = SEES_WHOLE_MARGIN_DEG,
+    max_angle_deg: float = SEES_WHOLE_MAX_ANGLE_DEG,
 ) -> bool:
     """Whether a camera at ``pose`` would see the face with these world corners whole."""
     eye = np.array([pose.x, pose.y, spec.camera_height])
@@ -196,10 +234,7 @@ def sees_whole(
     left = -rel[:, 0] * s + rel[:, 1] * c
     if (forward < 0.9).any() or (np.linalg.norm(rel, axis=1) > spec.max_range - 0.6).any():
         return False
-    half_v = np.radians(spec.fov_vertical_deg / 2 - margin_deg)
-    half_h = np.arctan(
-        np.tan(np.radians(spec.fov_vertical_deg / 2)) * spec.width / spec.height_px
-    ) - np.radians(margin_deg)
+    half_h, half_v = _half_angles(spec, margin_deg)
     if (np.abs(np.arctan2(left, forward)) > half_h).any() or (
         np.abs(np.arctan2(rel[:, 2], forward)) > half_v
     ).any():

@@ -21,8 +21,8 @@ from kbsearch.geometry import Pose, Pose2D
 from kbsearch.grid import cell_centre, reachable_cells, with_way_out
 from kbsearch.mapping import OCCUPIED, UNKNOWN, VoxelMap
 from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
-from kbsearch.shapes import Shape, inside_boxes, posed_boxes
-from kbsearch.visibility import clear_view, sees_whole
+from kbsearch.shapes import Shape, boxes_near, inside_boxes, posed_boxes
+from kbsearch.visibility import clear_view, may_see_whole, sees_whole
 
 
 @dataclass(frozen=True)
@@ -108,9 +108,11 @@ def weigh(
     else:
         candidate = True
     weight += settings.occupied_weight * float((visible & (states == OCCUPIED) & candidate).sum())
-    if boxes:
-        inside = inside_boxes(flat, boxes).reshape(shape[:2])
-        weight += settings.known_object_weight * float((visible & inside).sum())
+    if boxes:  # only the boxes the cone can reach, and only at the points it sees
+        eye = np.array([pose.x, pose.y, spec.camera_height])
+        near = boxes_near(boxes, eye, float(ranges[-1]))
+        inside = inside_boxes(flat[visible.ravel()], near)
+        weight += settings.known_object_weight * float(inside.sum())
     return weight
 
 
@@ -137,9 +139,11 @@ def _viewpoints(
     inside = ((cell >= 0) & (cell < reach.shape)).all(axis=1)
     ok = np.zeros(draws, bool)
     ok[inside] = reach[tuple(cell[inside].T)]
+    xy = xy[ok]
+    facing = np.arctan2(centre[1] - xy[:, 1], centre[0] - xy[:, 0])
     good = [
         (x, y)
-        for x, y in xy[ok]
+        for x, y in xy[may_see_whole(xy, facing, corners, spec)]
         for pose in [Pose2D(x, y, float(np.arctan2(centre[1] - y, centre[0] - x)))]
         if _sees_target(pose, corners, spec, occupied, voxels.resolution)
     ]
@@ -224,14 +228,12 @@ def inspection_points(
         weights = np.array(
             [weigh(p, voxels, boxes, rays, ranges, spec, settings, structure) for p in candidates]
         )
-        tells = [
-            frozenset(
-                k
-                for k, corners in enumerate(faces)
-                if _sees_target(p, corners, spec, occupied, voxels.resolution)
-            )
-            for p in candidates
-        ]
+        telling: list[set[int]] = [set() for _ in candidates]
+        for k, corners in enumerate(faces):
+            for i in np.flatnonzero(may_see_whole(xy, yaws, corners, spec)):
+                if _sees_target(candidates[i], corners, spec, occupied, voxels.resolution):
+                    telling[i].add(k)
+        tells = [frozenset(t) for t in telling]
     return _choose(candidates, weights, tells, settings)
 
 
