@@ -5,7 +5,7 @@ strategy and seed give the same ``events.log`` and ``result.json`` (less the
 wall-clock fields). This script runs a set of missions with the code of the
 checkout it sits in, and compares two such runs.
 
-    python scripts/same_missions.py run OUT [--suite paper|warehouse] [--seeds 0 1]
+    python scripts/same_missions.py run OUT [--suite paper|search|warehouse] [--seeds 0 1]
         [--strategies planned reactive] [--time-limit S] [--jobs 2]
     python scripts/same_missions.py compare BEFORE AFTER [--ignore KEY,KEY]
 
@@ -28,6 +28,7 @@ ROOT = Path(__file__).resolve().parents[1]
 SCENARIOS = ROOT / "sim" / "scenarios"
 SUITES = {
     "paper": sorted((SCENARIOS / "paper").glob("s*.yaml")),
+    "search": sorted((SCENARIOS / "search").glob("search*.yaml")),
     "warehouse": sorted((SCENARIOS / "warehouse").glob("warehouse*.yaml")),
 }
 

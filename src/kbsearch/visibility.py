@@ -145,28 +145,48 @@ def clear_view(
     resolution: float,
     near_face: float = 0.15,
 ) -> bool:
-    """Whether nothing the map holds stands between the camera and the face's corners.
+    """Whether nothing the map holds stands between the camera and the face's corners
+    (:func:`clear_views` from one pose)."""
+    xy = np.array([[pose.x, pose.y]])
+    return bool(clear_views(xy, corners, spec, occupied, resolution, near_face)[0])
+
+
+def clear_views(
+    xy: np.ndarray,
+    corners: np.ndarray,
+    spec: RobotSpec,
+    occupied: np.ndarray | None,
+    resolution: float,
+    near_face: float = 0.15,
+) -> np.ndarray:
+    """(N,) whether nothing the map holds stands between a camera at floor point ``xy[i]``
+    and the face's corners and centre.
 
     The floor hides nothing, and neither do occupied voxels within ``near_face`` of the
     face (in front of it or behind, over the face grown by as much): they are the face's
     own object, and seen obliquely, a ray to a far corner runs close along the face.
     """
-    if occupied is None:
-        return True
-    eye = np.array([pose.x, pose.y, spec.camera_height])
+    clear = np.ones(len(xy), bool)
+    if occupied is None or not len(xy):
+        return clear
     origin, u, v = corners[0], corners[1] - corners[0], corners[3] - corners[0]
     normal = np.cross(u, v)
     normal /= np.linalg.norm(normal)
-    rays = []  # every target's samples at once: the test is whether any is blocked
-    for target in np.vstack([corners, corners.mean(axis=0)]):
-        n = int(float(np.linalg.norm(target - eye)) / (resolution / 2))
-        if n >= 2:
-            rays.append(eye + np.outer(np.linspace(0.0, 1.0, n), target - eye))
+    rays, owners = [], []  # every pose's samples at once: is any of them blocked?
+    for i, (x, y) in enumerate(xy):
+        eye = np.array([x, y, spec.camera_height])
+        for target in np.vstack([corners, corners.mean(axis=0)]):
+            n = int(float(np.linalg.norm(target - eye)) / (resolution / 2))
+            if n >= 2:
+                rays.append(eye + np.outer(np.linspace(0.0, 1.0, n), target - eye))
+                owners.append(np.full(n, i))
     if not rays:
-        return True
+        return clear
     index = (np.concatenate(rays) / resolution).astype(int)
+    owner = np.concatenate(owners)
     # Layer 0 is the floor, which rays to a face's lower corners graze.
-    index = index[((index >= 0) & (index < occupied.shape)).all(axis=1) & (index[:, 2] > 0)]
+    kept = ((index >= 0) & (index < occupied.shape)).all(axis=1) & (index[:, 2] > 0)
+    index, owner = index[kept], owner[kept]
     offset = (index + 0.5) * resolution - origin
     a = offset @ u / np.dot(u, u)
     b = offset @ v / np.dot(v, v)
@@ -178,7 +198,9 @@ def clear_view(
         & (b >= -grow_v)
         & (b <= 1 + grow_v)
     )
-    return not occupied[tuple(index[~own].T)].any()
+    blocked = occupied[tuple(index[~own].T)]
+    clear[owner[~own][blocked]] = False
+    return clear
 
 
 SEES_WHOLE_MARGIN_DEG = 3.0

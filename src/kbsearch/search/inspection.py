@@ -22,7 +22,7 @@ from kbsearch.grid import cell_centre, reachable_cells, with_way_out
 from kbsearch.mapping import OCCUPIED, UNKNOWN, VoxelMap
 from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
 from kbsearch.shapes import Shape, boxes_near, inside_boxes, posed_boxes
-from kbsearch.visibility import clear_view, may_see_whole, sees_whole
+from kbsearch.visibility import clear_views, may_see_whole, sees_whole
 
 
 @dataclass(frozen=True)
@@ -116,9 +116,15 @@ def weigh(
     return weight
 
 
-def _sees_target(pose: Pose2D, corners, spec: RobotSpec, occupied, resolution: float) -> bool:
-    """Whether a camera at ``pose`` sees the target face whole, with nothing between."""
-    return sees_whole(pose, corners, spec) and clear_view(pose, corners, spec, occupied, resolution)
+def _seen_whole(xy: np.ndarray, yaws, corners, spec: RobotSpec, occupied, resolution: float):
+    """Which of the poses (floor points ``xy``, headings ``yaws``) see the target face
+    whole, with nothing between: their indices."""
+    maybe = np.flatnonzero(may_see_whole(xy, yaws, corners, spec))
+    whole = [
+        i for i in maybe if sees_whole(Pose2D(*map(float, xy[i]), float(yaws[i])), corners, spec)
+    ]
+    whole = np.array(whole, int)
+    return whole[clear_views(xy[whole], corners, spec, occupied, resolution)]
 
 
 def _viewpoints(
@@ -140,14 +146,8 @@ def _viewpoints(
     ok = np.zeros(draws, bool)
     ok[inside] = reach[tuple(cell[inside].T)]
     xy = xy[ok]
-    facing = np.arctan2(centre[1] - xy[:, 1], centre[0] - xy[:, 0])
-    good = [
-        (x, y)
-        for x, y in xy[may_see_whole(xy, facing, corners, spec)]
-        for pose in [Pose2D(x, y, float(np.arctan2(centre[1] - y, centre[0] - x)))]
-        if _sees_target(pose, corners, spec, occupied, voxels.resolution)
-    ]
-    return np.array(good).reshape(-1, 2)
+    facing = [float(np.arctan2(centre[1] - y, centre[0] - x)) for x, y in xy]
+    return xy[_seen_whole(xy, np.array(facing), corners, spec, occupied, voxels.resolution)]
 
 
 def _seeable(rng, targets, reach, voxels: VoxelMap, spec: RobotSpec, occupied):
@@ -230,9 +230,8 @@ def inspection_points(
         )
         telling: list[set[int]] = [set() for _ in candidates]
         for k, corners in enumerate(faces):
-            for i in np.flatnonzero(may_see_whole(xy, yaws, corners, spec)):
-                if _sees_target(candidates[i], corners, spec, occupied, voxels.resolution):
-                    telling[i].add(k)
+            for i in _seen_whole(xy, yaws, corners, spec, occupied, voxels.resolution):
+                telling[i].add(k)
         tells = [frozenset(t) for t in telling]
     return _choose(candidates, weights, tells, settings)
 
