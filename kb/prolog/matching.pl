@@ -19,7 +19,8 @@ to be free, and no face seen so far contradicts it.
 
 A seen face, complete or not, contradicts a shape at a pose when it lies
 on one of the shape's faces (the same plane and side, its centre well
-inside the face) but has another colour. Slivers narrower than twice the
+inside the face) but has another colour, unless the face's own colour
+was seen there more often. Slivers narrower than twice the
 contradiction tolerance say nothing: at a face's edge they are colour
 fringes. This is positive evidence, unlike a
 face predicted but not seen whole, so a face seen only in part may tell
@@ -131,24 +132,50 @@ placement_test(Shape, Pose, Outcome) :-
 %!  shape_contradicted(+Shape, +Pose, +ObservedFaces) is semidet.
 %
 %   One of ObservedFaces lies on a face of Shape at Pose but has another
-%   colour: the world there is not Shape in that pose.
+%   colour, and the face's own colour was not seen on it more often than
+%   the others were: the world there is not Shape in that pose. One false
+%   face (a fringe of a neighbour's colour, say) does not outweigh the
+%   face seen there again and again.
 
 shape_contradicted(Shape, Pose, Observed) :-
     Pose = pose(Position, _),
     option_(contradiction_tolerance, Tol),
     member(Seen, Observed),
-    seen_plane(Seen, Colour, Centre, Normal, Side),
-    Side >= 2*Tol,                      % slivers at a face's edge are colour fringes
-    point_distance(Position, Centre, Near),
-    contradiction_reach(Reach),
-    Near =< Reach,
+    seen_near(Seen, Position, Tol, Colour, Centre, Normal),
     shape_face(Shape, Face),
     face_colour(Face, Other),
     Other \== Colour,
     face_placement(Face, Placement),
     pose_compose(Pose, Placement, Frame),
     lies_on(Frame, Face, Centre, Normal, Tol),
+    \+ seen_mostly(Position, Frame, Face, Other, Tol),
     !.
+
+%   Seen is no sliver (those at a face's edge are colour fringes) and its
+%   centre lies within the contradiction's reach of Position.
+seen_near(Seen, Position, Tol, Colour, Centre, Normal) :-
+    seen_plane(Seen, Colour, Centre, Normal, Side),
+    Side >= 2*Tol,
+    point_distance(Position, Centre, Near),
+    contradiction_reach(Reach),
+    Near =< Reach.
+
+%   Of the faces seen on Face (at Frame), more have its own Colour than not.
+seen_mostly(Position, Frame, Face, Colour, Tol) :-
+    contradiction_reach(Reach),
+    observed_faces_near(Position, Reach, Near),
+    foldl(count_on(Position, Frame, Face, Colour, Tol), Near, 0-0, Same-Other),
+    Same > Other.
+
+count_on(Position, Frame, Face, Colour, Tol, Seen, Same0-Other0, Same-Other) :-
+    (   seen_near(Seen, Position, Tol, SeenColour, Centre, Normal),
+        lies_on(Frame, Face, Centre, Normal, Tol)
+    ->  (   SeenColour == Colour
+        ->  Same is Same0 + 1, Other = Other0
+        ;   Same = Same0, Other is Other0 + 1
+        )
+    ;   Same = Same0, Other = Other0
+    ).
 
 %   A seen face whose centre is farther than this (m) from a shape's origin
 %   lies on none of its faces.
