@@ -120,10 +120,10 @@ def _seen_whole(xy: np.ndarray, yaws, corners, spec: RobotSpec, occupied, resolu
     """Which of the poses (floor points ``xy``, headings ``yaws``) see the target face
     whole, with nothing between: their indices."""
     maybe = np.flatnonzero(may_see_whole(xy, yaws, corners, spec))
-    whole = [
-        i for i in maybe if sees_whole(Pose2D(*map(float, xy[i]), float(yaws[i])), corners, spec)
-    ]
-    whole = np.array(whole, int)
+    whole = np.array(
+        [i for i in maybe if sees_whole(Pose2D(*map(float, xy[i]), float(yaws[i])), corners, spec)],
+        int,
+    )
     return whole[clear_views(xy[whole], corners, spec, occupied, resolution)]
 
 
