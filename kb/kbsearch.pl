@@ -20,6 +20,7 @@
 :- use_module(kbsearch(prolog/disambiguation)).
 :- use_module(kbsearch(prolog/matching)).
 :- use_module(kbsearch(prolog/scenes)).
+:- use_module(kbsearch(prolog/hypotheses)).
 :- use_module(kbsearch(prolog/plans)).
 :- use_module(kbsearch(prolog/callbacks)).
 :- use_module(kbsearch(prolog/snapshot)).

@@ -5,10 +5,14 @@ import dataclasses
 import numpy as np
 import pytest
 
-from kbsearch.geometry import Pose2D
+from kbsearch.geometry import Pose2D, pose_from_2d
 from kbsearch.grid import dilate
 from kbsearch.kb import KnowledgeBase, queries
+from kbsearch.kb.belief import Belief
+from kbsearch.kb.callbacks import GeometryContext
 from kbsearch.mapping import FREE, OCCUPIED, UNKNOWN, VoxelMap
+from kbsearch.mapping.unexplored import hiding_cells
+from kbsearch.shapes import posed_boxes
 from kbsearch.world.scenario import check_scenario
 from kbsearch.world.sim import SimulatedWorld
 
@@ -115,3 +119,45 @@ def test_a_robot_squeezed_within_a_margin_leaves_the_way_it_fits():
     assert int(along[0].y / 0.1) in (9, 10) and along[-1] == goal
     across = plan_path(grid, start, goal, 0.1)  # the nearest free cell, in a straight line
     assert int(across[0].y / 0.1) < 8
+
+
+def test_a_region_seen_empty_loses_its_weight(world, kb):
+    library = queries.shape_library(kb)
+    voxels = VoxelMap(world.scenario.aoi)
+    geometry = GeometryContext.of(library, voxels)
+    belief = Belief(kb, library, "TargetBox", world.scenario.aoi, geometry=geometry)
+
+    def weights():
+        belief.update_unexplored()
+        hypotheses = belief.target_hypotheses()
+        assert all(h.where == "unexplored" for h in hypotheses)  # no face seen, no scene
+        assert sum(h.weight for h in hypotheses) == pytest.approx(1.0)
+        return {(int(h.x), int(h.y)): h.weight for h in hypotheses}
+
+    before = weights()
+    voxels.integrate(world.capture())  # from (1, 3.5), along +x, up to the container at 4 m
+    after = weights()
+    ahead, behind = (2, 3), (6, 3)
+    assert before[ahead] == pytest.approx(before[behind])  # uniform per unit of floor
+    assert before[ahead] > 0
+    assert after.get(ahead, 0.0) == 0.0
+    assert after[behind] > before[behind]  # the floor behind the container keeps the weight
+
+
+def test_floor_too_narrow_for_the_target_or_filled_by_a_known_object_hides_nothing(kb):
+    library = queries.shape_library(kb)
+    target = library["TargetBox"]  # 0.5 x 0.3 m: the disc it fills is 0.15 m in radius
+    voxels = VoxelMap((9.0, 7.0))
+    voxels.passes[:, :, 1:5] = 1  # seen free everywhere but
+    voxels.passes[20:22, :, :] = 0  # a strip 0.2 m wide
+    voxels.passes[50:56, 30:36, :] = 0  # and a square 0.6 m wide
+    hiding = hiding_cells(voxels, target)
+    assert not hiding[20:22].any()
+    assert hiding[51:55, 31:35].all() and hiding.sum() == 16  # 0.15 m in from its sides
+    unseen = VoxelMap((9.0, 7.0))
+    everywhere = hiding_cells(unseen, target)
+    assert not everywhere[0].any() and not everywhere[:, -1].any()  # the disc in the AoI
+    assert everywhere[2:-2, 2:-2].all()
+    box = posed_boxes([(library["GreenCube"], pose_from_2d(Pose2D(3.0, 2.0, 0.0)))])
+    known = hiding_cells(unseen, target, box)
+    assert not known[30, 20] and known[10, 10]

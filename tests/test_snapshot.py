@@ -58,3 +58,17 @@ def test_unwritable_snapshot_leaves_nothing(kb, tmp_path):
     with pytest.raises(SnapshotError, match="cannot write"):
         kb.save_snapshot(target)
     assert not target.parent.exists()
+
+
+def test_the_belief_over_the_targets_place_survives_a_snapshot(kb, tmp_path):
+    box = queries.shape_named(kb, "TargetBox")
+    kb.tell("search_set_target(%p)", box)
+    kb.tell("unexplored_set([region([1.5, 2.5], 0.8), region([6.5, 4.5], 0.2)])")
+    query = "findall(W-P, target_hypothesis(W, P), H)"
+    before = kb.tell(query)["H"]
+    assert len(before) == 2
+    kb.save_snapshot(tmp_path / "kb.ttl")
+    kb.reset()
+    assert kb.tell(query)["H"] == []
+    kb.load_snapshot(tmp_path / "kb.ttl")
+    assert kb.tell(query)["H"] == before

@@ -13,8 +13,9 @@ import numpy as np
 from kbsearch.geometry import Pose, Pose2D
 from kbsearch.kb import Compound, KnowledgeBase, queries
 from kbsearch.kb.callbacks import GeometryContext
+from kbsearch.mapping.unexplored import unexplored_regions
 from kbsearch.observations import ObservedFace
-from kbsearch.shapes import ShapeLibrary
+from kbsearch.shapes import ShapeLibrary, posed_boxes
 from kbsearch.tolerances import KB, SAME_OBSERVED_FACE_M
 
 _log = logging.getLogger(__name__)
@@ -35,6 +36,18 @@ class ViewUpdate:
     #: the unexplained faces, each with why (face_rejection/2): "size", "fit", "floor",
     #: "aoi", "free_space", "contradicted", or "passed" (a candidate every scene refused)
     rejected: tuple[tuple[ObservedFace, str], ...] = ()
+
+
+@dataclass(frozen=True)
+class TargetHypothesis:
+    """One place the target may be, with its probability (``target_hypothesis/3``)."""
+
+    where: str  # "candidate" (a pose some scenes give it) or "unexplored" (unseen floor)
+    x: float
+    y: float
+    weight: float
+    yaw: float | None = None  # a candidate's
+    area: float | None = None  # an unexplored region's floor where the target fits (m^2)
 
 
 def _yaw(pose: Pose) -> float:
@@ -74,6 +87,7 @@ class Belief:
                 *(Compound(name, (value,)) for name, value in KB.items()),
             ],
         )
+        kb.tell("search_set_target(%p)", self.target_iri)
         self.names = {shape.iri: name for name, shape in library.items()}
         self._revised: set[str] = set()  # faces whose wedge a rebuild has dealt with
         self.revisions = 0  # rebuilds of the scenes (see _revise_if_wedged)
@@ -230,6 +244,46 @@ class Belief:
             "is_observed_face(F), \\+ observed_face_complete(F), observed_face_corners(F, C)"
         )
         out += [(np.array(r["C"], dtype=float),) for r in rows[-recent:]]
+        return out
+
+    # ---- where the target is ---------------------------------------------------------
+
+    def update_unexplored(self) -> None:
+        """Tell the KB where the target could stand unseen, by the map as it is now
+        (:mod:`kbsearch.mapping.unexplored`), outside the objects every scene holds."""
+        voxels = self.geometry.voxels
+        regions = []
+        if voxels is not None:
+            rows = self.kb.ask(
+                "once(is_scene(First)), scene_object(First, O), "
+                "forall(is_scene(S), scene_object(S, O)), object_shape(O, Sh), object_pose(O, P)"
+            )
+            known = posed_boxes(
+                [(self.library[self.names[r["Sh"]]], queries.term_pose(r["P"])) for r in rows]
+            )
+            regions = unexplored_regions(voxels, self.library[self.target], known)
+        self.kb.tell(
+            "unexplored_set(%p)",
+            [Compound("region", ([r.centre[0], r.centre[1]], r.area)) for r in regions],
+        )
+
+    def target_hypotheses(self) -> list[TargetHypothesis]:
+        """Where the target may be, each place with its probability: the candidates, the
+        heaviest first, then the unexplored regions (``target_hypothesis/3``); the
+        regions are as :meth:`update_unexplored` last told them."""
+        out = []
+        for r in self.kb.ask("target_hypothesis(%p, at(P), W)", self.target_iri):
+            pose = queries.term_pose(r["P"])
+            x, y = (float(v) for v in pose.position[:2])
+            out.append(TargetHypothesis("candidate", x, y, float(r["W"]), yaw=_yaw(pose)))
+        rows = self.kb.ask(
+            "target_hypothesis(%p, unexplored(R), W), unexplored_region(R, [X, Y], A)",
+            self.target_iri,
+        )
+        out += [
+            TargetHypothesis("unexplored", float(r["X"]), float(r["Y"]), float(r["W"]), area=r["A"])
+            for r in rows
+        ]
         return out
 
     def disambiguations(self) -> list[queries.Disambiguation]:

@@ -13,8 +13,9 @@ import numpy as np
 
 from kbsearch.geometry import Pose2D
 from kbsearch.grid import plan_path
-from kbsearch.kb.belief import Belief
+from kbsearch.kb.belief import Belief, TargetHypothesis
 from kbsearch.mapping import VoxelMap
+from kbsearch.mapping.unexplored import REGION_M
 from kbsearch.mission.recording import NoRecording
 from kbsearch.perception import FaceDetector
 from kbsearch.robot import FollowResult, RobotSpec
@@ -77,6 +78,7 @@ class Record:
     plans: list[dict] = field(default_factory=list)  # each round's plan: size and cost
     round_planning_s: list[float] = field(default_factory=list)  # each planned round's
     tails_shortened: int = 0  # rounds whose plan took a cheaper tour after its last observation
+    target_belief: list[dict] = field(default_factory=list)  # each round's, summed up
 
 
 class MissionContext:
@@ -199,6 +201,37 @@ class MissionContext:
             f"({off:.2f} m, {np.degrees(turn):.0f} deg from the truth)"
         )
         raise MissionOver(self.outcome)
+
+    def weigh_target_places(self) -> list[TargetHypothesis]:
+        """The belief over the target's place, by the map as it is now, summed up in the
+        record: the weight on the candidates and on unseen floor, and (ground truth,
+        for the record only) on the hypothesis that holds the true target."""
+        start = time.perf_counter()
+        self.belief.update_unexplored()
+        hypotheses = self.belief.target_hypotheses()
+        self.record.kb_s += time.perf_counter() - start
+        candidates = [h for h in hypotheses if h.where == "candidate"]
+        regions = [h for h in hypotheses if h.where == "unexplored"]
+        self.record.target_belief.append(
+            {
+                "time_s": round(self.mission_time(), 3),
+                "candidates": len(candidates),
+                "candidate_weight": round(sum(h.weight for h in candidates), 4),
+                "unexplored_weight": round(sum(h.weight for h in regions), 4),
+                "unexplored_m2": round(sum(h.area for h in regions), 2),
+                "truth_weight": round(sum(h.weight for h in hypotheses if self._holds_truth(h)), 4),
+            }
+        )
+        return hypotheses
+
+    def _holds_truth(self, h: TargetHypothesis) -> bool:
+        t = self.truth
+        if h.where == "unexplored":
+            return np.floor(h.x / REGION_M) == np.floor(t.x / REGION_M) and np.floor(
+                h.y / REGION_M
+            ) == np.floor(t.y / REGION_M)
+        turn = np.arctan2(np.sin(h.yaw - t.yaw), np.cos(h.yaw - t.yaw))
+        return bool(np.hypot(h.x - t.x, h.y - t.y) <= 0.25 and abs(turn) <= np.radians(15))
 
     # ---- moving ------------------------------------------------------------------------
 

@@ -182,6 +182,7 @@ class Mission:
             plans=r.plans,
             round_planning_s=[round(t, 4) for t in r.round_planning_s],
             tails_shortened=r.tails_shortened,
+            target_belief=r.target_belief,
             wall_s=wall,
         )
 
@@ -189,6 +190,7 @@ class Mission:
         out = self.config.out
         write_mission(out, self.result, ctx.record.events)
         try:
+            ctx.belief.update_unexplored()  # the snapshot's belief over the target's place
             ctx.belief.kb.save_snapshot(out / "kb.ttl")
         except KbsearchError as error:
             ctx.log(f"no snapshot: {error}")

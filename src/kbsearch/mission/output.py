@@ -93,6 +93,10 @@ class MissionResult:
     #: the compute (s) of each round that was planned: its problem, its plan, their price
     round_planning_s: list[float] = field(default_factory=list)
     tails_shortened: int = 0
+    #: each planned round's belief over the target's place: how many candidates, the
+    #: weight on them and on unseen floor, that floor's area, and the weight on the
+    #: hypothesis that holds the true target (ground truth, for the report only)
+    target_belief: list[dict] = field(default_factory=list)
     wall_s: float = 0.0
 
     def as_dict(self) -> dict:

@@ -182,6 +182,7 @@ def planned(
         rounds += 1
         if rounds > 1:
             ctx.record.replans += 1
+        ctx.weigh_target_places()
         began, planning_before = ctx.mission_time(), ctx.record.planning_s
         start = time.perf_counter()
         belief, library = ctx.belief, ctx.belief.library

@@ -1,0 +1,79 @@
+"""Where the target could stand unseen: the map's unexplored floor, in regions.
+
+A floor cell could be the centre of the target when the camera has seen
+nothing free below the target's top within the target's inscribed radius:
+the target would fill that disc, so a ray that passed through it shows the
+target is not there. The disc must lie in the AoI, and outside every object
+the belief is sure of. What the camera saw occupied does not rule the
+target out (it may be the target, seen too little to be known). Occlusion
+is in the map already: a voxel behind an object stays unknown. The hiding
+cells are grouped into square regions of the floor, each with its area: the
+prior of the target's place is uniform per unit of that area.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from kbsearch.grid import dilate
+from kbsearch.mapping.voxels import OCCUPIED, VoxelMap
+from kbsearch.shapes import Shape, inside_boxes
+
+REGION_M = 1.0  # the side of a region of unexplored floor
+
+
+@dataclass(frozen=True)
+class UnexploredRegion:
+    """The hiding cells of one square of the floor."""
+
+    centre: tuple[float, float]  # the mean of its hiding cells' centres (m)
+    area: float  # of its hiding cells (m^2)
+
+
+def hiding_cells(voxels: VoxelMap, target: Shape, known_boxes=()) -> np.ndarray:
+    """(nx, ny) bool: the floor cells where the centre of ``target``'s footprint could be,
+    by what the camera has seen free.
+
+    Args:
+        known_boxes: the :func:`kbsearch.shapes.posed_boxes` of objects known to stand
+            where they are; the target is not inside them.
+    """
+    lo, hi = target.bounds()
+    radius = float(np.min(hi[:2] - lo[:2])) / 2
+    res = voxels.resolution
+    layers = slice(1, max(2, int(np.ceil(hi[2] / res))))  # layer 0 holds the floor
+    occupied = voxels.states()[:, :, layers] == OCCUPIED
+    free = ((voxels.passes[:, :, layers] > 0) & ~occupied).any(axis=2)  # rays with a depth
+    hiding = ~dilate(free, radius / res)
+    x = (np.arange(hiding.shape[0]) + 0.5) * res
+    y = (np.arange(hiding.shape[1]) + 0.5) * res
+    hiding[(x < radius) | (x > voxels.aoi[0] - radius), :] = False
+    hiding[:, (y < radius) | (y > voxels.aoi[1] - radius)] = False
+    if known_boxes and hiding.any():
+        cells = np.argwhere(hiding)
+        points = np.column_stack([(cells + 0.5) * res, np.full(len(cells), 1.5 * res)])
+        inside = inside_boxes(points, known_boxes)
+        hiding[tuple(cells[inside].T)] = False
+    return hiding
+
+
+def unexplored_regions(
+    voxels: VoxelMap, target: Shape, known_boxes=(), side: float = REGION_M
+) -> list[UnexploredRegion]:
+    """The :func:`hiding_cells` grouped by squares of ``side`` metres, in the order of the
+    squares (by x, then y); squares with no hiding cell are left out."""
+    cells = np.argwhere(hiding_cells(voxels, target, known_boxes))
+    if len(cells) == 0:
+        return []
+    res = voxels.resolution
+    centres = (cells + 0.5) * res
+    square = np.floor(centres / side).astype(np.int64)
+    keys, which, counts = np.unique(square, axis=0, return_inverse=True, return_counts=True)
+    which = which.ravel()
+    sums = np.zeros((len(keys), 2))
+    np.add.at(sums, which, centres)
+    means = sums / counts[:, None]
+    return [
+        UnexploredRegion((float(mx), float(my)), float(n * res * res))
+        for (mx, my), n in zip(means, counts, strict=True)
+    ]
