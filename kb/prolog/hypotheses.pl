@@ -37,8 +37,7 @@ answers under `kbsearch repl --load`.
 :- use_module(library(lists), [member/2, append/3, sum_list/2]).
 :- use_module(library(apply), [foldl/4, maplist/3]).
 :- use_module(library(pairs), [pairs_values/2, group_pairs_by_key/2]).
-:- use_module(ontology, [kb_new_individual/2, kb_abox_graph/1, kb_number/3,
-                         kb_assert_number/3]).
+:- use_module(ontology, [kb_abox_graph/1, kb_number/3, kb_assert_number/3]).
 :- use_module(objects, [object_shape/2, object_pose/2]).
 :- use_module(matching, [same_pose/2]).
 :- use_module(scenes, [is_scene/1, scene_object/2]).
@@ -58,7 +57,8 @@ search_set_target(Shape) :-
     must_be(atom, Shape),
     forall(rdf(Search, rdf:type, kbs:'Search'), rdf_retractall(Search, _, _)),
     kb_abox_graph(G),
-    kb_new_individual(kbs:'Search', Search),
+    rdf_global_id(kbi:'Search', Search),
+    rdf_assert(Search, rdf:type, kbs:'Search', G),
     rdf_assert(Search, kbs:searchesFor, Shape, G).
 
 %!  search_target(?Shape) is semidet.
@@ -77,10 +77,17 @@ search_target(Shape) :-
 unexplored_set(Regions) :-
     must_be(list, Regions),
     forall(rdf(R, rdf:type, kbs:'UnexploredRegion'), rdf_retractall(R, _, _)),
-    maplist(region_assert, Regions).
+    kb_abox_graph(G),
+    foldl(region_assert(G), Regions, 1, _).
 
-region_assert(region([X, Y], Area)) :-
-    kb_new_individual(kbs:'UnexploredRegion', R),
+%   The regions are named by their place in the list, not by the counter of
+%   kb_new_individual/2: they are set again each round, and the names of the
+%   other individuals stay as they would be without them.
+region_assert(G, region([X, Y], Area), K, K1) :-
+    K1 is K + 1,
+    format(atom(Name), 'UnexploredRegion_~d', [K]),
+    rdf_global_id(kbi:Name, R),
+    rdf_assert(R, rdf:type, kbs:'UnexploredRegion', G),
     kb_assert_number(R, kbs:x, X),
     kb_assert_number(R, kbs:y, Y),
     kb_assert_number(R, kbs:standableArea, Area).

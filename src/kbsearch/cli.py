@@ -134,7 +134,14 @@ def _area(text: str) -> tuple[float, float]:
 
 #: the keys of kbsearch.mission.executive.STRATEGIES, named here so that parsing the
 #: command line imports no simulator (a test checks that the two agree)
-STRATEGY_NAMES = ("planned", "planned-knowledge", "planned-no-branch", "reactive", "frontier")
+STRATEGY_NAMES = (
+    "planned",
+    "planned-belief",
+    "planned-knowledge",
+    "planned-no-branch",
+    "reactive",
+    "frontier",
+)
 SEED = _whole(0, 2**63 - 1)
 JOBS = _whole(1, 64)
 

@@ -13,7 +13,7 @@ import numpy as np
 from kbsearch.geometry import Pose, Pose2D
 from kbsearch.kb import Compound, KnowledgeBase, queries
 from kbsearch.kb.callbacks import GeometryContext
-from kbsearch.mapping.unexplored import unexplored_regions
+from kbsearch.mapping.unexplored import hiding_cells, unexplored_regions
 from kbsearch.observations import ObservedFace
 from kbsearch.shapes import ShapeLibrary, posed_boxes
 from kbsearch.tolerances import KB, SAME_OBSERVED_FACE_M
@@ -233,26 +233,54 @@ class Belief:
         """Faces worth seeing whole, each as world corners (4, 3) of its alternatives, the
         best first: for each target candidate, up to ``ranked`` of its disambiguating
         faces (the best may face a wall); and the latest faces seen only in part."""
+        return [alternatives for _, alternatives in self._face_targets(recent, ranked)]
+
+    def face_target_weights(
+        self, hypotheses: list[TargetHypothesis], recent: int = 12, ranked: int = 3
+    ) -> tuple[list[tuple[np.ndarray, ...]], list[float | None]]:
+        """:meth:`face_targets`, and what seeing each settles: the weight of the candidate
+        whose faces they are, or None for a face seen in part (whose object is not known)."""
+        targets, weights = [], []
+        for obj, alternatives in self._face_targets(recent, ranked):
+            targets.append(alternatives)
+            if obj is None:
+                weights.append(None)
+                continue
+            pose = queries.term_pose(self.kb.ask_one("object_pose(%p, P)", obj)["P"])
+            x, y, yaw = float(pose.position[0]), float(pose.position[1]), _yaw(pose)
+            weights.append(
+                sum(
+                    h.weight
+                    for h in hypotheses
+                    if h.where == "candidate"
+                    and np.hypot(h.x - x, h.y - y) <= KB["same_position"]
+                    and abs(np.arctan2(np.sin(h.yaw - yaw), np.cos(h.yaw - yaw))) <= KB["same_yaw"]
+                )
+            )
+        return targets, weights
+
+    def _face_targets(self, recent: int, ranked: int) -> list[tuple[str | None, tuple]]:
         faces: dict[str, list[np.ndarray]] = {}
         for hint in self.disambiguations()[:ranked]:
             for obj in hint.placements:
                 row = self.kb.ask_one("object_face_corners(%p, %p, C)", obj, hint.face)
                 if row:
                     faces.setdefault(obj, []).append(np.array(row["C"], dtype=float))
-        out = [tuple(alternatives) for alternatives in faces.values()]
+        out = [(obj, tuple(alternatives)) for obj, alternatives in faces.items()]
         rows = self.kb.ask(
             "is_observed_face(F), \\+ observed_face_complete(F), observed_face_corners(F, C)"
         )
-        out += [(np.array(r["C"], dtype=float),) for r in rows[-recent:]]
+        out += [(None, (np.array(r["C"], dtype=float),)) for r in rows[-recent:]]
         return out
 
     # ---- where the target is ---------------------------------------------------------
 
-    def update_unexplored(self) -> None:
+    def update_unexplored(self) -> np.ndarray | None:
         """Tell the KB where the target could stand unseen, by the map as it is now
-        (:mod:`kbsearch.mapping.unexplored`), outside the objects every scene holds."""
+        (:mod:`kbsearch.mapping.unexplored`), outside the objects every scene holds;
+        return those floor cells (None without a map)."""
         voxels = self.geometry.voxels
-        regions = []
+        regions, hiding = [], None
         if voxels is not None:
             rows = self.kb.ask(
                 "once(is_scene(First)), scene_object(First, O), "
@@ -261,11 +289,13 @@ class Belief:
             known = posed_boxes(
                 [(self.library[self.names[r["Sh"]]], queries.term_pose(r["P"])) for r in rows]
             )
-            regions = unexplored_regions(voxels, self.library[self.target], known)
+            hiding = hiding_cells(voxels, self.library[self.target], known)
+            regions = unexplored_regions(hiding, voxels.resolution)
         self.kb.tell(
             "unexplored_set(%p)",
             [Compound("region", ([r.centre[0], r.centre[1]], r.area)) for r in regions],
         )
+        return hiding
 
     def target_hypotheses(self) -> list[TargetHypothesis]:
         """Where the target may be, each place with its probability: the candidates, the

@@ -57,23 +57,44 @@ def hiding_cells(voxels: VoxelMap, target: Shape, known_boxes=()) -> np.ndarray:
     return hiding
 
 
+def _squares(hiding: np.ndarray, resolution: float, side: float):
+    """The hiding cells (K, 2), their squares' indices (S, 2), each cell's square (K,)
+    and each square's count of cells (S,)."""
+    cells = np.argwhere(hiding)
+    square = np.floor((cells + 0.5) * resolution / side).astype(np.int64).reshape(-1, 2)
+    keys, which, counts = np.unique(square, axis=0, return_inverse=True, return_counts=True)
+    return cells, keys, which.ravel(), counts
+
+
 def unexplored_regions(
-    voxels: VoxelMap, target: Shape, known_boxes=(), side: float = REGION_M
+    hiding: np.ndarray, resolution: float, side: float = REGION_M
 ) -> list[UnexploredRegion]:
     """The :func:`hiding_cells` grouped by squares of ``side`` metres, in the order of the
     squares (by x, then y); squares with no hiding cell are left out."""
-    cells = np.argwhere(hiding_cells(voxels, target, known_boxes))
-    if len(cells) == 0:
-        return []
-    res = voxels.resolution
-    centres = (cells + 0.5) * res
-    square = np.floor(centres / side).astype(np.int64)
-    keys, which, counts = np.unique(square, axis=0, return_inverse=True, return_counts=True)
-    which = which.ravel()
+    cells, keys, which, counts = _squares(hiding, resolution, side)
     sums = np.zeros((len(keys), 2))
-    np.add.at(sums, which, centres)
+    np.add.at(sums, which, (cells + 0.5) * resolution)
     means = sums / counts[:, None]
     return [
-        UnexploredRegion((float(mx), float(my)), float(n * res * res))
+        UnexploredRegion((float(mx), float(my)), float(n * resolution * resolution))
         for (mx, my), n in zip(means, counts, strict=True)
     ]
+
+
+def cell_density(hiding: np.ndarray, regions, resolution: float, side: float = REGION_M):
+    """(nx, ny): the probability that the target's centre is in each hiding cell, each
+    region's weight shared evenly among its cells.
+
+    Args:
+        regions: (x, y, weight) of each region, x and y within its square.
+    """
+    density = np.zeros(hiding.shape)
+    cells, keys, which, counts = _squares(hiding, resolution, side)
+    index = {(int(a), int(b)): i for i, (a, b) in enumerate(keys)}
+    weight = np.zeros(len(keys))
+    for x, y, w in regions:
+        i = index.get((int(np.floor(x / side)), int(np.floor(y / side))))
+        if i is not None:
+            weight[i] += w
+    density[tuple(cells.T)] = (weight / counts)[which]
+    return density

@@ -202,12 +202,13 @@ class MissionContext:
         )
         raise MissionOver(self.outcome)
 
-    def weigh_target_places(self) -> list[TargetHypothesis]:
-        """The belief over the target's place, by the map as it is now, summed up in the
-        record: the weight on the candidates and on unseen floor, and (ground truth,
-        for the record only) on the hypothesis that holds the true target."""
+    def weigh_target_places(self) -> tuple[list[TargetHypothesis], np.ndarray | None]:
+        """The belief over the target's place, by the map as it is now, and the floor
+        cells where the target could stand unseen; summed up in the record: the weight
+        on the candidates and on unseen floor, and (ground truth, for the record only)
+        on the hypothesis that holds the true target."""
         start = time.perf_counter()
-        self.belief.update_unexplored()
+        hiding = self.belief.update_unexplored()
         hypotheses = self.belief.target_hypotheses()
         self.record.kb_s += time.perf_counter() - start
         candidates = [h for h in hypotheses if h.where == "candidate"]
@@ -222,7 +223,7 @@ class MissionContext:
                 "truth_weight": round(sum(h.weight for h in hypotheses if self._holds_truth(h)), 4),
             }
         )
-        return hypotheses
+        return hypotheses, hiding
 
     def _holds_truth(self, h: TargetHypothesis) -> bool:
         t = self.truth

@@ -37,6 +37,7 @@ from kbsearch.world.sim import SimulatedWorld
 
 STRATEGIES = {
     "planned": strategies.planned,
+    "planned-belief": strategies.planned_belief,
     "planned-knowledge": strategies.planned_knowledge,
     "planned-no-branch": strategies.planned_no_branch,
     "reactive": strategies.reactive,

@@ -16,6 +16,10 @@
   the best tour with a look at each token it passes, and the best fixed
   order. Measured slower than ``planned`` on the paper suite, so not the
   default (README, Decisions).
+- ``planned-belief``: ``planned`` with its inspection points weighed by the
+  belief over the target's place (kbsearch.search.inspection): what each
+  look would settle, the unseen floor and the candidates' telling faces in
+  one unit.
 - ``planned-no-branch``: ``planned`` without OBSERVE-FACE, so that each plan is
   one fixed order: what branching is worth, measured.
 - ``reactive``: the same detector and a similar point generator, but no KB
@@ -40,7 +44,8 @@ from kbsearch.kb import queries
 from kbsearch.mission.context import MissionContext
 from kbsearch.mission.environment import RobotEnvironment
 from kbsearch.search.cost import seconds_or_none
-from kbsearch.search.inspection import InspectionSettings, inspection_points
+from kbsearch.mapping.unexplored import cell_density
+from kbsearch.search.inspection import InspectionSettings, TargetPlaces, inspection_points
 from kbsearch.search.problem import write_problem
 from kbsearch.search.round import (
     compile_problem,
@@ -163,7 +168,13 @@ def nearest_frontier(ctx: MissionContext, looked=(), apart: float = 0.6) -> Pose
 
 
 def planned(
-    ctx: MissionContext, planner, pddl: Path, branch: bool = True, knowledge: bool = False, **_
+    ctx: MissionContext,
+    planner,
+    pddl: Path,
+    branch: bool = True,
+    knowledge: bool = False,
+    by_belief: bool = False,
+    **_,
 ) -> None:
     """Contingent plans over the scenes, replanned round by round (the paper's system).
 
@@ -174,6 +185,8 @@ def planned(
         knowledge: the knowledge goal, met when the plan knows the target's place or
             has sensed every inspection point, instead of the paper's goal, every
             inspection point sensed.
+        by_belief: weigh the inspection points by the belief over the target's place
+            (what each look would settle) instead of the voxels they see.
     """
     domain = search_domain()
     first, rounds = _nothing_known(ctx), 0
@@ -182,15 +195,26 @@ def planned(
         rounds += 1
         if rounds > 1:
             ctx.record.replans += 1
-        ctx.weigh_target_places()
+        hypotheses, hiding = ctx.weigh_target_places()
         began, planning_before = ctx.mission_time(), ctx.record.planning_s
         start = time.perf_counter()
         belief, library = ctx.belief, ctx.belief.library
         scenes = sorted(belief.scenes(), key=len)[:PLANNING_SCENES]
         objects = [(library[n], pose_from_2d(p)) for scene in scenes for n, p in scene]
-        targets = belief.face_targets()
+        places = None
+        if by_belief:
+            targets, places = _target_places(ctx, hypotheses, hiding)
+        else:
+            targets = belief.face_targets()
         points = inspection_points(
-            ctx.rng, ctx.voxels, ctx.robot.pose(), objects, targets, first=first, spec=ctx.spec
+            ctx.rng,
+            ctx.voxels,
+            ctx.robot.pose(),
+            objects,
+            targets,
+            first=first,
+            spec=ctx.spec,
+            places=places,
         )
         first = False
         if not points:
@@ -260,9 +284,30 @@ def planned(
             ctx.log(f"round {rounds}: the plan's branch ends in a replan ({run.reason})")
 
 
+def _target_places(ctx: MissionContext, hypotheses, hiding):
+    """The faces to see whole and the belief over the target's place, as inspection
+    weighs views by them."""
+    belief = ctx.belief
+    targets, face_weights = belief.face_target_weights(hypotheses)
+    regions = [(h.x, h.y, h.weight) for h in hypotheses if h.where == "unexplored"]
+    density = (
+        cell_density(hiding, regions, ctx.voxels.resolution)
+        if hiding is not None
+        else np.zeros(ctx.voxels.shape[:2])
+    )
+    top = float(belief.library[belief.target].bounds()[1][2])
+    return targets, TargetPlaces(density, top, tuple(face_weights))
+
+
 def planned_no_branch(ctx: MissionContext, planner, pddl: Path, **_) -> None:
     """The planned search with no observation to branch on (an ablation of ``planned``)."""
     planned(ctx, planner, pddl, branch=False)
+
+
+def planned_belief(ctx: MissionContext, planner, pddl: Path, **_) -> None:
+    """The planned search with inspection points weighed by the belief over the target's
+    place: what each look would settle."""
+    planned(ctx, planner, pddl, by_belief=True)
 
 
 def planned_knowledge(ctx: MissionContext, planner, pddl: Path, **_) -> None:

@@ -11,6 +11,13 @@ the best first; a target face counts only for the first point that sees
 it, so five points do not queue for one face while another goes unseen.
 The very first set, before anything is known, is drawn at random over the
 AoI, as in the paper.
+
+Given the belief over the target's place (:class:`TargetPlaces`), a cone
+weighs instead what it would settle: the probability on the unseen floor
+it sees below the target's top, and, for each target face it sees whole,
+the weight of the candidate the face tells apart (for a face seen in part,
+the probability on the floor near it). Exploring and telling apart are then
+weighed in one unit, the probability that the look locates the target.
 """
 
 from dataclasses import dataclass
@@ -39,6 +46,18 @@ class InspectionSettings:
     range_step: float = 0.2  # m
     clearance: float = 0.7  # m kept between a candidate and anything occupied
     structure_height: float = 0.9  # m: occupied columns taller than this are not objects
+
+
+@dataclass(frozen=True)
+class TargetPlaces:
+    """The belief over the target's place, as inspection weighs views by it."""
+
+    density: np.ndarray  # (nx, ny) probability of the target's centre in each map cell
+    top: float  # the target's height (m): a view settles the floor it sees below it
+    #: what seeing each target face whole settles (aligned with the targets); None for a
+    #: face seen in part: then the probability on the floor within ``near`` of it
+    face_weights: tuple[float | None, ...] = ()
+    near: float = 0.5  # m
 
 
 @dataclass(frozen=True)
@@ -84,12 +103,15 @@ def weigh(
     spec: RobotSpec,
     settings: InspectionSettings,
     structure: np.ndarray | None = None,
+    places: TargetPlaces | None = None,
 ) -> float:
     """The weight of one candidate's view cone, without the target faces it sees.
 
     Args:
         boxes: the :func:`object_boxes` of the objects the KB holds.
         structure: (nx, ny) columns of walls and containers, whose voxels weigh nothing.
+        places: weigh the probability of the target's place on the floor the cone sees
+            instead of its voxels.
     """
     points = cone_points(pose, rays, ranges, spec.camera_height)
     shape = points.shape
@@ -100,6 +122,10 @@ def weigh(
     visible = (blocked == 0) | ((blocked == 1) & (states == OCCUPIED))
     # Nothing outside the mapped AoI is worth looking at: beyond its walls is no search area.
     visible &= voxels.contains(flat).reshape(shape[:2])
+    if places is not None:
+        low = flat[visible.ravel() & (flat[:, 2] < places.top)]
+        cells = np.unique(np.floor(low[:, :2] / voxels.resolution).astype(np.int64), axis=0)
+        return float(places.density[tuple(cells.T)].sum())
     weight = settings.unknown_weight * float((visible & (states == UNKNOWN)).sum())
     if structure is not None:  # occupied columns taller than any shape are walls, containers
         ix = np.clip((flat[:, 0] / voxels.resolution).astype(int), 0, structure.shape[0] - 1)
@@ -179,6 +205,7 @@ def inspection_points(
     first: bool = False,
     spec: RobotSpec = DEFAULT_ROBOT,
     settings: InspectionSettings = InspectionSettings(),
+    places: TargetPlaces | None = None,
 ) -> list[InspectionPoint]:
     """Choose the next inspection points.
 
@@ -189,6 +216,7 @@ def inspection_points(
             can be seen counts): the disambiguating faces of each target candidate,
             and faces seen in part.
         first: draw the points at random over the AoI, as before anything is known.
+        places: weigh views by the belief over the target's place (module docstring).
     """
     start = (int(robot.x / voxels.resolution), int(robot.y / voxels.resolution))
     grid = with_way_out(voxels.navigation_grid(spec.radius + 0.05), start)
@@ -226,24 +254,42 @@ def inspection_points(
         structure = occupied[:, :, top:].any(axis=2)
         boxes = object_boxes(objects)
         weights = np.array(
-            [weigh(p, voxels, boxes, rays, ranges, spec, settings, structure) for p in candidates]
+            [
+                weigh(p, voxels, boxes, rays, ranges, spec, settings, structure, places)
+                for p in candidates
+            ]
         )
         telling: list[set[int]] = [set() for _ in candidates]
         for k, corners in enumerate(faces):
             for i in _seen_whole(xy, yaws, corners, spec, occupied, voxels.resolution):
                 telling[i].add(k)
         tells = [frozenset(t) for t in telling]
-    return _choose(candidates, weights, tells, settings)
+    if places is None:
+        bonus = np.full(len(faces), settings.disambiguating_weight * 100.0)
+    else:
+        bonus = np.array([_settles(places, k, f, voxels.resolution) for k, f in enumerate(faces)])
+    return _choose(candidates, weights, tells, bonus, settings)
 
 
-def _choose(candidates, weights, tells, settings: InspectionSettings) -> list[InspectionPoint]:
+def _settles(places: TargetPlaces, k: int, face: np.ndarray, resolution: float) -> float:
+    """What seeing target face ``k`` (these corners) whole settles of the target's place."""
+    weight = places.face_weights[k] if k < len(places.face_weights) else None
+    if weight is not None:
+        return weight
+    centre = face.mean(axis=0)[:2]
+    x = (np.arange(places.density.shape[0]) + 0.5) * resolution - centre[0]
+    y = (np.arange(places.density.shape[1]) + 0.5) * resolution - centre[1]
+    near = x[:, None] ** 2 + y[None, :] ** 2 <= places.near**2
+    return float(places.density[near].sum())
+
+
+def _choose(candidates, weights, tells, bonus, settings: InspectionSettings):
     """The ``settings.count`` best candidates, kept apart, chosen one at a time.
 
-    A target face counts only for the first point chosen that sees it whole: a second
-    look at a face adds nothing a first did not, so the bonus goes to the faces no point
-    chosen yet tells.
+    A target face counts (its ``bonus``) only for the first point chosen that sees it
+    whole: a second look at a face adds nothing a first did not, so the bonus goes to the
+    faces no point chosen yet tells.
     """
-    bonus = settings.disambiguating_weight * 100.0
     told: set[int] = set()
     chosen: list[InspectionPoint] = []
 
@@ -253,7 +299,9 @@ def _choose(candidates, weights, tells, settings: InspectionSettings) -> list[In
         )
 
     while len(chosen) < settings.count:
-        gain = np.array([w + bonus * len(t - told) for w, t in zip(weights, tells, strict=True)])
+        gain = np.array(
+            [w + sum(bonus[k] for k in t - told) for w, t in zip(weights, tells, strict=True)]
+        )
         best = next((i for i in np.argsort(-gain) if apart(candidates[i])), None)
         if best is None:
             break
