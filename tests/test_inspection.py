@@ -243,3 +243,25 @@ def test_the_cheap_tests_first_never_drop_what_the_exact_ones_keep():
     exact = np.array([sees_whole(pose, FACE, DEFAULT_ROBOT) for pose in poses])
     assert exact.any() and not (exact & ~maybe).any()
     assert (~maybe).sum() > len(xy) / 4  # it does rule poses out
+
+
+def test_by_the_belief_a_look_weighs_what_it_settles_of_the_targets_place():
+    """Weighed by the belief over the target's place, a point is worth the probability
+    on the unseen floor it sees, and a telling face adds its candidate's weight."""
+    from kbsearch.search.inspection import TargetPlaces
+
+    voxels = VoxelMap((9.0, 7.0))
+    density = np.zeros(voxels.shape[:2])
+    density[60:, :] = 0.1 / density[60:, :].size  # 0.1 on the floor beyond x = 6 m
+    here = Pose2D(1.0, 1.0, 0.0)
+    floor = TargetPlaces(density, top=0.4)
+    points = inspection_points(np.random.default_rng(0), voxels, here, places=floor)
+    assert 0 < points[0].weight <= 0.1
+    assert points[0].pose.x > 6.0 - DEFAULT_ROBOT.max_range and np.cos(points[0].pose.yaw) > 0
+    told = TargetPlaces(density, top=0.4, face_weights=(0.9,))
+    telling = inspection_points(
+        np.random.default_rng(0), voxels, here, targets=[FACE], places=told
+    )
+    assert sees_whole(telling[0].pose, FACE, DEFAULT_ROBOT)
+    assert 0.9 < telling[0].weight <= 1.0
+    assert all(p.weight <= 0.1 for p in telling[1:])  # the face counts once
