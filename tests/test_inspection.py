@@ -259,9 +259,7 @@ def test_by_the_belief_a_look_weighs_what_it_settles_of_the_targets_place():
     assert 0 < points[0].weight <= 0.1
     assert points[0].pose.x > 6.0 - DEFAULT_ROBOT.max_range and np.cos(points[0].pose.yaw) > 0
     told = TargetPlaces(density, top=0.4, face_weights=(0.9,))
-    telling = inspection_points(
-        np.random.default_rng(0), voxels, here, targets=[FACE], places=told
-    )
+    telling = inspection_points(np.random.default_rng(0), voxels, here, targets=[FACE], places=told)
     assert sees_whole(telling[0].pose, FACE, DEFAULT_ROBOT)
     assert 0.9 < telling[0].weight <= 1.0
     assert all(p.weight <= 0.1 for p in telling[1:])  # the face counts once

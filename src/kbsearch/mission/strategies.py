@@ -41,10 +41,10 @@ from kbsearch.files import write_text_atomically
 from kbsearch.geometry import Pose2D, pose_from_2d
 from kbsearch.grid import cell_centre, reachable_cells, with_way_out
 from kbsearch.kb import queries
+from kbsearch.mapping.unexplored import cell_density
 from kbsearch.mission.context import MissionContext
 from kbsearch.mission.environment import RobotEnvironment
 from kbsearch.search.cost import seconds_or_none
-from kbsearch.mapping.unexplored import cell_density
 from kbsearch.search.inspection import InspectionSettings, TargetPlaces, inspection_points
 from kbsearch.search.problem import write_problem
 from kbsearch.search.round import (
