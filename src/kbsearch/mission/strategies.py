@@ -19,7 +19,8 @@
 - ``planned-belief``: ``planned`` with its inspection points weighed by the
   belief over the target's place (kbsearch.search.inspection): what each
   look would settle, the unseen floor and the candidates' telling faces in
-  one unit.
+  one unit, the chance that the look locates the target; its tours take
+  the order whose expected time to locate the target is least.
 - ``planned-no-branch``: ``planned`` without OBSERVE-FACE, so that each plan is
   one fixed order: what branching is worth, measured.
 - ``reactive``: the same detector and a similar point generator, but no KB
@@ -186,7 +187,8 @@ def planned(
             has sensed every inspection point, instead of the paper's goal, every
             inspection point sensed.
         by_belief: weigh the inspection points by the belief over the target's place
-            (what each look would settle) instead of the voxels they see.
+            (what each look would settle) instead of the voxels they see, and order
+            tours by the expected time to locate the target instead of their length.
     """
     domain = search_domain()
     first, rounds = _nothing_known(ctx), 0
@@ -232,8 +234,9 @@ def planned(
             ctx.voxels,
             geometry.intrinsics,
             ctx.spec,
-            first=tuple(i for i, p in enumerate(points) if p.telling),
+            first=() if by_belief else tuple(i for i, p in enumerate(points) if p.telling),
             target=belief.target if knowledge else None,
+            chances=tuple(p.weight for p in points) if by_belief else (),
         )
         if not branch:
             problem = replace(problem, tokens=())

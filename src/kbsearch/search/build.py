@@ -62,6 +62,7 @@ def build_search_problem(
     first: tuple[int, ...] = (),
     max_connecting: int = 4,
     target: str | None = None,
+    chances: tuple[float, ...] = (),
 ) -> SearchProblem:
     """Build the contingent problem over ``scenes`` for visiting ``points``.
 
@@ -71,6 +72,8 @@ def build_search_problem(
         occluders: (N, 3) centres of the map's occupied voxels, which hide faces
             from a waypoint whatever the scene.
         first: indices into ``points`` of those to visit before the others.
+        chances: for each of ``points``, the chance that a look there locates the
+            target; tours then keep the expected time to locate it least.
         max_connecting: waypoints added beside objects that close an edge in some
             scene, so that another way may be open there.
     """
@@ -130,6 +133,7 @@ def build_search_problem(
         connecting=tuple(range(len(points) + 1, len(waypoints))),
         first=tuple(i + 1 for i in first if i + 1 in keep),
         candidates=_candidates(objects, members, target),
+        chances=(0.0, *chances, *[0.0] * len(connecting)) if chances else (),
     )
     return _merged(problem)
 

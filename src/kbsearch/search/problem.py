@@ -58,6 +58,10 @@ class SearchProblem:
     # more scenes and no place that all of them agree on, the goal may be met by knowing
     # the target's place (the knowledge goal) instead of by sensing every point.
     candidates: tuple[frozenset[int], ...] = ()
+    # Each waypoint's chance that a look there locates the target (the belief over the
+    # target's place, as inspection weighed it): tours then keep the expected time to
+    # locate the target least, not their length. Empty: by length.
+    chances: tuple[float, ...] = ()
 
     def weights(self) -> list[float]:
         """How many of the belief's scenes each of the problem's scenes stands for."""

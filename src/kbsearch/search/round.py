@@ -55,12 +55,15 @@ def search_problem(
     spec: RobotSpec,
     first: tuple[int, ...] = (),
     target: str | None = None,
+    chances: tuple[float, ...] = (),
 ) -> SearchProblem:
     """Build the round's problem over ``scenes`` for visiting ``points`` in the map.
 
     Args:
         first: indices into ``points`` of those to visit before the others.
         target: the target's shape, for the knowledge goal (none: the paper's goal).
+        chances: for each of ``points``, the chance that a look there locates the
+            target: tours by the expected time to locate it (none: by length).
     """
     return build_search_problem(
         name,
@@ -76,6 +79,7 @@ def search_problem(
         occluders=voxels.voxel_centres(voxels.states() == OCCUPIED),
         first=first,
         target=target,
+        chances=chances,
     )
 
 

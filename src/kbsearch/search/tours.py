@@ -6,9 +6,11 @@ possible are known, and so are the edges open in all of them: the cheapest
 tour through the points left is found by trying every order over shortest
 paths (a round has five points, so 120 orders at most). Points that see a
 target face whole go first: the mission ends as soon as the target is
-located, so what may settle it is worth more than a shorter tour. The tail
-of the plan is replaced by that tour; what comes before the last
-observation is kept as the planner made it.
+located, so what may settle it is worth more than a shorter tour. Where the
+problem gives each point its chance of locating the target, the tour is
+the one whose expected time to locate it is least instead. The tail of the
+plan is replaced by that tour; what comes before the last observation is
+kept as the planner made it.
 """
 
 import itertools
@@ -73,9 +75,22 @@ def shortest_tour(
     else:
         head = _nearest_first(dist, start, early)
         orders = [head + _nearest_first(dist, head[-1] if head else start, late)]
-    seconds, stops = min(
-        (sum(dist[a][b] for a, b in zip((start, *o), o, strict=False)), o) for o in orders
-    )
+    chances = problem.chances
+
+    def cost(order) -> float:
+        """The tour's length; with chances, the expected time to locate the target: each
+        leg counts as often as the target is still to be found when it is driven."""
+        legs = [dist[a][b] for a, b in zip((start, *order), order, strict=False)]
+        if not chances:
+            return sum(legs)
+        left, total = 1.0, 0.0
+        for leg, p in zip(legs, order, strict=True):
+            total += left * leg
+            left = max(0.0, left - chances[p])
+        return total + 1e-9 * sum(legs)  # among equals, the shorter
+
+    _, stops = min((cost(o), o) for o in orders)
+    seconds = sum(dist[a][b] for a, b in zip((start, *stops), stops, strict=False))
     legs, here = [], start
     for p in stops:
         moves = []
