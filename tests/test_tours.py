@@ -55,7 +55,6 @@ def test_the_shortest_tour_goes_along_the_line_after_the_telling_points():
     assert shortest_tour(closed, 0, [1], frozenset({0})) is None
 
 
-
 def test_with_chances_the_tour_keeps_the_expected_time_to_locate_least():
     """Points 1, 2, 3 lie 1, 2 and 3 s out on a line. With chances 0.05, 0.05 and 0.9,
     the tour along it expects 1 + 0.95 + 0.9 = 2.85 s, the far point first (3, 2, 1)
@@ -71,6 +70,7 @@ def test_with_chances_the_tour_keeps_the_expected_time_to_locate_least():
     assert [point for point, _ in tour.legs] == [3, 1] and tour.seconds == 3.0
     plain = shortest_tour(problem, 2, [1, 3], frozenset({0}))
     assert plain.seconds == 3.0  # by length the two orders tie
+
 
 def test_a_zigzag_tail_is_replaced_by_the_cheapest_tour(tmp_path):
     problem = _line_problem()
