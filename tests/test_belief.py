@@ -281,3 +281,21 @@ def test_a_face_no_rebuild_explains_is_rebuilt_for_only_once(belief, library):
         update = belief.add_view([floating], camera)
         assert update.unexplained == 1 and [why for _, why in update.rejected] == ["floor"]
     assert belief.revisions == 1
+
+
+def test_a_face_seen_in_part_may_be_the_target_by_the_share_of_shapes_of_its_colour(
+    belief, library
+):
+    from kbsearch.kb.belief import TargetHypothesis
+
+    pose = Pose2D(4.0, 3.0, 0.3)
+    green = part_of(seen(library, "TargetBox", pose, "left"), 0.5)
+    orange = part_of(seen(library, "TwinOrange", Pose2D(7.0, 5.0, 0.0), "right"), 0.5)
+    belief.add_view([green, orange], camera_looking_at([4, 3, 0.2], [3.5, 5.0]))
+    unseen = [TargetHypothesis("unexplored", 1.0, 1.0, 0.8, area=2.0)]
+    targets, weights = belief.face_target_weights(unseen)
+    assert len(targets) == 2  # no scene: no candidate, two faces seen in part
+    by_colour = dict(zip(["green", "orange"], weights, strict=True))
+    with_green = [s for s in library.values() if any(f.colour == "green" for f in s.faces)]
+    assert by_colour["green"] == pytest.approx(0.8 / len(with_green))
+    assert by_colour["orange"] == 0.0  # TargetBox has no orange face

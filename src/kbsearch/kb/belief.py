@@ -233,18 +233,24 @@ class Belief:
         """Faces worth seeing whole, each as world corners (4, 3) of its alternatives, the
         best first: for each target candidate, up to ``ranked`` of its disambiguating
         faces (the best may face a wall); and the latest faces seen only in part."""
-        return [alternatives for _, alternatives in self._face_targets(recent, ranked)]
+        return [alternatives for _, _, alternatives in self._face_targets(recent, ranked)]
 
     def face_target_weights(
         self, hypotheses: list[TargetHypothesis], recent: int = 12, ranked: int = 3
-    ) -> tuple[list[tuple[np.ndarray, ...]], list[float | None]]:
-        """:meth:`face_targets`, and what seeing each settles: the weight of the candidate
-        whose faces they are, or None for a face seen in part (whose object is not known)."""
+    ) -> tuple[list[tuple[np.ndarray, ...]], list[float]]:
+        """:meth:`face_targets`, and the chance that seeing each whole locates the target:
+        for a candidate's faces, the candidate's weight; for a face seen in part, the
+        weight on unseen floor times the share of the library's shapes with a face of
+        its colour that the target is (the object it is of may be any of them)."""
+        unseen = sum(h.weight for h in hypotheses if h.where == "unexplored")
+        colours = [{f.colour for f in shape.faces} for shape in self.library.values()]
+        mine = {f.colour for f in self.library[self.target].faces}
         targets, weights = [], []
-        for obj, alternatives in self._face_targets(recent, ranked):
+        for obj, colour, alternatives in self._face_targets(recent, ranked):
             targets.append(alternatives)
             if obj is None:
-                weights.append(None)
+                shapes = sum(colour in c for c in colours)
+                weights.append(unseen / shapes if colour in mine else 0.0)
                 continue
             pose = queries.term_pose(self.kb.ask_one("object_pose(%p, P)", obj)["P"])
             x, y, yaw = float(pose.position[0]), float(pose.position[1]), _yaw(pose)
@@ -259,18 +265,20 @@ class Belief:
             )
         return targets, weights
 
-    def _face_targets(self, recent: int, ranked: int) -> list[tuple[str | None, tuple]]:
+    def _face_targets(self, recent: int, ranked: int) -> list[tuple[str | None, str, tuple]]:
+        """(target candidate or None, colour, alternatives) of each :meth:`face_targets`."""
         faces: dict[str, list[np.ndarray]] = {}
         for hint in self.disambiguations()[:ranked]:
             for obj in hint.placements:
                 row = self.kb.ask_one("object_face_corners(%p, %p, C)", obj, hint.face)
                 if row:
                     faces.setdefault(obj, []).append(np.array(row["C"], dtype=float))
-        out = [(obj, tuple(alternatives)) for obj, alternatives in faces.items()]
+        out = [(obj, "", tuple(alternatives)) for obj, alternatives in faces.items()]
         rows = self.kb.ask(
-            "is_observed_face(F), \\+ observed_face_complete(F), observed_face_corners(F, C)"
+            "is_observed_face(F), \\+ observed_face_complete(F), observed_face_corners(F, C), "
+            "observed_face_colour(F, K)"
         )
-        out += [(None, (np.array(r["C"], dtype=float),)) for r in rows[-recent:]]
+        out += [(None, r["K"], (np.array(r["C"], dtype=float),)) for r in rows[-recent:]]
         return out
 
     # ---- where the target is ---------------------------------------------------------

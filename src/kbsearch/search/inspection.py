@@ -16,7 +16,7 @@ Given the belief over the target's place (:class:`TargetPlaces`), a cone
 weighs instead what it would settle: the probability on the unseen floor
 it sees below the target's top, and, for each target face it sees whole,
 the weight of the candidate the face tells apart (for a face seen in part,
-the probability on the floor near it). Exploring and telling apart are then
+the chance that its object is the target). Exploring and telling apart are then
 weighed in one unit, the probability that the look locates the target.
 """
 
@@ -54,10 +54,9 @@ class TargetPlaces:
 
     density: np.ndarray  # (nx, ny) probability of the target's centre in each map cell
     top: float  # the target's height (m): a view settles the floor it sees below it
-    #: what seeing each target face whole settles (aligned with the targets); None for a
-    #: face seen in part: then the probability on the floor within ``near`` of it
-    face_weights: tuple[float | None, ...] = ()
-    near: float = 0.5  # m
+    #: the chance that seeing each target face whole locates the target (aligned with
+    #: the targets)
+    face_weights: tuple[float, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -265,22 +264,10 @@ def inspection_points(
                 telling[i].add(k)
         tells = [frozenset(t) for t in telling]
     if places is None:
-        bonus = np.full(len(faces), settings.disambiguating_weight * 100.0)
+        bonus = [settings.disambiguating_weight * 100.0] * len(faces)
     else:
-        bonus = np.array([_settles(places, k, f, voxels.resolution) for k, f in enumerate(faces)])
+        bonus = list(places.face_weights)
     return _choose(candidates, weights, tells, bonus, settings)
-
-
-def _settles(places: TargetPlaces, k: int, face: np.ndarray, resolution: float) -> float:
-    """What seeing target face ``k`` (these corners) whole settles of the target's place."""
-    weight = places.face_weights[k] if k < len(places.face_weights) else None
-    if weight is not None:
-        return weight
-    centre = face.mean(axis=0)[:2]
-    x = (np.arange(places.density.shape[0]) + 0.5) * resolution - centre[0]
-    y = (np.arange(places.density.shape[1]) + 0.5) * resolution - centre[1]
-    near = x[:, None] ** 2 + y[None, :] ** 2 <= places.near**2
-    return float(places.density[near].sum())
 
 
 def _choose(candidates, weights, tells, bonus, settings: InspectionSettings):
