@@ -4,7 +4,8 @@
             unexplored_set/1,           % +Regions
             unexplored_region/3,        % ?Region, -Centre, -Area
             target_hypothesis/2,        % -Where, -Weight
-            target_hypothesis/3         % +Shape, -Where, -Weight
+            target_hypothesis/3,        % +Shape, -Where, -Weight
+            face_unexplained_share/2    % +ObservedFace, -Share
           ]).
 
 /** <module> Where the target may be: its candidates and the floor not yet seen
@@ -36,13 +37,18 @@ answers under `kbsearch repl --load`.
 :- use_module(library(error), [must_be/2]).
 :- use_module(library(lists), [member/2, append/3, sum_list/2]).
 :- use_module(library(apply), [foldl/4, maplist/3]).
+:- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(library(pairs), [pairs_values/2, group_pairs_by_key/2]).
 :- use_module(ontology, [kb_abox_graph/1, kb_number/3, kb_assert_number/3]).
-:- use_module(objects, [object_shape/2, object_pose/2]).
-:- use_module(matching, [same_pose/2]).
-:- use_module(scenes, [is_scene/1, scene_object/2]).
+:- use_module(objects, [is_object/1, object_shape/2, object_pose/2]).
+:- use_module(observations, [observed_face_centre/3]).
+:- use_module(matching, [same_pose/2, observed_face_on/3]).
+:- use_module(scenes, [is_scene/1, scene_object/2, scene_count/1]).
+:- use_module(shapes, [shape_reach/2]).
+:- use_module(poses, [point_distance/3]).
 
 :- rdf_meta
+    face_unexplained_share(r, -),
     search_set_target(r),
     search_target(r),
     unexplored_region(r, -, -),
@@ -189,3 +195,28 @@ at_weight(Pose-W, at(Pose)-W).
 
 normalise(Total, Where-W0, Where-W) :-
     W is float(W0 / Total).
+
+%!  face_unexplained_share(+ObservedFace, -Share) is det.
+%
+%   Share (0..1) of the scenes in which no object lies under ObservedFace
+%   with a face of its colour (observed_face_on/3): where a face seen in
+%   part still says that some object not yet known stands there. 1 with
+%   no scene.
+
+face_unexplained_share(Seen, Share) :-
+    observed_face_centre(Seen, Centre, _),
+    findall(O, ( is_object(O), object_shape(O, Shape), object_pose(O, Pose),
+                 Pose = pose(Position, _),
+                 shape_reach(Shape, Reach),
+                 point_distance(Position, Centre, D),
+                 D =< Reach,
+                 observed_face_on(Seen, Shape, Pose) ),
+            Explaining),
+    scene_count(N),
+    (   N =:= 0
+    ->  Share = 1.0
+    ;   aggregate_all(count,
+                      ( is_scene(S), once(( member(O, Explaining), scene_object(S, O) )) ),
+                      Explained),
+        Share is float((N - Explained) / N)
+    ).

@@ -2,6 +2,7 @@
 :- use_module(belief, [belief_reset/0]).
 :- use_module(objects, [object_create/3]).
 :- use_module(scenes, [belief_add_view/3]).
+:- use_module(observations, [observed_face_create/4]).
 :- use_module(shapes, [face_colour/2, face_corners/2, shape_face/2]).
 :- use_module(poses, [pose2d_pose/2, pose_apply/3]).
 :- use_module(callbacks, [callbacks_registered/0]).
@@ -93,6 +94,19 @@ test(a_telling_face_seen_whole_leaves_one_hypothesis,
     view([Front]),
     view([Right]),
     weights(After).
+
+test(a_face_seen_in_part_on_an_object_of_some_scenes_is_explained_in_those,
+     [ setup(fresh), Shares == [0.5, 1.0] ]) :-
+    target(2.0, 3.0, A),
+    scene([A]),
+    scene([]),
+    seen('TargetBox', left, 2.0-3.0-0.0, face(Colour, Corners, _)),
+    observed_face_create(Colour, Corners, [complete(false)], On),
+    seen('TargetBox', left, 6.0-1.0-0.0, face(Colour, Elsewhere, _)),
+    observed_face_create(Colour, Elsewhere, [complete(false)], Off),
+    face_unexplained_share(On, S1),
+    face_unexplained_share(Off, S2),
+    Shares = [S1, S2].
 
 :- end_tests(kb_hypotheses).
 

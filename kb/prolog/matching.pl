@@ -2,6 +2,7 @@
           [ face_candidate/2,           % +ObservedFace, -Candidate
             face_rejection/2,           % +ObservedFace, -Test
             shape_contradicted/3,       % +Shape, +Pose, +ObservedFaces
+            observed_face_on/3,         % +ObservedFace, +Shape, +Pose
             same_pose/2,                % +PoseA, +PoseB
             same_placement/3,           % +Shape, +PoseA, +PoseB
             shape_turn/2                % +Shape, -Turn
@@ -44,7 +45,8 @@ object frame in the world, snapped to the floor (yaw only).
 :- use_module(belief, [belief_option/1]).
 
 :- rdf_meta
-    shape_contradicted(r, +, +).
+    shape_contradicted(r, +, +),
+    observed_face_on(r, r, +).
 :- dynamic seen_plane_memo/5.           % Face, Colour, Centre, Normal, ShorterSide
 
 option_(Name, Value) :-
@@ -149,6 +151,21 @@ shape_contradicted(Shape, Pose, Observed) :-
     pose_compose(Pose, Placement, Frame),
     lies_on(Frame, Face, Centre, Normal, Tol),
     \+ seen_mostly(Position, Frame, Face, Other, Tol),
+    !.
+
+%!  observed_face_on(+ObservedFace, +Shape, +Pose) is semidet.
+%
+%   ObservedFace lies on a face of its own colour of Shape at Pose: an
+%   object there explains it, whole or in part.
+
+observed_face_on(Seen, Shape, Pose) :-
+    option_(contradiction_tolerance, Tol),
+    seen_plane(Seen, Colour, Centre, Normal, _),
+    shape_face(Shape, Face),
+    face_colour(Face, Colour),
+    face_placement(Face, Placement),
+    pose_compose(Pose, Placement, Frame),
+    lies_on(Frame, Face, Centre, Normal, Tol),
     !.
 
 %   Seen is no sliver (those at a face's edge are colour fringes) and its

@@ -240,17 +240,21 @@ class Belief:
     ) -> tuple[list[tuple[np.ndarray, ...]], list[float]]:
         """:meth:`face_targets`, and the chance that seeing each whole locates the target:
         for a candidate's faces, the candidate's weight; for a face seen in part, the
-        weight on unseen floor times the share of the library's shapes with a face of
-        its colour that the target is (the object it is of may be any of them)."""
+        weight on unseen floor, times the share of the scenes with no object under it
+        (``face_unexplained_share/2``), over the number of the library's shapes with a
+        face of its colour (the object it is of may be any of them)."""
         unseen = sum(h.weight for h in hypotheses if h.where == "unexplored")
         colours = [{f.colour for f in shape.faces} for shape in self.library.values()]
         mine = {f.colour for f in self.library[self.target].faces}
         targets, weights = [], []
-        for obj, colour, alternatives in self._face_targets(recent, ranked):
+        for obj, face, alternatives in self._face_targets(recent, ranked):
             targets.append(alternatives)
             if obj is None:
-                shapes = sum(colour in c for c in colours)
-                weights.append(unseen / shapes if colour in mine else 0.0)
+                row = self.kb.ask_one(
+                    "observed_face_colour(%p, C), face_unexplained_share(%p, S)", face, face
+                )
+                shapes = sum(row["C"] in c for c in colours)
+                weights.append(unseen * row["S"] / shapes if row["C"] in mine else 0.0)
                 continue
             pose = queries.term_pose(self.kb.ask_one("object_pose(%p, P)", obj)["P"])
             x, y, yaw = float(pose.position[0]), float(pose.position[1]), _yaw(pose)
@@ -266,7 +270,8 @@ class Belief:
         return targets, weights
 
     def _face_targets(self, recent: int, ranked: int) -> list[tuple[str | None, str, tuple]]:
-        """(target candidate or None, colour, alternatives) of each :meth:`face_targets`."""
+        """(target candidate, or None and the observed face seen in part; alternatives) of
+        each :meth:`face_targets`."""
         faces: dict[str, list[np.ndarray]] = {}
         for hint in self.disambiguations()[:ranked]:
             for obj in hint.placements:
@@ -275,10 +280,9 @@ class Belief:
                     faces.setdefault(obj, []).append(np.array(row["C"], dtype=float))
         out = [(obj, "", tuple(alternatives)) for obj, alternatives in faces.items()]
         rows = self.kb.ask(
-            "is_observed_face(F), \\+ observed_face_complete(F), observed_face_corners(F, C), "
-            "observed_face_colour(F, K)"
+            "is_observed_face(F), \\+ observed_face_complete(F), observed_face_corners(F, C)"
         )
-        out += [(None, r["K"], (np.array(r["C"], dtype=float),)) for r in rows[-recent:]]
+        out += [(None, r["F"], (np.array(r["C"], dtype=float),)) for r in rows[-recent:]]
         return out
 
     # ---- where the target is ---------------------------------------------------------
