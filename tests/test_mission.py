@@ -92,7 +92,7 @@ def test_a_one_object_scenario_is_found(one_object, tmp_path, strategy):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("strategy", ["planned-belief", "planned-knowledge", "planned-no-branch"])
+@pytest.mark.parametrize("strategy", ["planned-paper", "planned-knowledge", "planned-no-branch"])
 def test_each_ablation_finds_the_target_in_the_twins(tmp_path, strategy):
     path = tmp_path / "twins.yaml"
     path.write_text(yaml.safe_dump(TWINS))
@@ -101,7 +101,7 @@ def test_each_ablation_finds_the_target_in_the_twins(tmp_path, strategy):
     assert result.plans
     if strategy == "planned-no-branch":
         assert all(p["observations"] == 0 for p in result.plans)
-    else:  # each round ran the cheapest of three plans, and says which
+    if strategy == "planned-knowledge":  # each round ran the cheapest of three plans
         runs = {p["chosen"]["run"] for p in result.plans}
         assert runs <= {"plan", "fixed order", "looking tour"}
 

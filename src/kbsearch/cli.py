@@ -136,7 +136,7 @@ def _area(text: str) -> tuple[float, float]:
 #: command line imports no simulator (a test checks that the two agree)
 STRATEGY_NAMES = (
     "planned",
-    "planned-belief",
+    "planned-paper",
     "planned-knowledge",
     "planned-no-branch",
     "reactive",

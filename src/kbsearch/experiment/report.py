@@ -191,7 +191,7 @@ def markdown(rows: list[MissionResult], oracle: dict[str, float | None] | None =
     return "\n".join(lines) + "\n"
 
 
-PLANNED = ("planned", "planned-belief", "planned-knowledge", "planned-no-branch")
+PLANNED = ("planned", "planned-paper", "planned-knowledge", "planned-no-branch")
 
 
 def pairings(strategies) -> list[tuple[str, str]]:

@@ -37,7 +37,7 @@ from kbsearch.world.sim import SimulatedWorld
 
 STRATEGIES = {
     "planned": strategies.planned,
-    "planned-belief": strategies.planned_belief,
+    "planned-paper": strategies.planned_paper,
     "planned-knowledge": strategies.planned_knowledge,
     "planned-no-branch": strategies.planned_no_branch,
     "reactive": strategies.reactive,

@@ -1,28 +1,31 @@
 """How to search: the paper's planned system, its reactive baseline, and frontier exploration.
 
-- ``planned``: inspection points weighted by the map, the KB's objects and
-  the best disambiguating face; a branching contingent plan over the scenes
-  (built whole, stored in the KB, priced against the best fixed order)
-  orders navigation, captures and face observations, and each OBSERVE-FACE
-  takes the branch that the observation selects; its goal is the paper's,
-  every inspection point sensed. Replan when a move fails,
-  a branch ends in a replan leaf, every point has been visited, or the
-  target may be somewhere the round's plan did not know of. A
-  planner error falls back to the reactive choice for that round, and says
-  so.
-- ``planned-knowledge``: ``planned`` with the knowledge goal: a branch ends
-  when its observations tell the target's place, or when it has sensed every
-  point; each round runs the cheapest in expectation of the planner's plan,
-  the best tour with a look at each token it passes, and the best fixed
-  order. Measured slower than ``planned`` on the paper suite, so not the
-  default (README, Decisions).
-- ``planned-belief``: ``planned`` with its inspection points weighed by the
-  belief over the target's place (kbsearch.search.inspection): what each
-  look would settle, the unseen floor and the candidates' telling faces in
-  one unit, the chance that the look locates the target; its tours take
-  the order whose expected time to locate the target is least.
-- ``planned-no-branch``: ``planned`` without OBSERVE-FACE, so that each plan is
-  one fixed order: what branching is worth, measured.
+- ``planned``: inspection points weighed by the belief over the target's
+  place (kbsearch.search.inspection): each look by the chance that it
+  locates the target, the unseen floor it sees and the candidates' telling
+  faces in one unit; a branching contingent plan over the scenes (built
+  whole, stored in the KB, priced against the best fixed order) orders
+  navigation, captures and face observations, and each OBSERVE-FACE takes
+  the branch that the observation selects; the planner's goal is the
+  paper's, every inspection point sensed, and the tours (the fixed order,
+  and each branch's tail after its last observation) take the order whose
+  expected time to locate the target is least. Replan when a move fails, a
+  branch ends in a replan leaf, every point has been visited, or the target
+  may be somewhere the round's plan did not know of. A planner error falls
+  back to the reactive choice for that round, and says so.
+- ``planned-paper``: the paper's system: ``planned`` with inspection points
+  weighted by the voxels their cones see (unknown and occupied count, the
+  KB's objects count against) and a large bonus for each target face seen
+  whole, and tours by length with those points first. The default until
+  2026-12-17 (then named ``planned``).
+- ``planned-knowledge``: ``planned-paper`` with the knowledge goal: a branch
+  ends when its observations tell the target's place, or when it has sensed
+  every point; each round runs the cheapest in expectation of the planner's
+  plan, the best tour with a look at each token it passes, and the best
+  fixed order. Measured slower than ``planned-paper`` on the paper suite
+  (README, Decisions).
+- ``planned-no-branch``: ``planned`` without OBSERVE-FACE, so that each plan
+  is one fixed order: what branching is worth, measured.
 - ``reactive``: the same detector and a similar point generator, but no KB
   objects and no disambiguating face; it greedily visits the point with the
   greatest expected increase in area viewed.
@@ -174,7 +177,7 @@ def planned(
     pddl: Path,
     branch: bool = True,
     knowledge: bool = False,
-    by_belief: bool = False,
+    by_belief: bool = True,
     **_,
 ) -> None:
     """Contingent plans over the scenes, replanned round by round (the paper's system).
@@ -302,21 +305,21 @@ def _target_places(ctx: MissionContext, hypotheses, hiding):
     return targets, TargetPlaces(density, top, tuple(face_weights))
 
 
+def planned_paper(ctx: MissionContext, planner, pddl: Path, **_) -> None:
+    """The paper's planned search: inspection points weighted by the voxels they see,
+    tours by length."""
+    planned(ctx, planner, pddl, by_belief=False)
+
+
 def planned_no_branch(ctx: MissionContext, planner, pddl: Path, **_) -> None:
     """The planned search with no observation to branch on (an ablation of ``planned``)."""
     planned(ctx, planner, pddl, branch=False)
 
 
-def planned_belief(ctx: MissionContext, planner, pddl: Path, **_) -> None:
-    """The planned search with inspection points weighed by the belief over the target's
-    place: what each look would settle."""
-    planned(ctx, planner, pddl, by_belief=True)
-
-
 def planned_knowledge(ctx: MissionContext, planner, pddl: Path, **_) -> None:
-    """The planned search with the knowledge goal: a branch ends when it knows where the
-    target is."""
-    planned(ctx, planner, pddl, knowledge=True)
+    """The paper's planned search with the knowledge goal: a branch ends when it knows
+    where the target is."""
+    planned(ctx, planner, pddl, knowledge=True, by_belief=False)
 
 
 def _cheaper(ctx: MissionContext, rounds: int, plan, problem, translation):
