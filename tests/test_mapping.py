@@ -147,13 +147,19 @@ def test_a_region_seen_empty_loses_its_weight(world, kb):
 def test_floor_too_narrow_for_the_target_or_filled_by_a_known_object_hides_nothing(kb):
     library = queries.shape_library(kb)
     target = library["TargetBox"]  # 0.5 x 0.3 m: the disc it fills is 0.15 m in radius
-    voxels = VoxelMap((9.0, 7.0))
-    voxels.passes[:, :, 1:5] = 1  # seen free everywhere but
-    voxels.passes[20:22, :, :] = 0  # a strip 0.2 m wide
-    voxels.passes[50:56, 30:36, :] = 0  # and a square 0.6 m wide
+    voxels = VoxelMap((9.0, 7.0), resolution=0.05)
+    voxels.passes[:, :, 1:9] = 1  # seen free everywhere but
+    voxels.passes[40:44, :, :] = 0  # a strip 0.2 m wide
+    voxels.passes[100:112, 60:72, :] = 0  # and a square 0.6 m wide
     hiding = hiding_cells(voxels, target)
-    assert not hiding[20:22].any()
-    assert hiding[51:55, 31:35].all() and hiding.sum() == 16  # 0.15 m in from its sides
+    assert not hiding[40:44].any()
+    # A free voxel counts where it lies wholly within 0.15 m of the centre: 0.115 m of
+    # voxel centres, so the centre is three voxels in from the free ones.
+    assert hiding[102:110, 62:70].all() and hiding.sum() == 64
+    coarse = VoxelMap((9.0, 7.0))  # at 0.1 m only the cell itself is wholly inside
+    coarse.passes[:, :, 1:5] = 1
+    coarse.passes[20:22, :, :] = 0
+    assert hiding_cells(coarse, target)[20:22, 2:-2].all()
     unseen = VoxelMap((9.0, 7.0))
     everywhere = hiding_cells(unseen, target)
     assert not everywhere[0].any() and not everywhere[:, -1].any()  # the disc in the AoI

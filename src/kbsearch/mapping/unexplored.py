@@ -3,7 +3,8 @@
 A floor cell could be the centre of the target when the camera has seen
 nothing free below the target's top within the target's inscribed radius:
 the target would fill that disc, so a ray that passed through it shows the
-target is not there. The disc must lie in the AoI, and outside every object
+target is not there (a voxel counts only where it lies wholly inside the
+disc: one on the target's side may be free in its outer part). The disc must lie in the AoI, and outside every object
 the belief is sure of. What the camera saw occupied does not rule the
 target out (it may be the target, seen too little to be known). Occlusion
 is in the map already: a voxel behind an object stays unknown. The hiding
@@ -39,16 +40,19 @@ def hiding_cells(voxels: VoxelMap, target: Shape, known_boxes=()) -> np.ndarray:
             where they are; the target is not inside them.
     """
     lo, hi = target.bounds()
-    radius = float(np.min(hi[:2] - lo[:2])) / 2
     res = voxels.resolution
+    # A free voxel rules the target out only where it lies wholly inside the disc the
+    # target fills: one on the target's side may be free in its outer part.
+    radius = max(0.0, float(np.min(hi[:2] - lo[:2])) / 2 - res / np.sqrt(2))
     layers = slice(1, max(2, int(np.ceil(hi[2] / res))))  # layer 0 holds the floor
     occupied = voxels.states()[:, :, layers] == OCCUPIED
     free = ((voxels.passes[:, :, layers] > 0) & ~occupied).any(axis=2)  # rays with a depth
     hiding = ~dilate(free, radius / res)
+    inside = float(np.min(hi[:2] - lo[:2])) / 2  # the disc must lie in the AoI
     x = (np.arange(hiding.shape[0]) + 0.5) * res
     y = (np.arange(hiding.shape[1]) + 0.5) * res
-    hiding[(x < radius) | (x > voxels.aoi[0] - radius), :] = False
-    hiding[:, (y < radius) | (y > voxels.aoi[1] - radius)] = False
+    hiding[(x < inside) | (x > voxels.aoi[0] - inside), :] = False
+    hiding[:, (y < inside) | (y > voxels.aoi[1] - inside)] = False
     if known_boxes and hiding.any():
         cells = np.argwhere(hiding)
         points = np.column_stack([(cells + 0.5) * res, np.full(len(cells), 1.5 * res)])
