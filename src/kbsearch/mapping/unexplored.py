@@ -42,18 +42,18 @@ def hiding_cells(voxels: VoxelMap, target: Shape, known_boxes=()) -> np.ndarray:
     """
     lo, hi = target.bounds()
     res = voxels.resolution
-    # A free voxel rules the target out only where it lies wholly inside the disc the
-    # target fills: one on the target's side may be free in its outer part.
-    radius = max(0.0, float(np.min(hi[:2] - lo[:2])) / 2 - res / np.sqrt(2))
+    disc = float(np.min(hi[:2] - lo[:2])) / 2  # the radius of the disc the target fills
+    # A free voxel rules the target out only where it lies wholly inside that disc: one
+    # on the target's side may be free in its outer part.
+    radius = max(0.0, disc - res / np.sqrt(2))
     layers = slice(1, max(2, int(np.ceil(hi[2] / res))))  # layer 0 holds the floor
     occupied = voxels.states()[:, :, layers] == OCCUPIED
     free = ((voxels.passes[:, :, layers] > 0) & ~occupied).any(axis=2)  # rays with a depth
     hiding = ~dilate(free, radius / res)
-    inside = float(np.min(hi[:2] - lo[:2])) / 2  # the disc must lie in the AoI
-    x = (np.arange(hiding.shape[0]) + 0.5) * res
+    x = (np.arange(hiding.shape[0]) + 0.5) * res  # the disc must lie in the AoI
     y = (np.arange(hiding.shape[1]) + 0.5) * res
-    hiding[(x < inside) | (x > voxels.aoi[0] - inside), :] = False
-    hiding[:, (y < inside) | (y > voxels.aoi[1] - inside)] = False
+    hiding[(x < disc) | (x > voxels.aoi[0] - disc), :] = False
+    hiding[:, (y < disc) | (y > voxels.aoi[1] - disc)] = False
     if known_boxes and hiding.any():
         cells = np.argwhere(hiding)
         points = np.column_stack([(cells + 0.5) * res, np.full(len(cells), 1.5 * res)])
