@@ -399,3 +399,23 @@ def test_no_target_is_located_while_the_cap_has_dropped_scenes(tmp_path):
                 with pytest.raises(MissionOver):
                     ctx.check_target()
                 assert ctx.outcome == "found"
+
+
+def test_a_wedged_robot_ends_the_mission_instead_of_trying_for_ever(tmp_path):
+    """A robot whose body touches an object is blocked before it moves, and once it faces
+    its goal such a move takes no time: where the bumper's marks do not close the way
+    (here they are forgotten), the mission would never reach its limit."""
+    from kbsearch.mission.context import WEDGED_AFTER, MissionStopped
+
+    box = {**ONE_OBJECT, "objects": [{"shape": "TargetBox", "pose": [3.0, 3.0, 0.0]}]}
+    with _mission_context(tmp_path / "wedged.yaml", box) as ctx:
+        ctx.robot._set_pose(Pose2D(3.0, 3.0 - 0.25, 0.0))  # its body in the box's side
+        assert ctx.robot.in_contact()
+        clock = []
+        with pytest.raises(MissionStopped, match="wedged"):
+            for _ in range(WEDGED_AFTER + 5):
+                ctx.voxels.forget_felt()
+                ctx.go_to(Pose2D(3.0, 0.8, 0.0))
+                clock.append(ctx.robot.clock())
+        assert clock[-1] == clock[1]  # after the first turn, no time passed
+        assert ctx.record.blocked_moves == WEDGED_AFTER - 1

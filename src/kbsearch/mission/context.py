@@ -27,7 +27,11 @@ class MissionOver(Exception):
 
 
 class MissionStopped(Exception):
-    """Raised inside a strategy when the mission was asked to stop (SIGINT, SIGTERM)."""
+    """Raised inside a strategy when the mission was asked to stop (SIGINT, SIGTERM), or
+    cannot go on (the robot wedged)."""
+
+
+WEDGED_AFTER = 50  # moves in a row blocked before the robot moved: it cannot get free
 
 
 class StopRequest:
@@ -113,6 +117,7 @@ class MissionContext:
         self.record.track.append(robot.pose())
         self.outcome: str | None = None
         self.found_at: Pose2D | None = None
+        self._stuck = 0  # moves in a row blocked before the robot moved
 
     # ---- time ------------------------------------------------------------------------
 
@@ -254,6 +259,13 @@ class MissionContext:
         finally:
             self.record.motion_s += self.robot.clock() - before
         self.record.path_length_m += result.distance
+        self._stuck = self._stuck + 1 if not result.completed and result.distance < 1e-3 else 0
+        if self._stuck >= WEDGED_AFTER:
+            # Each such move takes no time, so the mission would never reach its limit.
+            raise MissionStopped(
+                f"the robot is wedged at ({here.x:.2f}, {here.y:.2f}): {self._stuck} moves "
+                "in a row were blocked before it moved"
+            )
         if not result.completed:
             self.record.blocked_moves += 1
             ahead = self.spec.radius + 0.12
