@@ -42,11 +42,11 @@ bench:
 # The paper's evaluation, regenerated: the mission sweep (goes on where it stopped), then
 # its tables and figures beside results/missions.jsonl.
 evaluation:
-	$(VENV)/bin/kbsearch bench --suite paper --strategies planned,planned-knowledge,reactive,frontier \
+	$(VENV)/bin/kbsearch bench --suite paper --strategies planned,planned-paper,reactive,frontier \
 	  --trials 5 --jobs 2 --out results --resume
 	$(VENV)/bin/kbsearch report results/missions.jsonl
 	$(VENV)/bin/kbsearch bench --suite search \
-	  --strategies planned,planned-knowledge,planned-no-branch,reactive \
+	  --strategies planned,planned-paper,planned-no-branch,reactive \
 	  --trials 3 --jobs 2 --out results/search --resume
 	$(VENV)/bin/kbsearch report results/search/missions.jsonl
 
