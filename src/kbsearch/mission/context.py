@@ -196,11 +196,8 @@ class MissionContext:
         if located is None:
             return
         self.found_at = located
-        off = np.hypot(located.x - self.truth.x, located.y - self.truth.y)
-        turn = abs(
-            np.arctan2(np.sin(located.yaw - self.truth.yaw), np.cos(located.yaw - self.truth.yaw))
-        )
-        self.outcome = "found" if off <= 0.25 and turn <= np.radians(15) else "false_find"
+        off, turn = self._off_truth(located.x, located.y, located.yaw)
+        self.outcome = "found" if self._is_truth(off, turn) else "false_find"
         self.log(
             f"target located at ({located.x:.2f}, {located.y:.2f}): {self.outcome} "
             f"({off:.2f} m, {np.degrees(turn):.0f} deg from the truth)"
@@ -236,8 +233,19 @@ class MissionContext:
             return np.floor(h.x / REGION_M) == np.floor(t.x / REGION_M) and np.floor(
                 h.y / REGION_M
             ) == np.floor(t.y / REGION_M)
-        turn = np.arctan2(np.sin(h.yaw - t.yaw), np.cos(h.yaw - t.yaw))
-        return bool(np.hypot(h.x - t.x, h.y - t.y) <= 0.25 and abs(turn) <= np.radians(15))
+        return bool(self._is_truth(*self._off_truth(h.x, h.y, h.yaw)))
+
+    def _off_truth(self, x: float, y: float, yaw: float) -> tuple[float, float]:
+        """How far (m) and how much turned (rad) a floor pose is from the true target's."""
+        t = self.truth
+        return float(np.hypot(x - t.x, y - t.y)), abs(
+            float(np.arctan2(np.sin(yaw - t.yaw), np.cos(yaw - t.yaw)))
+        )
+
+    @staticmethod
+    def _is_truth(off: float, turn: float) -> bool:
+        """Whether a pose that far off and turned is the true target's (found, not false)."""
+        return off <= 0.25 and turn <= np.radians(15)
 
     # ---- moving ------------------------------------------------------------------------
 
