@@ -167,3 +167,32 @@ def test_floor_too_narrow_for_the_target_or_filled_by_a_known_object_hides_nothi
     box = posed_boxes([(library["GreenCube"], pose_from_2d(Pose2D(3.0, 2.0, 0.0)))])
     known = hiding_cells(unseen, target, box)
     assert not known[30, 20] and known[10, 10]
+
+
+def test_floor_under_or_closed_in_by_what_stands_taller_than_the_target_hides_nothing(kb):
+    target = queries.shape_library(kb)["TargetBox"]  # 0.4 m tall
+    walls = np.zeros((90, 70), bool)
+    walls[40:50, 30:40] = True
+    walls[41:49, 31:39] = False  # the sides of a container, 1 m square
+    walls[20:23, 10:60] = True  # and a wall three cells thick
+
+    def seen(height: int, gap: bool = False) -> VoxelMap:
+        """Free below the target's top everywhere but the walls, seen up to ``height``
+        layers, with the container's inside and the wall's middle never seen."""
+        voxels = VoxelMap((9.0, 7.0))
+        voxels.passes[:, :, 1:4] = 1
+        voxels.passes[walls] = 0
+        voxels.passes[41:49, 31:39] = voxels.passes[21, 10:60] = 0
+        voxels.hits[walls, 1:height] = 1
+        if gap:
+            voxels.hits[40, 35] = 0
+        return voxels
+
+    hiding = hiding_cells(seen(10), target)  # 1 m tall
+    assert not hiding[walls].any()
+    assert not hiding[41:49, 31:39].any() and not hiding[21, 11:59].any()
+    assert hiding.sum() == 0
+    lower = hiding_cells(seen(5), target)  # no taller than the target: it may be there
+    assert lower[walls].all() and lower[41:49, 31:39].all()
+    gap = hiding_cells(seen(10, gap=True), target)  # a gap lets the container's inside out
+    assert gap[41:49, 31:39].all() and not gap[21, 11:59].any()

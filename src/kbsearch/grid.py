@@ -215,6 +215,16 @@ def reachable_cells(grid: np.ndarray, start_cell) -> np.ndarray:
     return labels == labels[x, y]
 
 
+def closed_in(walls: np.ndarray, seen: np.ndarray) -> np.ndarray:
+    """(nx, ny) bool: the cells that ``walls`` closes in (4-connected, the AoI's edge a
+    wall too) where nothing was ``seen``; none while nothing was seen anywhere."""
+    if not seen.any():
+        return np.zeros_like(walls)
+    labels, _ = ndimage.label(~walls)
+    open_ = np.unique(labels[seen & ~walls])
+    return ~walls & ~np.isin(labels, open_)
+
+
 def dilate(mask: np.ndarray, radius_cells: float) -> np.ndarray:
     """Grow a 2D mask by a disc of ``radius_cells``."""
     r = int(np.ceil(radius_cells))

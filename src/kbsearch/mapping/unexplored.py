@@ -6,9 +6,14 @@ the target would fill that disc, so a ray that passed through it shows the
 target is not there (a voxel counts only where it lies wholly inside the
 disc: one on the target's side may be free in its outer part). The disc
 must lie in the AoI, and outside every object the belief is sure of. What
-the camera saw occupied does not rule the target out (it may be the
-target, seen too little to be known). Occlusion is in the map already: a
-voxel behind an object stays unknown. The hiding cells are grouped into
+the camera saw occupied below the target's top does not rule the target
+out (it may be the target, seen too little to be known); what it saw
+occupied above the top, in the disc, does: something taller than the
+target stands there (a container, a wall; nothing stands on an object).
+Nor can the target stand in floor closed in by such things where the
+camera has seen nothing free: the inside of a container whose sides were
+seen. Occlusion is in the map already: a voxel behind an object stays
+unknown. The hiding cells are grouped into
 square regions of the floor, each with its area: the prior of the target's
 place is uniform per unit of that area.
 """
@@ -17,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kbsearch.grid import dilate
+from kbsearch.grid import closed_in, dilate
 from kbsearch.mapping.voxels import OCCUPIED, VoxelMap
 from kbsearch.shapes import Shape, inside_boxes
 
@@ -46,10 +51,17 @@ def hiding_cells(voxels: VoxelMap, target: Shape, known_boxes=()) -> np.ndarray:
     # A free voxel rules the target out only where it lies wholly inside that disc: one
     # on the target's side may be free in its outer part.
     radius = max(0.0, disc - res / np.sqrt(2))
-    layers = slice(1, max(2, int(np.ceil(hi[2] / res))))  # layer 0 holds the floor
-    occupied = voxels.states()[:, :, layers] == OCCUPIED
+    top = max(2, int(np.ceil(hi[2] / res)))
+    layers = slice(1, top)  # layer 0 holds the floor
+    states = voxels.states()
+    occupied = states[:, :, layers] == OCCUPIED
     free = ((voxels.passes[:, :, layers] > 0) & ~occupied).any(axis=2)  # rays with a depth
-    hiding = ~dilate(free, radius / res)
+    # Seen above the target's top, a voxel to spare: not what the bumper felt, low and
+    # marked where the robot bumped (it may close a gap the camera sees through).
+    above = slice(top + 1, None)
+    taller = ((states[:, :, above] == OCCUPIED) & ~voxels.felt[:, :, above]).any(axis=2)
+    hiding = ~dilate(free, radius / res) & ~dilate(taller, radius / res)
+    hiding &= ~closed_in(taller, free)
     x = (np.arange(hiding.shape[0]) + 0.5) * res  # the disc must lie in the AoI
     y = (np.arange(hiding.shape[1]) + 0.5) * res
     hiding[(x < disc) | (x > voxels.aoi[0] - disc), :] = False
