@@ -263,3 +263,21 @@ def test_by_the_belief_a_look_weighs_what_it_settles_of_the_targets_place():
     assert sees_whole(telling[0].pose, FACE, DEFAULT_ROBOT)
     assert 0.9 < telling[0].weight <= 1.0
     assert all(p.weight <= 0.1 for p in telling[1:])  # the face counts once
+
+
+def test_points_stand_on_the_floor_seen_while_there_is_enough_of_it():
+    """Floor never seen may lie inside a container: with ``seen_floor`` the points stand
+    where the camera has seen the floor, and anywhere reachable while it has seen little."""
+    from kbsearch.search.inspection import InspectionSettings
+
+    voxels = VoxelMap((9.0, 7.0))
+    voxels.passes[:40, :, :3] = 1  # the floor seen up to x = 4 m
+    here, on_seen = Pose2D(1.0, 1.0, 0.0), InspectionSettings(seen_floor=True)
+    seen = inspection_points(np.random.default_rng(0), voxels, here, settings=on_seen)
+    assert len(seen) == 5 and all(p.pose.x < 4.0 for p in seen)
+    anywhere = inspection_points(np.random.default_rng(0), voxels, here)
+    assert any(p.pose.x > 4.0 for p in anywhere)  # the unknown weighs the most
+    little = VoxelMap((9.0, 7.0))
+    little.passes[9:12, 9:12, :3] = 1  # nine cells
+    few = inspection_points(np.random.default_rng(0), little, here, settings=on_seen)
+    assert len(few) == 5 and any(p.pose.x > 1.2 for p in few)

@@ -1,14 +1,16 @@
 """Inspection points: where to look next, by weighting view cones over the voxel map.
 
-Candidates are drawn uniformly over the reachable floor (free or unknown),
-each with a heading. A candidate's weight sums its view cone: each voxel
-that is occupied or unknown counts positively, a voxel inside an object the
-KB already holds counts negatively (do not look again at what is found),
-and seeing a target face whole (the best disambiguating face, or a face
-seen in part) counts a great deal. Rays stop at the first occupied voxel.
-N points, kept apart by a minimum separation, are chosen one at a time,
-the best first; a target face counts only for the first point that sees
-it, so five points do not queue for one face while another goes unseen.
+Candidates are drawn uniformly over the reachable floor (free or unknown; or
+only the floor the camera has seen, while there is enough of it: floor never
+seen may lie inside a container), each with a heading. A candidate's weight
+sums its view cone: each voxel that is occupied or unknown counts
+positively, a voxel inside an object the KB already holds counts negatively
+(do not look again at what is found), and seeing a target face whole (the
+best disambiguating face, or a face seen in part) counts a great deal. Rays
+stop at the first occupied voxel. N points, kept apart by a minimum
+separation, are chosen one at a time, the best first; a target face counts
+only for the first point that sees it, so five points do not queue for one
+face while another goes unseen.
 The very first set, before anything is known, is drawn at random over the
 AoI, as in the paper.
 
@@ -46,6 +48,7 @@ class InspectionSettings:
     range_step: float = 0.2  # m
     clearance: float = 0.7  # m kept between a candidate and anything occupied
     structure_height: float = 0.9  # m: occupied columns taller than this are not objects
+    seen_floor: bool = False  # draw candidates on floor the camera has seen, if enough
 
 
 @dataclass(frozen=True)
@@ -225,7 +228,8 @@ def inspection_points(
     # Views of the open AoI keep clear of what is occupied: faces are seen whole only
     # from some way off.
     clear = reach & voxels.navigation_grid(settings.clearance)
-    cells = np.argwhere(clear if clear.sum() >= 20 else reach)
+    seen = clear & voxels.known_floor() if settings.seen_floor else clear
+    cells = np.argwhere(next((c for c in (seen, clear) if c.sum() >= 20), reach))
     if len(cells) == 0:
         return []
     occupied = voxels.states() == OCCUPIED
