@@ -1,8 +1,8 @@
 """Inspection points: where to look next, by weighting view cones over the voxel map.
 
 Candidates are drawn uniformly over the reachable floor (free or unknown; or
-only the floor the camera has seen, while there is enough of it: floor never
-seen may lie inside a container), each with a heading. A candidate's weight
+only the floor the camera has seen, when it has room for the points kept
+apart: floor never seen may lie inside a container), each with a heading. A candidate's weight
 sums its view cone: each voxel that is occupied or unknown counts
 positively, a voxel inside an object the KB already holds counts negatively
 (do not look again at what is found), and seeing a target face whole (the
@@ -48,7 +48,7 @@ class InspectionSettings:
     range_step: float = 0.2  # m
     clearance: float = 0.7  # m kept between a candidate and anything occupied
     structure_height: float = 0.9  # m: occupied columns taller than this are not objects
-    seen_floor: bool = False  # draw candidates on floor the camera has seen, if enough
+    seen_floor: bool = False  # draw candidates on the floor seen, when it has room
 
 
 @dataclass(frozen=True)
@@ -228,8 +228,12 @@ def inspection_points(
     # Views of the open AoI keep clear of what is occupied: faces are seen whole only
     # from some way off.
     clear = reach & voxels.navigation_grid(settings.clearance)
-    seen = clear & voxels.known_floor() if settings.seen_floor else clear
-    cells = np.argwhere(next((c for c in (seen, clear) if c.sum() >= 20), reach))
+    cells = np.argwhere(clear if clear.sum() >= 20 else reach)
+    if settings.seen_floor:  # when the floor seen has room for the points, kept apart
+        seen = clear & voxels.known_floor()
+        room = settings.count * (settings.min_separation / voxels.resolution) ** 2
+        if seen.sum() >= room:
+            cells = np.argwhere(seen)
     if len(cells) == 0:
         return []
     occupied = voxels.states() == OCCUPIED
