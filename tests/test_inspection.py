@@ -5,7 +5,7 @@ import logging
 import numpy as np
 
 from kbsearch.collision import ShapeCollider
-from kbsearch.geometry import Pose2D
+from kbsearch.geometry import Pose2D, pose_from_2d
 from kbsearch.kb import KnowledgeBase, queries
 from kbsearch.mapping import VoxelMap
 from kbsearch.robot import DEFAULT_ROBOT, Intrinsics
@@ -134,6 +134,27 @@ def test_points_look_away_from_known_objects():
     assert weigh(facing, voxels, crate, *args[1:]) < weigh(facing, voxels, (), *args[1:])
     away = Pose2D(1.0, 1.0, np.pi / 2)  # the crate is out of this cone: no difference
     assert weigh(away, voxels, crate, *args[1:]) == weigh(away, voxels, (), *args[1:])
+
+
+def test_a_robot_pressed_against_an_object_may_leave_it():
+    """The robot stands where its footprint overlaps a cube every scene holds (pressed
+    against it, or the cube's pose a few cm off): the way out does not count, so the
+    point away from the cube stays reachable; the way on through the cube does count."""
+    kb = KnowledgeBase()
+    library = queries.shape_library(kb)
+    collider = ShapeCollider({s.iri: s for s in library.values()})
+    scenes = [[("GreenCube", Pose2D(3.0, 2.0, 0.0))]]  # 0.4 m: its side at x = 3.2
+    pressed = Pose2D(3.3, 2.0, 0.0)
+    assert collider.disc_collides(
+        library["GreenCube"].iri, pose_from_2d(scenes[0][0][1]), np.array([3.3, 2.0]), 0.18
+    )
+    grid = np.ones((90, 70), bool)
+    away = build_search_problem("away", pressed, [Pose2D(5.0, 2.0, 0.0)], scenes, library,
+                                collider, grid, 0.1, K, max_connecting=0)  # fmt: skip
+    assert away.dropped == ()
+    through = build_search_problem("through", pressed, [Pose2D(1.0, 2.0, 0.0)], scenes,
+                                   library, collider, grid, 0.1, K, max_connecting=0)  # fmt: skip
+    assert through.dropped == (1,)
 
 
 def _fig4_problem():

@@ -90,7 +90,11 @@ def build_search_problem(
         if not scenes:
             return tuple(path), frozenset(range(n_scenes)), set()
         samples = np.array(_samples(waypoints[i], path))
-        closing = {o for o, obj in enumerate(objects) if _blocks(collider, obj, samples, spec)}
+        closing = {
+            o
+            for o, obj in enumerate(objects)
+            if _blocks(collider, obj, waypoints[i], samples, spec)
+        }
         open_in = frozenset(k for k, held in enumerate(members) if not closing & set(held))
         return tuple(path), open_in, closing
 
@@ -239,12 +243,30 @@ def _radius(shape: Shape) -> float:
     return float(np.hypot(*np.maximum(np.abs(lo), np.abs(hi))[:2]))
 
 
-def _blocks(collider: ShapeCollider, o: _Object, samples: np.ndarray, spec: RobotSpec) -> bool:
-    """Whether the robot's footprint, swept through ``samples`` (N, 2), hits the object
-    (FCL, on the samples near enough to touch it)."""
+def _blocks(
+    collider: ShapeCollider, o: _Object, start: Pose2D, samples: np.ndarray, spec: RobotSpec
+) -> bool:
+    """Whether the robot's footprint, swept from ``start`` through ``samples`` (N, 2, in
+    the path's order), hits the object (FCL, on the samples near enough to touch it).
+
+    A robot that stands in the object's footprint at ``start`` (pressed against it, or the
+    object's pose a few cm off) may leave it: the way out, the first samples as long as
+    each is farther from the object than the one before, does not count."""
     reach = _radius(o.shape) + spec.radius + 0.05
-    near = samples[np.linalg.norm(samples - o.pose.position[:2], axis=1) <= reach]
-    return any(collider.disc_collides(o.shape.iri, o.pose, point, spec.radius) for point in near)
+    centre = o.pose.position[:2]
+    off = np.linalg.norm(samples - centre, axis=1)
+    near = off <= reach
+    if not near.any():
+        return False
+
+    def hits(point) -> bool:
+        return collider.disc_collides(o.shape.iri, o.pose, point, spec.radius)
+
+    first = 0
+    if hits(np.array([start.x, start.y])):
+        away = np.diff(np.concatenate([[np.hypot(start.x - centre[0], start.y - centre[1])], off]))
+        first = int(np.argmin(away > 0)) if (away <= 0).any() else len(samples)
+    return any(hits(point) for point in samples[first:][near[first:]])
 
 
 def _samples(start: Pose2D, path: list[Pose2D], step: float = 0.1) -> list[np.ndarray]:
