@@ -288,8 +288,8 @@ def test_by_the_belief_a_look_weighs_what_it_settles_of_the_targets_place():
 
 def test_points_stand_on_the_floor_seen_while_there_is_enough_of_it():
     """Floor never seen may lie inside a container: with ``seen_floor`` the points stand
-    where the camera has seen the floor, and anywhere reachable while the floor seen has
-    no room for five points a metre apart (5 m^2)."""
+    where the camera has seen the floor; where the floor seen has no room for five points
+    a metre apart, the rest stand anywhere reachable."""
     from kbsearch.search.inspection import InspectionSettings
 
     voxels = VoxelMap((9.0, 7.0))
@@ -300,6 +300,10 @@ def test_points_stand_on_the_floor_seen_while_there_is_enough_of_it():
     anywhere = inspection_points(np.random.default_rng(0), voxels, here)
     assert any(p.pose.x > 4.0 for p in anywhere)  # the unknown weighs the most
     little = VoxelMap((9.0, 7.0))
-    little.passes[5:25, 5:25, :3] = 1  # 4 m^2
+    little.passes[5:17, 5:17, :3] = 1  # 1.2 m square: room for four points at most
+
+    def on_it(p) -> bool:
+        return 0.5 <= p.pose.x <= 1.7 and 0.5 <= p.pose.y <= 1.7
+
     few = inspection_points(np.random.default_rng(0), little, here, settings=on_seen)
-    assert len(few) == 5 and any(p.pose.x > 2.6 or p.pose.y > 2.6 for p in few)
+    assert len(few) == 5 and on_it(few[0]) and not all(on_it(p) for p in few)
