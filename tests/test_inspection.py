@@ -307,3 +307,17 @@ def test_points_stand_on_the_floor_seen_while_there_is_enough_of_it():
 
     few = inspection_points(np.random.default_rng(0), little, here, settings=on_seen)
     assert len(few) == 5 and on_it(few[0]) and not all(on_it(p) for p in few)
+
+
+def test_a_robot_walled_in_by_what_the_bumper_felt_has_no_point_away_until_it_forgets():
+    from kbsearch.mission.strategies import _walled_in
+
+    voxels = VoxelMap((9.0, 7.0))
+    here = Pose2D(4.5, 3.5, 0.0)
+    for angle in np.linspace(0, 2 * np.pi, 24, endpoint=False):  # felt all round, 0.45 m off
+        voxels.mark_obstacle(4.5 + 0.45 * np.cos(angle), 3.5 + 0.45 * np.sin(angle))
+    walled = inspection_points(np.random.default_rng(0), voxels, here)
+    assert walled and _walled_in(walled, here)
+    voxels.forget_felt()
+    free = inspection_points(np.random.default_rng(0), voxels, here)
+    assert not _walled_in(free, here)

@@ -84,6 +84,13 @@ def _nothing_known(ctx: MissionContext) -> bool:
     return counts.free == 0 and counts.occupied == 0
 
 
+def _walled_in(points, here: Pose2D, near: float = 0.5) -> bool:
+    """Whether no inspection point lies more than ``near`` metres from the robot: the
+    floor it can reach has room for none away from where it stands (what the bumper felt
+    may wall it in, as in search22 seed 0, where 330 rounds looked from one place)."""
+    return all(np.hypot(p.pose.x - here.x, p.pose.y - here.y) <= near for p in points)
+
+
 def look_around(ctx: MissionContext) -> None:
     """Turn a quarter and look: what to do when nothing can be reached (time goes on).
     What the bumper felt may be what walls the robot in: it is forgotten (a real obstacle
@@ -224,7 +231,7 @@ def planned(
             places=places,
         )
         first = False
-        if not points:
+        if _walled_in(points, ctx.robot.pose()):
             ctx.record.planning_s += time.perf_counter() - start
             look_around(ctx)
             continue
