@@ -3,15 +3,15 @@
 Candidates are drawn uniformly over the reachable floor, free or unknown,
 each with a heading; or, with ``seen_floor``, first over the floor the
 camera has seen (floor never seen may lie inside a container), and over the
-rest only when that had no room for all the points, kept apart. A candidate's weight
-sums its view cone: each voxel that is occupied or unknown counts
-positively, a voxel inside an object the KB already holds counts negatively
-(do not look again at what is found), and seeing a target face whole (the
-best disambiguating face, or a face seen in part) counts a great deal. Rays
-stop at the first occupied voxel. N points, kept apart by a minimum
-separation, are chosen one at a time, the best first; a target face counts
-only for the first point that sees it, so five points do not queue for one
-face while another goes unseen.
+rest only when that had no room for all the points, kept apart. A
+candidate's weight sums its view cone: each voxel that is occupied or
+unknown counts positively, a voxel inside an object the KB already holds
+counts negatively (do not look again at what is found), and seeing a target
+face whole (the best disambiguating face, or a face seen in part) counts a
+great deal. Rays stop at the first occupied voxel. N points, kept apart by a
+minimum separation, are chosen one at a time, the best first; a target face
+counts only for the first point that sees it, so five points do not queue
+for one face while another goes unseen.
 The very first set, before anything is known, is drawn at random over the
 AoI, as in the paper.
 
