@@ -121,7 +121,6 @@ def test_waypoints_beside_an_object_that_closes_the_way_keep_the_point():
 def test_points_look_away_from_known_objects():
     """A view cone onto an object the KB already holds weighs less than the same view of
     space not yet explained."""
-    from kbsearch.geometry import pose_from_2d
     from kbsearch.search.inspection import InspectionSettings, cone_rays, object_boxes, weigh
 
     voxels = VoxelMap((9.0, 7.0))
@@ -284,29 +283,6 @@ def test_by_the_belief_a_look_weighs_what_it_settles_of_the_targets_place():
     assert sees_whole(telling[0].pose, FACE, DEFAULT_ROBOT)
     assert 0.9 < telling[0].weight <= 1.0
     assert all(p.weight <= 0.1 for p in telling[1:])  # the face counts once
-
-
-def test_points_stand_on_the_floor_seen_while_there_is_enough_of_it():
-    """Floor never seen may lie inside a container: with ``seen_floor`` the points stand
-    where the camera has seen the floor; where the floor seen has no room for five points
-    a metre apart, the rest stand anywhere reachable."""
-    from kbsearch.search.inspection import InspectionSettings
-
-    voxels = VoxelMap((9.0, 7.0))
-    voxels.passes[:40, :, :3] = 1  # the floor seen up to x = 4 m
-    here, on_seen = Pose2D(1.0, 1.0, 0.0), InspectionSettings(seen_floor=True)
-    seen = inspection_points(np.random.default_rng(0), voxels, here, settings=on_seen)
-    assert len(seen) == 5 and all(p.pose.x < 4.0 for p in seen)
-    anywhere = inspection_points(np.random.default_rng(0), voxels, here)
-    assert any(p.pose.x > 4.0 for p in anywhere)  # the unknown weighs the most
-    little = VoxelMap((9.0, 7.0))
-    little.passes[5:17, 5:17, :3] = 1  # 1.2 m square: room for four points at most
-
-    def on_it(p) -> bool:
-        return 0.5 <= p.pose.x <= 1.7 and 0.5 <= p.pose.y <= 1.7
-
-    few = inspection_points(np.random.default_rng(0), little, here, settings=on_seen)
-    assert len(few) == 5 and on_it(few[0]) and not all(on_it(p) for p in few)
 
 
 def test_a_robot_walled_in_by_what_the_bumper_felt_has_no_point_away_until_it_forgets():

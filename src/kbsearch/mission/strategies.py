@@ -1,18 +1,18 @@
 """How to search: the paper's planned system, its reactive baseline, and frontier exploration.
 
-- ``planned``: inspection points on the floor seen, weighed by the belief
-  over the target's place (kbsearch.search.inspection): each look by the
-  chance that it locates the target, the unseen floor it sees and the
-  candidates' telling faces in one unit; a branching contingent plan over
-  the scenes (built whole, stored in the KB, priced against the best fixed
-  order) orders navigation, captures and face observations, and each
-  OBSERVE-FACE takes the branch that the observation selects; the planner's
-  goal is the paper's, every inspection point sensed, and the tours (the
-  fixed order, and each branch's tail after its last observation) take the
-  order whose expected time to locate the target is least. Replan when a
-  move fails, a branch ends in a replan leaf, every point has been visited,
-  or the target may be somewhere the round's plan did not know of. A planner
-  error falls back to the reactive choice for that round, and says so.
+- ``planned``: inspection points weighed by the belief over the target's
+  place (kbsearch.search.inspection): each look by the chance that it
+  locates the target, the unseen floor it sees and the candidates' telling
+  faces in one unit; a branching contingent plan over the scenes (built
+  whole, stored in the KB, priced against the best fixed order) orders
+  navigation, captures and face observations, and each OBSERVE-FACE takes
+  the branch that the observation selects; the planner's goal is the
+  paper's, every inspection point sensed, and the tours (the fixed order,
+  and each branch's tail after its last observation) take the order whose
+  expected time to locate the target is least. Replan when a move fails, a
+  branch ends in a replan leaf, every point has been visited, or the target
+  may be somewhere the round's plan did not know of. A planner error falls
+  back to the reactive choice for that round, and says so.
 - ``planned-paper``: the paper's system: ``planned`` with inspection points
   weighted by the voxels their cones see (unknown and occupied count, the
   KB's objects count against) and a large bonus for each target face seen
@@ -86,8 +86,9 @@ def _nothing_known(ctx: MissionContext) -> bool:
 
 def _walled_in(points, here: Pose2D, near: float = 0.5) -> bool:
     """Whether no inspection point lies more than ``near`` metres from the robot: the
-    floor it can reach has room for none away from where it stands (what the bumper felt
-    may wall it in, as in search22 seed 0, where 330 rounds looked from one place)."""
+    floor it can reach has room for none away from where it stands. What the bumper felt
+    may wall it in: a variant that drew its points on the floor seen looked from one
+    place for 330 rounds in search22 seed 0."""
     return all(np.hypot(p.pose.x - here.x, p.pose.y - here.y) <= near for p in points)
 
 
@@ -197,9 +198,8 @@ def planned(
             has sensed every inspection point, instead of the paper's goal, every
             inspection point sensed.
         by_belief: weigh the inspection points by the belief over the target's place
-            (what each look would settle) instead of the voxels they see, draw them on
-            the floor the camera has seen, and order tours by the expected time to
-            locate the target instead of their length.
+            (what each look would settle) instead of the voxels they see, and order
+            tours by the expected time to locate the target instead of their length.
     """
     domain = search_domain()
     first, rounds = _nothing_known(ctx), 0
@@ -227,7 +227,6 @@ def planned(
             targets,
             first=first,
             spec=ctx.spec,
-            settings=InspectionSettings(seen_floor=by_belief),
             places=places,
         )
         first = False

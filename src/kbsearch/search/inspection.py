@@ -1,17 +1,14 @@
 """Inspection points: where to look next, by weighting view cones over the voxel map.
 
-Candidates are drawn uniformly over the reachable floor, free or unknown,
-each with a heading; or, with ``seen_floor``, first over the floor the
-camera has seen (floor never seen may lie inside a container), and over the
-rest only when that had no room for all the points, kept apart. A
-candidate's weight sums its view cone: each voxel that is occupied or
-unknown counts positively, a voxel inside an object the KB already holds
-counts negatively (do not look again at what is found), and seeing a target
-face whole (the best disambiguating face, or a face seen in part) counts a
-great deal. Rays stop at the first occupied voxel. N points, kept apart by a
-minimum separation, are chosen one at a time, the best first; a target face
-counts only for the first point that sees it, so five points do not queue
-for one face while another goes unseen.
+Candidates are drawn uniformly over the reachable floor (free or unknown),
+each with a heading. A candidate's weight sums its view cone: each voxel
+that is occupied or unknown counts positively, a voxel inside an object the
+KB already holds counts negatively (do not look again at what is found),
+and seeing a target face whole (the best disambiguating face, or a face
+seen in part) counts a great deal. Rays stop at the first occupied voxel.
+N points, kept apart by a minimum separation, are chosen one at a time,
+the best first; a target face counts only for the first point that sees
+it, so five points do not queue for one face while another goes unseen.
 The very first set, before anything is known, is drawn at random over the
 AoI, as in the paper.
 
@@ -49,7 +46,6 @@ class InspectionSettings:
     range_step: float = 0.2  # m
     clearance: float = 0.7  # m kept between a candidate and anything occupied
     structure_height: float = 0.9  # m: occupied columns taller than this are not objects
-    seen_floor: bool = False  # draw candidates on the floor seen first
 
 
 @dataclass(frozen=True)
@@ -229,39 +225,11 @@ def inspection_points(
     # Views of the open AoI keep clear of what is occupied: faces are seen whole only
     # from some way off.
     clear = reach & voxels.navigation_grid(settings.clearance)
-    anywhere = clear if clear.sum() >= 20 else reach
-    pools = [anywhere]
-    if settings.seen_floor:  # the floor seen first; the rest if it has no room for all
-        seen = clear & voxels.known_floor()
-        if seen.sum() >= 20:
-            pools.insert(0, seen)
-    if not anywhere.any():
+    cells = np.argwhere(clear if clear.sum() >= 20 else reach)
+    if len(cells) == 0:
         return []
     occupied = voxels.states() == OCCUPIED
     faces, views = _seeable(rng, targets, reach, voxels, spec, occupied)
-    if places is None:
-        bonus = [settings.disambiguating_weight * 100.0] * len(faces)
-    else:
-        bonus = list(places.face_weights)
-    chosen: list[InspectionPoint] = []
-    told: set[int] = set()
-    for pool in pools:
-        candidates, weights, tells = _candidates(
-            rng, np.argwhere(pool), voxels, objects, faces, views, occupied, first, spec,
-            settings, places,
-        )  # fmt: skip
-        _choose(candidates, weights, tells, bonus, settings, chosen, told)
-        if len(chosen) >= settings.count:
-            break
-    return chosen
-
-
-def _candidates(
-    rng, cells, voxels: VoxelMap, objects, faces, views, occupied, first: bool, spec, settings,
-    places,
-):  # fmt: skip
-    """Candidate poses drawn over ``cells`` (half of them, where there are target faces,
-    in front of one, facing it), their weights and the target faces each sees whole."""
     picks = cells[rng.integers(len(cells), size=settings.candidates)]
     jitter = rng.uniform(-0.5, 0.5, size=picks.shape) * voxels.resolution
     xy = np.array([cell_centre(c, voxels.resolution) for c in picks]) + jitter
@@ -277,32 +245,40 @@ def _candidates(
         yaws = np.where(aim, np.arctan2(centres[:, 1] - xy[:, 1], centres[:, 0] - xy[:, 0]), yaws)
     candidates = [Pose2D(float(x), float(y), float(t)) for (x, y), t in zip(xy, yaws, strict=True)]
     if first:
-        return candidates, rng.random(len(candidates)), [frozenset()] * len(candidates)
-    rays, ranges = cone_rays(spec, settings)
-    top = int(np.ceil(settings.structure_height / voxels.resolution))
-    structure = occupied[:, :, top:].any(axis=2)
-    boxes = object_boxes(objects)
-    weights = np.array(
-        [
-            weigh(p, voxels, boxes, rays, ranges, spec, settings, structure, places)
-            for p in candidates
-        ]
-    )
-    telling: list[set[int]] = [set() for _ in candidates]
-    for k, corners in enumerate(faces):
-        for i in _seen_whole(xy, yaws, corners, spec, occupied, voxels.resolution):
-            telling[i].add(k)
-    return candidates, weights, [frozenset(t) for t in telling]
+        weights = rng.random(len(candidates))
+        tells = [frozenset()] * len(candidates)
+    else:
+        rays, ranges = cone_rays(spec, settings)
+        top = int(np.ceil(settings.structure_height / voxels.resolution))
+        structure = occupied[:, :, top:].any(axis=2)
+        boxes = object_boxes(objects)
+        weights = np.array(
+            [
+                weigh(p, voxels, boxes, rays, ranges, spec, settings, structure, places)
+                for p in candidates
+            ]
+        )
+        telling: list[set[int]] = [set() for _ in candidates]
+        for k, corners in enumerate(faces):
+            for i in _seen_whole(xy, yaws, corners, spec, occupied, voxels.resolution):
+                telling[i].add(k)
+        tells = [frozenset(t) for t in telling]
+    if places is None:
+        bonus = [settings.disambiguating_weight * 100.0] * len(faces)
+    else:
+        bonus = list(places.face_weights)
+    return _choose(candidates, weights, tells, bonus, settings)
 
 
-def _choose(candidates, weights, tells, bonus, settings: InspectionSettings, chosen, told):
-    """Add to ``chosen`` the best candidates, kept apart from each other and from those
-    chosen already, one at a time, up to ``settings.count`` points.
+def _choose(candidates, weights, tells, bonus, settings: InspectionSettings):
+    """The ``settings.count`` best candidates, kept apart, chosen one at a time.
 
     A target face counts (its ``bonus``) only for the first point chosen that sees it
     whole: a second look at a face adds nothing a first did not, so the bonus goes to the
-    faces no point chosen yet tells (``told``, updated).
+    faces no point chosen yet tells.
     """
+    told: set[int] = set()
+    chosen: list[InspectionPoint] = []
 
     def apart(p: Pose2D) -> bool:
         return all(
@@ -318,3 +294,4 @@ def _choose(candidates, weights, tells, bonus, settings: InspectionSettings, cho
             break
         chosen.append(InspectionPoint(candidates[best], float(gain[best]), bool(tells[best])))
         told |= tells[best]
+    return chosen
