@@ -4,18 +4,17 @@ A floor cell could be the centre of the target when the camera has seen
 nothing free below the target's top within the target's inscribed radius:
 the target would fill that disc, so a ray that passed through it shows the
 target is not there (a voxel counts only where it lies wholly inside the
-disc: one on the target's side may be free in its outer part). The disc
-must lie in the AoI, and outside every object the belief is sure of. What
-the camera saw occupied below the target's top does not rule the target
-out (it may be the target, seen too little to be known); what it saw
-occupied above the top, in the disc, does: something taller than the
-target stands there (a container, a wall; nothing stands on an object).
-Nor can the target stand in floor closed in by such things where the
-camera has seen nothing free: the inside of a container whose sides were
-seen. Occlusion is in the map already: a voxel behind an object stays
-unknown. The hiding cells are grouped into
-square regions of the floor, each with its area: the prior of the target's
-place is uniform per unit of that area.
+disc: one on the target's side may be free in its outer part). The disc must
+lie in the AoI, and outside every object the belief is sure of. What the
+camera saw occupied below the target's top does not rule the target out (it
+may be the target, seen too little to be known); what it saw occupied above
+the top, in the disc, does: something taller than the target stands there (a
+container, a wall; nothing stands on an object). Nor can the target stand in
+floor closed in by such things where the camera has seen nothing free: the
+inside of a container whose sides were seen. Occlusion is in the map
+already: a voxel behind an object stays unknown. The hiding cells are
+grouped into square regions of the floor, each with its area: the prior of
+the target's place is uniform per unit of that area.
 """
 
 from dataclasses import dataclass
