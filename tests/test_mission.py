@@ -401,21 +401,36 @@ def test_no_target_is_located_while_the_cap_has_dropped_scenes(tmp_path):
                 assert ctx.outcome == "found"
 
 
+def test_a_robot_touching_an_object_drives_away_from_it_but_not_into_it(tmp_path):
+    box = {**ONE_OBJECT, "objects": [{"shape": "TargetBox", "pose": [3.0, 3.0, 0.0]}]}
+    with _mission_context(tmp_path / "touching.yaml", box) as ctx:
+        robot = ctx.robot
+        robot._set_pose(Pose2D(3.0, 3.0 - 0.32, 0.0))  # its body 1 cm in the box's side
+        assert robot.in_contact()
+        into = robot.follow([Pose2D(3.0, 3.5, 0.0)])
+        assert not into.completed and into.distance < 1e-3
+        away = robot.follow([Pose2D(3.0, 1.5, 0.0)])
+        assert away.completed and not robot.in_contact()
+        back = robot.follow([Pose2D(3.0, 3.0 - 0.32, 0.0)])  # out of it, not back in
+        assert not back.completed and not robot.in_contact()
+
+
 def test_a_wedged_robot_ends_the_mission_instead_of_trying_for_ever(tmp_path):
-    """A robot whose body touches an object is blocked before it moves, and once it faces
-    its goal such a move takes no time: where the bumper's marks do not close the way
-    (here they are forgotten), the mission would never reach its limit."""
+    """A robot whose body is in a box's side, with its goal beyond the box, is blocked
+    before it moves (it may not go deeper), and once it faces its goal such a move takes
+    no time: where the bumper's marks do not close the way (here they are forgotten), the
+    mission would never reach its limit."""
     from kbsearch.mission.context import WEDGED_AFTER, MissionStopped
 
     box = {**ONE_OBJECT, "objects": [{"shape": "TargetBox", "pose": [3.0, 3.0, 0.0]}]}
     with _mission_context(tmp_path / "wedged.yaml", box) as ctx:
-        ctx.robot._set_pose(Pose2D(3.0, 3.0 - 0.25, 0.0))  # its body in the box's side
+        ctx.robot._set_pose(Pose2D(3.0, 3.0 - 0.25, np.pi / 2))  # its body in the box's side
         assert ctx.robot.in_contact()
         clock = []
         with pytest.raises(MissionStopped, match="wedged"):
             for _ in range(WEDGED_AFTER + 5):
                 ctx.voxels.forget_felt()
-                ctx.go_to(Pose2D(3.0, 0.8, 0.0))
+                ctx.go_to(Pose2D(3.0, 3.6, np.pi / 2))
                 clock.append(ctx.robot.clock())
-        assert clock[-1] == clock[1]  # after the first turn, no time passed
+        assert clock[-1] == clock[0]  # no move took any time
         assert ctx.record.blocked_moves == WEDGED_AFTER - 1

@@ -114,7 +114,10 @@ class SimulatedWorld:
         """Drive along ``path``: turn towards each pose, drive straight, then turn to its yaw.
 
         Contacts are checked at steps of at most ``spec.collision_step``; a
-        blocked move stops at the last free pose.
+        blocked move stops at the last free pose. A step is blocked where the
+        robot's body goes deeper into something than it was: a robot that
+        touches an object (its body a few mm in it) may drive away from it, or
+        along it, but not into it.
         """
         driven = 0.0
         for index, goal in enumerate(path):
@@ -124,17 +127,20 @@ class SimulatedWorld:
             if distance > 1e-6:
                 heading = float(np.arctan2(delta[1], delta[0]))
                 self._turn_to(heading)
+                depth = self._penetration()  # by what the robot touches
                 steps = max(1, int(np.ceil(distance / self.spec.collision_step)))
                 for k in range(1, steps + 1):
                     t = k / steps
                     pose = Pose2D(here.x + t * delta[0], here.y + t * delta[1], heading)
                     previous = self.pose()
                     self._set_pose(pose)
-                    if self.in_contact():
+                    now = self._penetration()
+                    if any(d > depth.get(g, 0.0) + 1e-6 for g, d in now.items()):
                         self._set_pose(previous)
                         step = float(np.hypot(previous.x - here.x, previous.y - here.y))
                         self._time += step / self.spec.speed
                         return FollowResult(False, previous, index, driven + step)
+                    depth = now  # out of something, it may not go back in
                 driven += distance
                 self._time += distance / self.spec.speed
             self._turn_to(goal.yaw)
@@ -174,12 +180,18 @@ class SimulatedWorld:
 
     def in_contact(self) -> bool:
         """Whether the robot's base touches anything."""
+        return bool(self._penetration())
+
+    def _penetration(self) -> dict[int, float]:
+        """How deep (m) the robot's base is in each geom it touches."""
         mujoco.mj_forward(self.model, self.data)
+        depth: dict[int, float] = {}
         for i in range(self.data.ncon):
             c = self.data.contact[i]
             if self._robot_geom in (c.geom1, c.geom2) and c.dist < 0:
-                return True
-        return False
+                other = c.geom2 if c.geom1 == self._robot_geom else c.geom1
+                depth[other] = max(depth.get(other, 0.0), -float(c.dist))
+        return depth
 
     def teleport(self, pose: Pose2D) -> None:
         """Put the robot at ``pose`` without moving through the world or using time."""
