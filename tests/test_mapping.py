@@ -121,6 +121,23 @@ def test_a_robot_squeezed_within_a_margin_leaves_the_way_it_fits():
     assert int(across[0].y / 0.1) < 8
 
 
+def test_the_way_out_of_a_margin_skips_the_centre_of_the_cell_beside_the_robot():
+    """The robot stands in a margin, and its way out starts at the centre of the cell
+    beside its own, 9 cm off: a hop that gains nothing and may take it into what it
+    touches (warehouse02 seed 2 was wedged so, 50 moves in a row, driving north into a
+    container 3 mm off its body). The path skips it and leaves from where the robot is."""
+    from kbsearch.grid import plan_path
+
+    grid = np.ones((20, 20), bool)
+    margin = [(0, 0), (0, 4), (1, 0), (1, 1), (1, 2), (1, 3), (1, 4), (2, 0), (2, 1), (2, 2),
+              (2, 3), (2, 4), (3, 0), (3, 2), (3, 3), (3, 4), (4, 0)]  # fmt: skip
+    grid[tuple((np.array(margin) + 8).T)] = False  # the robot's cell (10, 10) among them
+    start, goal = Pose2D(1.0887, 1.0102, 0.0), Pose2D(0.25, 0.25, 0.0)
+    path = plan_path(grid, start, goal, 0.1)
+    assert path[-1] == goal and len(path) >= 2
+    assert np.hypot(path[0].x - start.x, path[0].y - start.y) > 0.1
+
+
 def test_a_region_seen_empty_loses_its_weight(world, kb):
     library = queries.shape_library(kb)
     voxels = VoxelMap(world.scenario.aoi)

@@ -143,6 +143,10 @@ def plan_path(
         kept.append(cells[j])
         i = j
     path = [Pose2D(*cell_centre(c, resolution), 0.0) for c in kept[1:]]
+    # Not to the centre of a cell beside the robot's, on the way out of a margin: the hop
+    # gains nothing and may take it nearer what it touches (a container, in a warehouse).
+    if len(path) > 1 and np.hypot(path[0].x - start.x, path[0].y - start.y) <= resolution:
+        path = path[1:]
     if g == to_cell(goal.x, goal.y, resolution):
         path[-1:] = [Pose2D(goal.x, goal.y, goal.yaw)]
     elif path:
