@@ -9,6 +9,7 @@ A planner that is missing, crashes, times out, runs out of memory or proves
 the task unsolvable raises a distinct :class:`kbsearch.errors.PlannerError`.
 """
 
+import functools
 import importlib.util
 import re
 import resource
@@ -61,6 +62,7 @@ class FastDownward:
         self.time_limit, self.memory_limit_mb = time_limit, memory_limit_mb
 
     @staticmethod
+    @functools.cache
     def driver() -> Path:
         """Return the path of fast-downward.py from the up-fast-downward package."""
         spec = importlib.util.find_spec("up_fast_downward")

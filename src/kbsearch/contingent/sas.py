@@ -17,6 +17,8 @@ translator's task of 198 operators, not 492, took 3 ms.
 
 from dataclasses import dataclass
 
+import numpy as np
+
 from kbsearch.contingent.translation import Knowledge, fluent_name
 
 
@@ -81,16 +83,15 @@ class SasTask:
     def text(self, knowledge: Knowledge) -> str:
         """Return the task starting from ``knowledge``, pruned for that start."""
         state = [0 if f in knowledge else 1 for f in self.fluents]
-        init = {2 * i + v for i, v in enumerate(state)}
-        fired = _reachable(self.operators, self.index, init)
-        changing = {
-            f // 2
-            for i, effects in fired.items()
-            for j in effects
-            if (f := self.operators[i].effects[j][1]) not in init
-        }
-        goal = [g for g in self.goal if g // 2 in changing or g not in init]
-        kept = _relevant(self.operators, self.index, goal, fired, changing)
+        index = self.index
+        holds = bytearray(2 * len(state))  # fact -> whether the start has it
+        for var, value in enumerate(state):
+            holds[2 * var + value] = 1
+        fired = index.reachable(holds)
+        new = np.frombuffer(fired, np.uint8).astype(bool) & ~np.frombuffer(holds, bool)[index.facts]
+        changing = set(index.variable[new].tolist())
+        goal = [g for g in self.goal if g // 2 in changing or not holds[g]]
+        kept = index.relevant(goal, fired, changing)
         body = ["begin_state", *map(str, state), "end_state", "begin_goal", str(len(goal))]
         body += [*map(_fact_text, goal), "end_goal", str(len(kept))]
         for i, effects in kept:
@@ -101,85 +102,100 @@ class SasTask:
 
 
 class _Index:
-    """Who waits on which fact, and who sets which variable: for linear-time pruning."""
+    """The operators' effects numbered in one row, and who waits on which fact and who
+    sets which variable: for pruning in linear time.
+
+    Effect ``e`` is effect ``e - first[i]`` of operator ``owner[e]``, where
+    ``first[i]`` is the number of the first effect of operator ``i``.
+    """
 
     def __init__(self, operators):
+        self.operators = operators
+        self.first, self.owner, self.fact, self.conditions = [], [], [], []
         self.prevail: dict[int, list[int]] = {}  # fact -> operators it is a precondition of
-        self.condition: dict[int, list[tuple[int, int]]] = {}  # fact -> effects it conditions
-        self.setting: dict[int, list[tuple[int, int]]] = {}  # variable -> effects that set it
+        self.condition: dict[int, list[int]] = {}  # fact -> effects it conditions
+        self.setting: dict[int, list[int]] = {}  # variable -> effects that set it
         for i, op in enumerate(operators):
-            for p in op.prevail:
+            self.first.append(len(self.owner))
+            for p in set(op.prevail):
                 self.prevail.setdefault(p, []).append(i)
-            for j, (condition, f) in enumerate(op.effects):
-                for c in condition:
-                    self.condition.setdefault(c, []).append((i, j))
-                self.setting.setdefault(f // 2, []).append((i, j))
+            for condition, f in op.effects:
+                e = len(self.owner)
+                self.owner.append(i)
+                self.fact.append(f)
+                self.conditions.append(len(set(condition)))
+                for c in set(condition):
+                    self.condition.setdefault(c, []).append(e)
+                self.setting.setdefault(f // 2, []).append(e)
+        self.first.append(len(self.owner))
+        self.prevails = [len(set(op.prevail)) for op in operators]
+        # The variables an effect needs set: its condition's and its operator's.
+        self.needs = [
+            tuple({c // 2 for c in (*condition, *op.prevail)})
+            for op in operators
+            for condition, _ in op.effects
+        ]
+        self.facts = np.array(self.fact, dtype=np.int64)
+        self.variable = self.facts // 2
 
+    def reachable(self, holds: bytearray) -> bytearray:
+        """Relaxed reachability from the facts that ``holds``: which effects can fire
+        (their operator's precondition and their own condition can hold)."""
+        first, fact = self.first, self.fact
+        waiting_op, waiting_effect = self.prevails[:], self.conditions[:]
+        opened, fired = bytearray(len(self.prevails)), bytearray(len(fact))
+        reached = bytearray(len(holds))
+        queue = [f for f in range(len(holds)) if holds[f]]
 
-def _reachable(operators, index: _Index, init: set[int]) -> dict[int, list[int]]:
-    """Relaxed reachability from ``init``: each operator that can fire, with the effects
-    (by position) whose conditions can hold."""
-    waiting_op = [len(op.prevail) for op in operators]
-    waiting_effect = {
-        (i, j): len(set(condition))
-        for i, op in enumerate(operators)
-        for j, (condition, _) in enumerate(op.effects)
-    }
-    reached: set[int] = set()
-    fired: dict[int, list[int]] = {}
-    queue = list(init)
+        def open_operator(i: int) -> None:
+            opened[i] = 1
+            for e in range(first[i], first[i + 1]):
+                if waiting_effect[e] == 0:
+                    fired[e] = 1
+                    queue.append(fact[e])
 
-    def fire(i: int, j: int) -> None:
-        fired[i].append(j)
-        queue.append(operators[i].effects[j][1])
-
-    def open_operator(i: int) -> None:
-        fired[i] = []
-        for j in range(len(operators[i].effects)):
-            if waiting_effect[i, j] == 0:
-                fire(i, j)
-
-    for i, count in enumerate(waiting_op):
-        if count == 0:
-            open_operator(i)
-    while queue:
-        f = queue.pop()
-        if f in reached:
-            continue
-        reached.add(f)
-        for i in index.prevail.get(f, ()):
-            waiting_op[i] -= 1
-            if waiting_op[i] == 0:
+        for i, count in enumerate(waiting_op):
+            if count == 0:
                 open_operator(i)
-        for i, j in index.condition.get(f, ()):
-            waiting_effect[i, j] -= 1
-            if waiting_effect[i, j] == 0 and i in fired:
-                fire(i, j)
-    return fired
+        while queue:
+            f = queue.pop()
+            if reached[f]:
+                continue
+            reached[f] = 1
+            for i in self.prevail.get(f, ()):
+                waiting_op[i] -= 1
+                if waiting_op[i] == 0:
+                    open_operator(i)
+            for e in self.condition.get(f, ()):
+                waiting_effect[e] -= 1
+                if waiting_effect[e] == 0 and opened[self.owner[e]]:
+                    fired[e] = 1
+                    queue.append(fact[e])
+        return fired
 
+    def relevant(self, goal, fired: bytearray, changing: set[int]) -> list:
+        """The operators with effects that can fire on variables that bear on the goal,
+        each with those effects (by position), in order.
 
-def _relevant(operators, index: _Index, goal, fired, changing: set[int]) -> list:
-    """The fired operators, each with its effects (by position) on variables that
-    bear on the goal.
-
-    A variable no effect can change keeps its value: a goal it meets needs
-    nothing, and a condition on it needs nothing either.
-    """
-    live = {(i, j) for i, effects in fired.items() for j in effects}
-    relevant, queue = set(), [g // 2 for g in goal]
-    while queue:
-        var = queue.pop()
-        if var in relevant:
-            continue
-        relevant.add(var)
-        for i, j in index.setting.get(var, ()):
-            if (i, j) in live:
-                op = operators[i]
-                queue += [c // 2 for c in (*op.effects[j][0], *op.prevail) if c // 2 in changing]
-    kept = []
-    for i in sorted(fired):
-        op = operators[i]
-        effects = [j for j in sorted(fired[i]) if op.effects[j][1] // 2 in relevant]
-        if effects:
-            kept.append((i, effects))
-    return kept
+        A variable no effect can change keeps its value: a goal it meets needs
+        nothing, and a condition on it needs nothing either.
+        """
+        relevant, queue = set(), [g // 2 for g in goal]
+        while queue:
+            var = queue.pop()
+            if var in relevant:
+                continue
+            relevant.add(var)
+            for e in self.setting.get(var, ()):
+                if fired[e]:
+                    queue += [v for v in self.needs[e] if v in changing]
+        bears = np.zeros(len(self.variable) and int(self.variable.max()) + 1, bool)
+        bears[list(relevant)] = True
+        kept: list[tuple[int, list[int]]] = []
+        live = np.frombuffer(fired, np.uint8).astype(bool) & bears[self.variable]
+        for e in np.flatnonzero(live).tolist():
+            i = self.owner[e]
+            if not kept or kept[-1][0] != i:
+                kept.append((i, []))
+            kept[-1][1].append(e - self.first[i])
+        return kept
