@@ -10,7 +10,7 @@ from kbsearch.kb import KnowledgeBase, queries
 from kbsearch.mapping import VoxelMap
 from kbsearch.robot import DEFAULT_ROBOT, Intrinsics
 from kbsearch.search.build import build_search_problem
-from kbsearch.search.inspection import inspection_points
+from kbsearch.search.inspection import inspection_points, walled_in
 from kbsearch.search.problem import write_problem
 from kbsearch.visibility import sees_whole
 
@@ -286,14 +286,12 @@ def test_by_the_belief_a_look_weighs_what_it_settles_of_the_targets_place():
 
 
 def test_a_robot_walled_in_by_what_the_bumper_felt_has_no_point_away_until_it_forgets():
-    from kbsearch.mission.strategies import _walled_in
-
     voxels = VoxelMap((9.0, 7.0))
     here = Pose2D(4.5, 3.5, 0.0)
     for angle in np.linspace(0, 2 * np.pi, 24, endpoint=False):  # felt all round, 0.45 m off
         voxels.mark_obstacle(4.5 + 0.45 * np.cos(angle), 3.5 + 0.45 * np.sin(angle))
     walled = inspection_points(np.random.default_rng(0), voxels, here)
-    assert walled and _walled_in(walled, here)
+    assert walled and walled_in(walled, here)
     voxels.forget_felt()
     free = inspection_points(np.random.default_rng(0), voxels, here)
-    assert not _walled_in(free, here)
+    assert not walled_in(free, here)

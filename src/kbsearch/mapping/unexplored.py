@@ -59,7 +59,7 @@ def hiding_cells(voxels: VoxelMap, target: Shape, known_boxes=()) -> np.ndarray:
     # marked where the robot bumped (it may close a gap the camera sees through).
     above = slice(top + 1, None)
     taller = ((states[:, :, above] == OCCUPIED) & ~voxels.felt[:, :, above]).any(axis=2)
-    hiding = ~dilate(free, radius / res) & ~dilate(taller, radius / res)
+    hiding = ~dilate(free | taller, radius / res)
     hiding &= ~closed_in(taller, free)
     x = (np.arange(hiding.shape[0]) + 0.5) * res  # the disc must lie in the AoI
     y = (np.arange(hiding.shape[1]) + 0.5) * res

@@ -49,7 +49,12 @@ from kbsearch.mapping.unexplored import cell_density
 from kbsearch.mission.context import MissionContext
 from kbsearch.mission.environment import RobotEnvironment
 from kbsearch.search.cost import seconds_or_none
-from kbsearch.search.inspection import InspectionSettings, TargetPlaces, inspection_points
+from kbsearch.search.inspection import (
+    InspectionSettings,
+    TargetPlaces,
+    inspection_points,
+    walled_in,
+)
 from kbsearch.search.problem import write_problem
 from kbsearch.search.round import (
     compile_problem,
@@ -82,14 +87,6 @@ def _nothing_known(ctx: MissionContext) -> bool:
     random, as in the paper. A mission starts with a capture, so it seldom is."""
     counts = ctx.voxels.counts()
     return counts.free == 0 and counts.occupied == 0
-
-
-def _walled_in(points, here: Pose2D, near: float = 0.5) -> bool:
-    """Whether no inspection point lies more than ``near`` metres from the robot: the
-    floor it can reach has room for none away from where it stands. What the bumper felt
-    may wall it in: a variant that drew its points on the floor seen looked from one
-    place for 330 rounds in search22 seed 0."""
-    return all(np.hypot(p.pose.x - here.x, p.pose.y - here.y) <= near for p in points)
 
 
 def look_around(ctx: MissionContext) -> None:
@@ -230,7 +227,7 @@ def planned(
             places=places,
         )
         first = False
-        if _walled_in(points, ctx.robot.pose()):
+        if walled_in(points, ctx.robot.pose()):
             ctx.record.planning_s += time.perf_counter() - start
             look_around(ctx)
             continue

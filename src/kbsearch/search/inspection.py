@@ -270,6 +270,14 @@ def inspection_points(
     return _choose(candidates, weights, tells, bonus, settings)
 
 
+def walled_in(points: list[InspectionPoint], here: Pose2D, near: float = 0.5) -> bool:
+    """Whether no inspection point lies more than ``near`` metres from the robot: the
+    floor it can reach has room for none away from where it stands. What the bumper felt
+    may wall it in: a variant that drew its points on the floor seen looked from one
+    place for 330 rounds in search22 seed 0."""
+    return all(np.hypot(p.pose.x - here.x, p.pose.y - here.y) <= near for p in points)
+
+
 def _choose(candidates, weights, tells, bonus, settings: InspectionSettings):
     """The ``settings.count`` best candidates, kept apart, chosen one at a time.
 
