@@ -78,11 +78,13 @@ def test_integration_is_idempotent_per_voxel_and_frame(world):
 
 
 def test_a_box_too_near_for_depth_is_marked_and_not_seen_free(world):
-    """A frame whose depth is all missing (a box nearer than the camera's least range):
-    the rays that would have met the floor within the range met something nearer, so each
-    marks the voxel at the least range occupied and frees nothing; the rays above the
-    floor's reach free their space for navigation. Neither shows the KB a box there to be
-    free; a box in space rays with depth ran through does."""
+    """A frame whose depth is all missing (a box or a wall nearer than the camera's least
+    range): the rays that would have met the floor within the range met something nearer,
+    so each marks the voxel at the least range occupied and frees nothing, and so do the
+    rays above them, which a wall the robot faces blocks too (search18 seed 0 lost its
+    target behind a wall that frames like this had seen through). Neither shows the KB a
+    box there to be free; a box in space rays with depth ran through does, and rays with
+    no depth over what a frame measured see nothing up to the range."""
     from kbsearch.geometry import pose_from_2d, quaternion_to_matrix
 
     voxels = VoxelMap(world.scenario.aoi)
@@ -95,13 +97,15 @@ def test_a_box_too_near_for_depth_is_marked_and_not_seen_free(world):
     assert voxels.state_at(np.array([low]))[0] == OCCUPIED
     assert not voxels.navigation_grid()[int(low[0] / 0.1), int(low[1] / 0.1)]
     assert voxels.state_at(np.array([[2.0, 3.5, 0.3]]))[0] == UNKNOWN  # behind it
-    assert voxels.state_at(np.array([[2.0, 3.5, 0.8]]))[0] == FREE  # above the floor's reach
+    assert voxels.state_at(np.array([[2.0, 3.5, 0.8]]))[0] == UNKNOWN  # above, the same
+    assert voxels.counts().free == 0
     box = [(np.array([0.0, 0.0, 0.2]), np.array([0.25, 0.15, 0.2]))]
     near = pose_from_2d(Pose2D(2.0, 3.5, 0.0))
     turn = quaternion_to_matrix(near.quaternion)
     assert voxels.free_share(box, turn, near.position) == 0.0
     voxels.integrate(frame)  # the container at 3.7 m returns depth: rays run through
     assert voxels.free_share(box, turn, near.position) > 0.5  # the KB's limit is 0.25
+    assert voxels.state_at(np.array([[3.0, 3.5, 1.2]]))[0] == FREE  # over the container
 
 
 def test_a_robot_squeezed_within_a_margin_leaves_the_way_it_fits():
@@ -213,3 +217,38 @@ def test_floor_under_or_closed_in_by_what_stands_taller_than_the_target_hides_no
     assert lower[walls].all() and lower[41:49, 31:39].all()
     gap = hiding_cells(seen(10, gap=True), target)  # a gap lets the container's inside out
     assert gap[41:49, 31:39].all() and not gap[21, 11:59].any()
+
+
+def test_a_gap_the_robot_drove_through_stays_open_though_the_margins_close_it():
+    """The grown margins of a gap's two sides may close it on the grid (10 cm cells) where
+    the robot's footprint fits; the floor its centre crossed stays passable, but not for
+    the clearance a view keeps."""
+    from kbsearch.grid import reachable_cells
+
+    voxels = VoxelMap((4.0, 4.0))
+    voxels.hits[20, :, 1:5] = 1  # a wall seen at x = 2 m, with a 0.4 m gap at y = 2
+    voxels.hits[20, 18:22] = 0
+    closed = voxels.navigation_grid(0.22)
+    assert not reachable_cells(closed, (10, 20))[30, 20]
+    voxels.mark_travelled(Pose2D(1.0, 2.0, 0.0), Pose2D(3.0, 2.0, 0.0))
+    assert reachable_cells(voxels.navigation_grid(0.22), (10, 20))[30, 20]
+    assert (voxels.navigation_grid(0.22, travelled=False) == closed).all()
+    voxels.forget_felt()  # forgetting what the bumper felt leaves the floor crossed
+    assert voxels.travelled[15:25, 20].all()
+
+
+def test_the_floor_crossed_on_a_slant_is_one_4_connected_strip():
+    from kbsearch.grid import reachable_cells
+
+    voxels = VoxelMap((4.0, 4.0))
+    voxels.mark_travelled(Pose2D(0.55, 0.55, 0.0), Pose2D(3.45, 2.05, 0.0))
+    strip = reachable_cells(voxels.travelled, (5, 5))
+    assert strip[34, 20] and strip.sum() == voxels.travelled.sum()
+
+
+def test_what_the_bumper_felt_closes_the_floor_crossed_near_it():
+    voxels = VoxelMap((4.0, 4.0))
+    voxels.mark_travelled(Pose2D(1.0, 2.0, 0.0), Pose2D(3.0, 2.0, 0.0))
+    voxels.mark_obstacle(2.0, 2.0, radius=0.06)
+    grid = voxels.navigation_grid(0.22)
+    assert not grid[20, 20] and grid[10, 20] and grid[30, 20]

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from kbsearch.geometry import Pose2D
 from kbsearch.grid import dilate
 from kbsearch.robot import RGBDFrame
 
@@ -52,6 +53,7 @@ class VoxelMap:
         self.passes = np.zeros(self.shape, np.uint16)  # by rays that returned a depth
         self.blind = np.zeros(self.shape, np.uint16)  # by rays that returned none
         self.felt = np.zeros(self.shape, bool)  # what the bumper felt, below the camera's view
+        self.travelled = np.zeros(self.shape[:2], bool)  # floor the robot's centre crossed
         self.pixel_step, self.min_range, self.max_range = pixel_step, min_range, max_range
         self._read: dict[str, np.ndarray] = {}  # what was read of the map since it changed
 
@@ -77,6 +79,11 @@ class VoxelMap:
         floor = np.where(down, -origin[2] / np.where(down, directions[:, 2], -1.0), np.inf)
         near = ~hit & (floor > self.min_range + 0.05) & (floor < self.max_range - 0.15)
         self._add(self.hits, origin + directions[near] * self.min_range)
+        # A ray with no depth saw nothing up to the range only where nothing was too near
+        # to measure: in an image column whose floor-bound rays were blocked so, the rays
+        # above are blocked too (a wall the robot faces), and see nothing beyond it.
+        blocked = near.reshape(us.shape).any(axis=0)
+        near_column = np.broadcast_to(blocked, us.shape).ravel()
         ends = origin + directions * length[:, None]
         # Free space: samples every 0.75 voxel from the camera to a voxel before the end.
         travel = length * np.linalg.norm(directions, axis=1)
@@ -89,7 +96,7 @@ class VoxelMap:
             )
             before = (travel[:, None] * t[None, :]) < (travel[:, None] - self.resolution)
             self._add(self.passes, samples[before & hit[:, None]])
-            self._add(self.blind, samples[before & ~(hit | near)[:, None]])
+            self._add(self.blind, samples[before & ~(hit | near | near_column)[:, None]])
         self._add(self.hits, ends[hit])
         self._read.clear()
 
@@ -119,6 +126,30 @@ class VoxelMap:
         index = (grid / self.resolution).astype(np.int32)
         index = index[((index >= 0) & (index < np.array(self.shape))).all(axis=1)]
         self.felt[tuple(index.T)] = True
+        self._read.clear()
+
+    def mark_travelled(self, start: Pose2D, end: Pose2D) -> None:
+        """Mark the floor the robot's centre crossed driving straight from ``start`` to
+        ``end``: its footprint fitted there, whatever the map's margins now say."""
+        r = self.resolution
+        n = max(1, int(np.ceil(np.hypot(end.x - start.x, end.y - start.y) / (r / 2))))
+        t = np.linspace(0.0, 1.0, n + 1)
+        xy = np.stack([start.x + (end.x - start.x) * t, start.y + (end.y - start.y) * t], 1)
+        cells = np.floor(xy / r).astype(int)
+        # 4-connected, as the flood fills and A* are: a diagonal step takes the side cell
+        # whose centre lies nearer the line, too
+        sides = np.stack(
+            [
+                np.stack([cells[:-1, 0], cells[1:, 1]], axis=1),
+                np.stack([cells[1:, 0], cells[:-1, 1]], axis=1),
+            ]
+        )
+        direction = np.array([end.x - start.x, end.y - start.y])
+        offset = (sides + 0.5) * r - np.array([start.x, start.y])
+        off_line = np.abs(offset @ np.array([-direction[1], direction[0]]))
+        cells = np.concatenate([cells, sides[np.argmin(off_line, axis=0), np.arange(len(xy) - 1)]])
+        cells = cells[((cells >= 0) & (cells < self.shape[:2])).all(axis=1)]
+        self.travelled[tuple(cells.T)] = True
         self._read.clear()
 
     def forget_felt(self) -> int:
@@ -213,28 +244,43 @@ class VoxelMap:
         return out
 
     def navigation_grid(
-        self, robot_radius: float = 0.18, robot_height: float = 0.45, floor: float = 0.05
+        self,
+        robot_radius: float = 0.18,
+        robot_height: float = 0.45,
+        floor: float = 0.05,
+        travelled: bool = True,
     ) -> np.ndarray:
         """(nx, ny) bool: True where the robot's centre may go.
 
         A column is blocked when a voxel between ``floor`` and ``robot_height``
         is occupied; blocked cells, and the AoI's edge, which is a wall, grow by the
         robot's radius. Unknown floor counts as passable (the planner is optimistic;
-        moves are checked).
+        moves are checked). With ``travelled``, so does the floor the robot's centre has
+        crossed: a gap it drove through, which the grown cells of its sides may close on
+        a grid of 10 cm cells (search18 seed 0 shut the robot out of the target's room),
+        except near what the bumper felt (a bump on a strip crossed would wedge it).
         """
         free = ~dilate(self.obstacles(robot_height, floor), robot_radius / self.resolution)
         x = (np.arange(free.shape[0]) + 0.5) * self.resolution
         y = (np.arange(free.shape[1]) + 0.5) * self.resolution
         free[(x < robot_radius) | (x > self.aoi[0] - robot_radius), :] = False
         free[:, (y < robot_radius) | (y > self.aoi[1] - robot_radius)] = False
+        if travelled:  # unless the bumper has felt something there since
+            felt = self._columns(self.felt, robot_height, floor)
+            free |= self.travelled & ~dilate(felt, robot_radius / self.resolution)
         return free
 
     def obstacles(self, robot_height: float = 0.45, floor: float = 0.05) -> np.ndarray:
         """(nx, ny) bool: columns with an occupied voxel between ``floor`` and
         ``robot_height``, where the robot's body cannot be."""
+        return self._columns(self.states() == OCCUPIED, robot_height, floor)
+
+    def _columns(self, voxels: np.ndarray, robot_height: float, floor: float) -> np.ndarray:
+        """(nx, ny) bool: columns with one of ``voxels`` between ``floor`` and
+        ``robot_height``."""
         lo = max(1, int(np.ceil(floor / self.resolution)))  # the floor itself lands in layer 0
         hi = int(np.ceil(robot_height / self.resolution))
-        return (self.states()[:, :, lo:hi] == OCCUPIED).any(axis=2)
+        return voxels[:, :, lo:hi].any(axis=2)
 
     def known_floor(self) -> np.ndarray:
         """(nx, ny) bool: columns whose lowest voxel layer above the floor has been seen."""

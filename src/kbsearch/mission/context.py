@@ -311,6 +311,8 @@ class MissionContext:
                     self.check_time()
                 result = self.robot.follow([piece])
                 distance += result.distance
+                if result.completed:  # a blocked piece ends pressed against what stopped it
+                    self.voxels.mark_travelled(self.record.track[-1], self.robot.pose())
                 self.record.track.append(self.robot.pose())
                 self.glance()
                 if not result.completed:

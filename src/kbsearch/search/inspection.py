@@ -224,7 +224,7 @@ def inspection_points(
     reach = reachable_cells(grid, start)
     # Views of the open AoI keep clear of what is occupied: faces are seen whole only
     # from some way off.
-    clear = reach & voxels.navigation_grid(settings.clearance)
+    clear = reach & voxels.navigation_grid(settings.clearance, travelled=False)
     cells = np.argwhere(clear if clear.sum() >= 20 else reach)
     if len(cells) == 0:
         return []
