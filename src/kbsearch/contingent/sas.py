@@ -75,7 +75,7 @@ class SasTask:
             prevail = tuple(sorted({fact(f, want) for f, want in a.precondition}))
             operators.append(_Operator(a.name, prevail, effects, a.cost))
         self.operators = tuple(operators)
-        self.index = _Index(self.operators)
+        self.index = _Index(self.operators, len(self.fluents))
         self.texts = [
             (op.opening(), op.effect_lines(), f"{op.cost}\nend_operator") for op in operators
         ]
@@ -109,8 +109,8 @@ class _Index:
     ``first[i]`` is the number of the first effect of operator ``i``.
     """
 
-    def __init__(self, operators):
-        self.operators = operators
+    def __init__(self, operators, variables: int):
+        self.operators, self.variables = operators, variables
         self.first, self.owner, self.fact, self.conditions = [], [], [], []
         self.prevail: dict[int, list[int]] = {}  # fact -> operators it is a precondition of
         self.condition: dict[int, list[int]] = {}  # fact -> effects it conditions
@@ -189,7 +189,7 @@ class _Index:
             for e in self.setting.get(var, ()):
                 if fired[e]:
                     queue += [v for v in self.needs[e] if v in changing]
-        bears = np.zeros(len(self.variable) and int(self.variable.max()) + 1, bool)
+        bears = np.zeros(self.variables, bool)
         bears[list(relevant)] = True
         kept: list[tuple[int, list[int]]] = []
         live = np.frombuffer(fired, np.uint8).astype(bool) & bears[self.variable]
