@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from kbsearch.geometry import Pose2D, pose_from_2d
-from kbsearch.grid import dilate
+from kbsearch.grid import dilate, reachable_cells
 from kbsearch.kb import KnowledgeBase, queries
 from kbsearch.kb.belief import Belief
 from kbsearch.kb.callbacks import GeometryContext
@@ -223,8 +223,6 @@ def test_a_gap_the_robot_drove_through_stays_open_though_the_margins_close_it():
     """The grown margins of a gap's two sides may close it on the grid (10 cm cells) where
     the robot's footprint fits; the floor its centre crossed stays passable, but not for
     the clearance a view keeps."""
-    from kbsearch.grid import reachable_cells
-
     voxels = VoxelMap((4.0, 4.0))
     voxels.hits[20, :, 1:5] = 1  # a wall seen at x = 2 m, with a 0.4 m gap at y = 2
     voxels.hits[20, 18:22] = 0
@@ -238,8 +236,6 @@ def test_a_gap_the_robot_drove_through_stays_open_though_the_margins_close_it():
 
 
 def test_the_floor_crossed_on_a_slant_is_one_4_connected_strip():
-    from kbsearch.grid import reachable_cells
-
     voxels = VoxelMap((4.0, 4.0))
     voxels.mark_travelled(Pose2D(0.55, 0.55, 0.0), Pose2D(3.45, 2.05, 0.0))
     strip = reachable_cells(voxels.travelled, (5, 5))
