@@ -112,30 +112,28 @@ class _Index:
     def __init__(self, operators, variables: int):
         self.operators, self.variables = operators, variables
         self.first, self.owner, self.fact, self.conditions = [], [], [], []
+        self.prevails: list[int] = []  # operator -> how many facts its precondition has
+        self.needs: list[tuple[int, ...]] = []  # effect -> the variables it needs set
         self.prevail: dict[int, list[int]] = {}  # fact -> operators it is a precondition of
         self.condition: dict[int, list[int]] = {}  # fact -> effects it conditions
         self.setting: dict[int, list[int]] = {}  # variable -> effects that set it
         for i, op in enumerate(operators):
             self.first.append(len(self.owner))
-            for p in set(op.prevail):
+            prevail = set(op.prevail)
+            self.prevails.append(len(prevail))
+            for p in prevail:
                 self.prevail.setdefault(p, []).append(i)
             for condition, f in op.effects:
                 e = len(self.owner)
                 self.owner.append(i)
                 self.fact.append(f)
                 self.conditions.append(len(set(condition)))
+                self.needs.append(tuple({c // 2 for c in (*condition, *op.prevail)}))
                 for c in set(condition):
                     self.condition.setdefault(c, []).append(e)
                 self.setting.setdefault(f // 2, []).append(e)
         self.first.append(len(self.owner))
-        self.prevails = [len(set(op.prevail)) for op in operators]
-        # The variables an effect needs set: its condition's and its operator's.
-        self.needs = [
-            tuple({c // 2 for c in (*condition, *op.prevail)})
-            for op in operators
-            for condition, _ in op.effects
-        ]
-        self.facts = np.array(self.fact, dtype=np.int64)
+        self.facts = np.array(self.fact, dtype=np.int64)  # the list, for numpy's masks
         self.variable = self.facts // 2
 
     def reachable(self, holds: bytearray) -> bytearray:
