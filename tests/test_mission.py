@@ -362,11 +362,15 @@ def test_a_mission_folder_reads_back_as_the_result_and_events_it_was_written_wit
         read_mission(tmp_path / "none")
 
 
-def test_no_target_is_located_while_the_cap_has_dropped_scenes(tmp_path):
-    """TargetBox's green side, which three shapes share, with room for one scene: the cap
-    keeps one and drops the others. The scene kept puts the target there, but the belief
-    is no longer exact, so the mission goes on. With room for all, the side and the red
-    front leave one scene, exact, and the target is located."""
+def test_while_the_cap_has_dropped_scenes_only_faces_that_tell_the_target_apart_locate_it(
+    tmp_path,
+):
+    """TargetBox's green left side, which three shapes share, with room for one scene:
+    the cap keeps one and drops the others. The scene kept puts the target there, but the
+    belief is no longer exact and the faces near it allow the twins as well, so the
+    mission goes on; so it does after the right side, which TwinBlueFront shares too. The
+    red front then leaves no world without the target there: it is located, though the
+    cap has dropped scenes."""
     from kbsearch.kb.belief import Belief
     from kbsearch.mission.context import MissionOver
     from kbsearch.observations import ObservedFace
@@ -386,19 +390,18 @@ def test_no_target_is_located_while_the_cap_has_dropped_scenes(tmp_path):
 
     with _mission_context(tmp_path / "one.yaml", scenario) as ctx:
         old, camera = ctx.belief, ctx.robot.camera_pose()
-        for cap, sides in ((1, ["left"]), (500, ["left", "front"])):
-            ctx.belief = Belief(old.kb, old.library, "TargetBox", (9.0, 7.0), cap, old.geometry)
-            for name in sides:
-                ctx.belief.add_view([side(old.library, name)], camera)
-            assert ctx.belief.target_location() is not None
-            assert ctx.belief.exact() == (cap == 500)
-            if cap == 1:
-                ctx.check_target()  # goes on
-                assert ctx.outcome is None
-            else:
-                with pytest.raises(MissionOver):
-                    ctx.check_target()
-                assert ctx.outcome == "found"
+        ctx.belief = belief = Belief(old.kb, old.library, "TargetBox", (9.0, 7.0), 1, old.geometry)
+        for name in ("left", "right"):
+            belief.add_view([side(old.library, name)], camera)
+            assert belief.kb.holds("target_location(%p, _)", belief.target_iri)
+            assert not belief.exact() and belief.target_location() is None
+            ctx.check_target()  # goes on
+            assert ctx.outcome is None
+        belief.add_view([side(old.library, "front")], camera)
+        assert not belief.exact()
+        with pytest.raises(MissionOver):
+            ctx.check_target()
+        assert ctx.outcome == "found"
 
 
 def test_a_robot_touching_an_object_drives_away_from_it_but_not_into_it(tmp_path):

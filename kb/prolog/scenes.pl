@@ -7,7 +7,8 @@
             scene_update/2,             % +ObservedFace, -Outcome
             scene_prune_view/3,         % +CameraPose, +ObservedFaces, -Pruned
             belief_replay/2,            % +ObservedFaces, -Unexplained
-            target_location/2           % +TargetShape, -Pose
+            target_location/2,          % +TargetShape, -Pose
+            target_located/2            % +TargetShape, -Pose
           ]).
 
 /** <module> Candidate scenes: the belief state (Algorithm 1 of the paper)
@@ -27,7 +28,9 @@ or not, lies on a face of one of its objects but has another colour, or
 when it predicts that the camera must have seen a face completely (a
 z-buffer, in Python) and no face of that colour was observed there. The number of scenes is capped; past the cap
 the scenes with the most objects (the least economical explanations) are
-dropped and the belief is marked as no longer exact.
+dropped and the belief is marked as no longer exact. The target is then
+located only where the faces seen near it allow no other world
+(target_located/2).
 
 A view comes from Python as one call of belief_add_view/3, with its faces
 as terms. The belief's options and flags are in kb_belief.
@@ -38,7 +41,8 @@ as terms. The belief's options and flags are in kb_belief.
 :- use_module(library(lists), [member/2, append/3]).
 :- use_module(library(pairs), [group_pairs_by_key/2, pairs_keys/2]).
 :- use_module(library(ordsets), [ord_intersection/3]).
-:- use_module(library(apply), [maplist/2, maplist/3, partition/4, exclude/3, include/3]).
+:- use_module(library(apply), [maplist/2, maplist/3, partition/4, exclude/3, include/3,
+                              foldl/4]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(ontology, [kb_new_individual/2, kb_abox_graph/1, kb_message_text/2]).
 :- use_module(poses, [point_distance/3]).
@@ -47,12 +51,13 @@ as terms. The belief's options and flags are in kb_belief.
                         object_face_centre/4]).
 :- use_module(observations, [observed_face_create/4, observed_face_use/2,
                              observed_face_colour/2, observed_face_centre/3,
-                             observed_face_complete/1]).
+                             observed_face_complete/1, face_used_by/2]).
 :- use_module(matching, [face_candidate/2, same_pose/2, same_placement/3,
                          shape_contradicted/3]).
 :- use_module(callbacks, [shapes_collide/4, objects_in_view/3, predicted_visible_faces/3]).
-:- use_module(belief, [belief_option/1, belief_mark_inexact/0, belief_mark_unexplained/1,
-                       unexplained_face/1, belief_forget_unexplained/0]).
+:- use_module(belief, [belief_option/1, belief_exact/0, belief_mark_inexact/0,
+                       belief_mark_unexplained/1, unexplained_face/1,
+                       belief_forget_unexplained/0]).
 
 :- dynamic collision_memo/3.            % ObjectA, ObjectB, collide | apart | same
 
@@ -65,7 +70,8 @@ kb_belief:belief_reset_hook :-
     scene_object(r, r),
     scene_objects(r, -),
     scene_update(r, -),
-    target_location(r, -).
+    target_location(r, -),
+    target_located(r, -).
 
 %!  is_scene(?Scene) is nondet.
 
@@ -185,7 +191,7 @@ update(Face, Candidates, Outcome) :-
     ;   findall(Result,
                 ( member(_-Objects, Existing),
                   member(O, New),
-                  combine(Objects, O, Result)
+                  combine(relation, Objects, O, Result)
                 ),
                 Results)
     ),
@@ -206,38 +212,45 @@ update(Face, Candidates, Outcome) :-
 candidate_object(candidate(Shape, _, Pose, _), Object) :-
     object_create(Shape, Pose, Object).
 
-%   combine(+SceneObjects, +Candidate, -NewObjects-Users)
-combine(Objects, Candidate, Result) :-
-    partition(apart_from(Candidate), Objects, _, Touching),
+%   combine(:Relation, +SceneObjects, +Candidate, -NewObjects-Users): the
+%   candidate extends the scene (apart from all), merges with the one object
+%   it is the same as, or (any other collision) fails. call(Relation, Object,
+%   Candidate, R) tells how two objects stand.
+combine(Relation, Objects, Candidate, Result) :-
+    partition(apart_from(Relation, Candidate), Objects, _, Touching),
     (   Touching == []
     ->  sort([Candidate|Objects], NewObjects),
         Result = NewObjects-[Candidate]
     ;   Touching = [Same],
-        relation(Same, Candidate, same)
+        call(Relation, Same, Candidate, same)
     ->  Result = Objects-[Same]
     ;   fail
     ).
 
-apart_from(Candidate, Object) :-
-    relation(Object, Candidate, apart).
+apart_from(Relation, Candidate, Object) :-
+    call(Relation, Object, Candidate, apart).
 
-%   relation(+Existing, +Candidate, ?Relation): apart, same or collide, memoised.
+%   relation(+Existing, +Candidate, ?Relation): of two objects, memoised.
 relation(A, B, Relation) :-
     (   collision_memo(A, B, R0)
     ->  true
     ;   object_shape(A, SA), object_pose(A, PA),
         object_shape(B, SB), object_pose(B, PB),
-        (   SA == SB, same_placement(SA, PA, PB)
-        ->  R0 = same
-        ;   out_of_reach(SA, PA, SB, PB)
-        ->  R0 = apart
-        ;   shapes_collide(SA, PA, SB, PB)
-        ->  R0 = collide
-        ;   R0 = apart
-        ),
+        placed_relation(o(SA, PA), o(SB, PB), R0),
         assertz(collision_memo(A, B, R0))
     ),
     Relation = R0.
+
+%   placed_relation(+ShapeAtPose, +ShapeAtPose, ?Relation): apart, same or collide.
+placed_relation(o(SA, PA), o(SB, PB), Relation) :-
+    (   SA == SB, same_placement(SA, PA, PB)
+    ->  Relation = same
+    ;   out_of_reach(SA, PA, SB, PB)
+    ->  Relation = apart
+    ;   shapes_collide(SA, PA, SB, PB)
+    ->  Relation = collide
+    ;   Relation = apart
+    ).
 
 out_of_reach(SA, pose([XA, YA|_], _), SB, pose([XB, YB|_], _)) :-
     shape_reach(SA, RA),
@@ -366,3 +379,59 @@ target_location(Shape, Pose) :-
            ( scene_object(S, Other), object_shape(Other, Shape),
              object_pose(Other, P), same_pose(P, Pose) )),
     !.
+
+%!  target_located(+TargetShape, -Pose) is semidet.
+%
+%   The target is located at Pose: every scene holds it there
+%   (target_location/2), and either no scene was dropped by the cap or the
+%   faces explained near Pose, on their own, allow no world without it
+%   there (told_apart_near/2). Without one of the two, the scenes kept
+%   agreeing proves nothing of those the cap dropped.
+
+target_located(Shape, Pose) :-
+    target_location(Shape, Pose),
+    (   belief_exact
+    ->  true
+    ;   told_apart_near(Shape, Pose)
+    ).
+
+%!  told_apart_near(+Shape, +Pose) is semidet.
+%
+%   Every world that the complete faces explained near Pose allow puts
+%   Shape at Pose. The faces are those the objects within reach of Shape
+%   at Pose explain; each is matched anew against the library, with the
+%   evidence of now, and the worlds are its candidates combined as
+%   Algorithm 1 combines them (apart, the same, or a collision that drops
+%   the pair). Faces farther off, and visibility, only rule worlds out, so
+%   a scene the cap dropped holds Shape at Pose too. Fails, to be safe, past
+%   max_scenes worlds.
+
+told_apart_near(Shape, Pose) :-
+    findall(F, near_face(Shape, Pose, F), Faces0),
+    sort(Faces0, Faces),
+    belief_option(max_scenes(Max)),
+    foldl(local_update(Max), Faces, [[]], Worlds),
+    Worlds \== [],
+    forall(member(World, Worlds),
+           ( member(o(Shape, P), World), same_placement(Shape, P, Pose) )).
+
+near_face(Shape, Pose, Face) :-
+    setof(O, S^scene_object(S, O), Objects),
+    member(O, Objects),
+    object_shape(O, Other), object_pose(O, P),
+    \+ out_of_reach(Other, P, Shape, Pose),
+    face_used_by(Face, O),
+    observed_face_complete(Face).
+
+local_update(Max, Face, Worlds0, Worlds) :-
+    findall(C, face_candidate(Face, C), Candidates0),
+    sort(Candidates0, Candidates1),
+    distinct_candidates(Candidates1, Candidates),
+    findall(World,
+            ( member(World0, Worlds0),
+              member(candidate(S, _, P, _), Candidates),
+              combine(placed_relation, World0, o(S, P), World-_) ),
+            Worlds1),
+    sort(Worlds1, Worlds),
+    length(Worlds, N),
+    N =< Max.

@@ -214,8 +214,10 @@ class Belief:
         return len(self.kb.ask("unexplained_face(F)"))
 
     def target_location(self) -> Pose2D | None:
-        """Where the target is, when every scene agrees; else None."""
-        row = self.kb.ask_one("target_location(%p, P)", self.target_iri)
+        """Where the target is located (``target_located/2``): every scene agrees, and
+        either the cap has dropped none or a face seen whole has no explanation but the
+        target there; else None."""
+        row = self.kb.ask_one("target_located(%p, P)", self.target_iri)
         if row is None:
             return None
         pose = queries.term_pose(row["P"])

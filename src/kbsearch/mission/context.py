@@ -188,10 +188,10 @@ class MissionContext:
                 return
 
     def check_target(self) -> None:
-        """End the mission when every scene puts the target at one place. Not while the
-        cap has dropped scenes: those kept agreeing proves nothing of those dropped."""
+        """End the mission when the target is located (:meth:`Belief.target_location`):
+        while the cap has dropped scenes, those kept agreeing is not enough."""
         start = time.perf_counter()
-        located = self.belief.target_location() if self.belief.exact() else None
+        located = self.belief.target_location()
         self.record.kb_s += time.perf_counter() - start
         if located is None:
             return
