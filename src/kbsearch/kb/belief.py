@@ -191,20 +191,24 @@ class Belief:
         return self.kb.tell("scene_count(N)")["N"]
 
     def scenes(self) -> list[list[tuple[str, Pose2D]]]:
-        """Every scene, as its objects' (shape name, floor pose)."""
-        rows = self.kb.ask(
-            "is_scene(S), scene_object(S, O), object_shape(O, Sh), object_pose(O, P)"
-        )
-        by_scene: dict[str, list] = {}
-        for r in rows:
-            pose = queries.term_pose(r["P"])
-            by_scene.setdefault(r["S"], []).append(
-                (
-                    self.names[r["Sh"]],
-                    Pose2D(float(pose.position[0]), float(pose.position[1]), _yaw(pose)),
-                )
+        """Every scene, as its objects' (shape name, floor pose): the scenes' members, and
+        each object's pose once (scenes share most of their objects)."""
+        members = self.kb.ask("is_scene(S), scene_objects(S, Os)")
+        placed = {
+            r["O"]: (self.names[r["Sh"]], self._floor_pose(r["P"]))
+            for r in self.kb.ask(
+                "setof(O, S^scene_object(S, O), Os), member(O, Os), "
+                "object_shape(O, Sh), object_pose(O, P)"
             )
-        return [sorted(v) for _, v in sorted(by_scene.items())]
+        }
+        return [
+            sorted(placed[o] for o in r["Os"]) for r in sorted(members, key=lambda r: r["S"])
+        ]
+
+    @staticmethod
+    def _floor_pose(term) -> Pose2D:
+        pose = queries.term_pose(term)
+        return Pose2D(float(pose.position[0]), float(pose.position[1]), _yaw(pose))
 
     def exact(self) -> bool:
         """Whether no scene was dropped by the cap."""
@@ -215,21 +219,20 @@ class Belief:
 
     def target_location(self) -> Pose2D | None:
         """Where the target is located (``target_located/2``): every scene agrees, and
-        either the cap has dropped none or a face seen whole has no explanation but the
-        target there; else None."""
+        either the cap has dropped none or the faces seen near the place allow no world
+        without the target there; else None."""
         row = self.kb.ask_one("target_located(%p, P)", self.target_iri)
-        if row is None:
-            return None
-        pose = queries.term_pose(row["P"])
-        return Pose2D(float(pose.position[0]), float(pose.position[1]), _yaw(pose))
+        return None if row is None else self._floor_pose(row["P"])
 
     def target_candidates(self) -> list[Pose2D]:
-        """Where the target may be: its floor pose in each scene that holds it."""
+        """Where the target may be: the floor pose of each object of its shape in a scene,
+        in the order the scenes first hold them."""
         rows = self.kb.ask(
-            "scene_object(_, O), object_shape(O, %p), object_pose(O, P)", self.target_iri
+            "findall(O, ( scene_object(_, O), object_shape(O, %p) ), Os0), "
+            "list_to_set(Os0, Os), member(O, Os), object_pose(O, P)",
+            self.target_iri,
         )
-        poses = [queries.term_pose(r["P"]) for r in rows]
-        return [Pose2D(float(p.position[0]), float(p.position[1]), _yaw(p)) for p in poses]
+        return [self._floor_pose(r["P"]) for r in rows]
 
     def face_targets(self, recent: int = 12, ranked: int = 3) -> list[tuple[np.ndarray, ...]]:
         """Faces worth seeing whole, each as world corners (4, 3) of its alternatives, the
@@ -333,20 +336,11 @@ class Belief:
     def disambiguations(self) -> list[queries.Disambiguation]:
         """The faces to look at next, the best first, over the target candidates in all
         scenes."""
-        targets = sorted(
-            {
-                r["O"]
-                for r in self.kb.ask("scene_object(_, O), object_shape(O, %p)", self.target_iri)
-            }
+        rows = self.kb.ask(
+            "setof(O, S^scene_object(S, O), Os), member(O, Os), object_shape(O, Sh)"
         )
+        targets = sorted(r["O"] for r in rows if r["Sh"] == self.target_iri)
         if not targets:
             return []
-        distractors = sorted(
-            {
-                r["O"]
-                for r in self.kb.ask(
-                    "scene_object(_, O), object_shape(O, S), S \\== %p", self.target_iri
-                )
-            }
-        )
+        distractors = sorted(r["O"] for r in rows if r["Sh"] != self.target_iri)
         return queries.disambiguating_faces(self.kb, targets, distractors)

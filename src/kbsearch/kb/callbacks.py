@@ -19,7 +19,6 @@ from pyswip.easy import Atom
 
 from kbsearch.collision import ShapeCollider, shape_columns
 from kbsearch.geometry import Pose, quaternion_to_matrix, rigid_fit
-from kbsearch.mapping import OCCUPIED
 from kbsearch.robot import DEFAULT_ROBOT, Intrinsics
 from kbsearch.shapes import Shape
 from kbsearch.tolerances import KB
@@ -103,7 +102,7 @@ def make_callbacks(current: Callable[[], GeometryContext]) -> dict:
             names.append((_text(obj), s))
         occluders = None
         if context.voxels is not None:
-            occluders = context.voxels.voxel_centres(context.voxels.states() == OCCUPIED)
+            occluders = context.voxels.occupied_centres()
         seen = predicted_faces(camera, context.intrinsics, posed, occluders)
         faces_out.unify([[Atom(names[i][0]), Atom(names[i][1].faces[j].iri)] for i, j in seen])
         return True

@@ -56,6 +56,7 @@ class VoxelMap:
         self.travelled = np.zeros(self.shape[:2], bool)  # floor the robot's centre crossed
         self.pixel_step, self.min_range, self.max_range = pixel_step, min_range, max_range
         self._read: dict[str, np.ndarray] = {}  # what was read of the map since it changed
+        self._stamp = np.zeros(self.hits.size, np.int32)  # scratch of _add, one per voxel
 
     # ---- integration -----------------------------------------------------------------
 
@@ -102,16 +103,19 @@ class VoxelMap:
 
     def _add(self, counts: np.ndarray, points: np.ndarray) -> None:
         """Count each voxel that ``points`` fall in once (one count per voxel per frame)."""
-        index = (points * (1.0 / self.resolution)).astype(np.int32)
-        inside = ((points >= 0) & (index < np.array(self.shape, np.int32))).all(axis=1)
-        index = index[inside]
+        x, y, z = (points * (1.0 / self.resolution)).astype(np.int32).T.copy()
+        p = points.T  # by coordinate: a test along the short axis of (N, 3) is slow
         nx, ny, nz = self.shape
-        flat = (index[:, 0] * ny + index[:, 1]) * nz + index[:, 2]
-        touched = np.zeros(counts.size, bool)
-        touched[flat] = True
+        inside = (p[0] >= 0) & (p[1] >= 0) & (p[2] >= 0) & (x < nx) & (y < ny) & (z < nz)
+        flat = ((x * ny + y) * nz + z)[inside]
+        # Each voxel once: of the points in one voxel, the one whose number is written
+        # last (no pass over the whole map, as a mask of it would take).
+        order = np.arange(len(flat), dtype=np.int32)
+        self._stamp[flat] = order
+        once = flat[self._stamp[flat] == order]
         view = counts.reshape(-1)
-        view[touched] = np.minimum(
-            view[touched].astype(np.uint32) + 1, np.iinfo(np.uint16).max
+        view[once] = np.minimum(
+            view[once].astype(np.uint32) + 1, np.iinfo(np.uint16).max
         ).astype(np.uint16)
 
     def mark_obstacle(self, x: float, y: float, radius: float = 0.12, top: float = 0.4) -> None:
@@ -191,6 +195,11 @@ class VoxelMap:
         return MapCounts(
             int((s == UNKNOWN).sum()), int((s == FREE).sum()), int((s == OCCUPIED).sum())
         )
+
+    def occupied_centres(self) -> np.ndarray:
+        """World centres (N, 3) of the occupied voxels (read-only): the occluders of the
+        KB's and the planner's z-buffers."""
+        return self._kept("occupied_centres", lambda: self.voxel_centres(self._occupied()))
 
     def voxel_centres(self, mask: np.ndarray) -> np.ndarray:
         """World centres (N, 3) of the voxels where ``mask`` is true."""

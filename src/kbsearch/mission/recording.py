@@ -45,7 +45,6 @@ from PIL import Image
 
 from kbsearch.errors import KbsearchError
 from kbsearch.geometry import Pose2D, matrix_to_quaternion, pose_from_2d
-from kbsearch.mapping.voxels import OCCUPIED
 from kbsearch.search.actions import Navigate, ObserveFace, action_named
 
 FILE = "mission.mcap"
@@ -230,7 +229,7 @@ class Recording:
         )
 
     def _voxels(self, stamp, voxels) -> fm.PointCloud:
-        points = voxels.voxel_centres(voxels.states() == OCCUPIED).astype(np.float32)
+        points = voxels.occupied_centres().astype(np.float32)
         return fm.PointCloud(
             timestamp=stamp,
             frame_id=WORLD_FRAME,

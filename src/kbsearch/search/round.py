@@ -24,7 +24,7 @@ from kbsearch.contingent.translation import Translation, translate
 from kbsearch.files import write_text_atomically
 from kbsearch.geometry import Pose2D
 from kbsearch.kb import Compound, PlString
-from kbsearch.mapping import OCCUPIED, VoxelMap
+from kbsearch.mapping import VoxelMap
 from kbsearch.resources import pddl_dir
 from kbsearch.robot import Intrinsics, RobotSpec
 from kbsearch.search.actions import Locate, Navigate, ObserveFace, SenseViewCone, action_named
@@ -76,7 +76,7 @@ def search_problem(
         voxels.resolution,
         intrinsics,
         spec,
-        occluders=voxels.voxel_centres(voxels.states() == OCCUPIED),
+        occluders=voxels.occupied_centres(),
         first=first,
         target=target,
         chances=chances,
