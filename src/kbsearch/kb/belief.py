@@ -201,9 +201,7 @@ class Belief:
                 "object_shape(O, Sh), object_pose(O, P)"
             )
         }
-        return [
-            sorted(placed[o] for o in r["Os"]) for r in sorted(members, key=lambda r: r["S"])
-        ]
+        return [sorted(placed[o] for o in r["Os"]) for r in sorted(members, key=lambda r: r["S"])]
 
     @staticmethod
     def _floor_pose(term) -> Pose2D:
@@ -336,9 +334,7 @@ class Belief:
     def disambiguations(self) -> list[queries.Disambiguation]:
         """The faces to look at next, the best first, over the target candidates in all
         scenes."""
-        rows = self.kb.ask(
-            "setof(O, S^scene_object(S, O), Os), member(O, Os), object_shape(O, Sh)"
-        )
+        rows = self.kb.ask("setof(O, S^scene_object(S, O), Os), member(O, Os), object_shape(O, Sh)")
         targets = sorted(r["O"] for r in rows if r["Sh"] == self.target_iri)
         if not targets:
             return []
