@@ -230,11 +230,11 @@ def test_the_problem_file_reads_back_as_the_problem_the_planner_was_given(tmp_pa
 
 def test_the_cheap_tests_first_never_drop_what_the_exact_ones_keep():
     """The boxes near a cone hold every cone point any box holds, and the many-poses test
-    of a face is False only where the exact one is: they make rounds fast, not different."""
+    of a face agrees with the test of each pose: they make rounds fast, not different."""
     from kbsearch.geometry import pose_from_2d
     from kbsearch.search.inspection import InspectionSettings, cone_points, cone_rays
     from kbsearch.shapes import boxes_near, inside_boxes, posed_boxes
-    from kbsearch.visibility import may_see_whole
+    from kbsearch.visibility import sees_whole_from
 
     rng = np.random.default_rng(3)
     library = queries.shape_library(KnowledgeBase())
@@ -258,11 +258,11 @@ def test_the_cheap_tests_first_never_drop_what_the_exact_ones_keep():
     assert some > 0
     xy = rng.uniform(2.0, 9.0, (4000, 2))
     yaws = np.arctan2(3.5 - xy[:, 1], 6.0 - xy[:, 0]) + rng.normal(0, 0.3, len(xy))
-    maybe = may_see_whole(xy, yaws, FACE, DEFAULT_ROBOT)
+    many = sees_whole_from(xy, yaws, FACE, DEFAULT_ROBOT)
     poses = [Pose2D(*p, t) for p, t in zip(xy, yaws, strict=True)]
-    exact = np.array([sees_whole(pose, FACE, DEFAULT_ROBOT) for pose in poses])
-    assert exact.any() and not (exact & ~maybe).any()
-    assert (~maybe).sum() > len(xy) / 4  # it does rule poses out
+    each = np.array([sees_whole(pose, FACE, DEFAULT_ROBOT) for pose in poses])
+    assert np.array_equal(many, each)
+    assert many.any() and (~many).sum() > len(xy) / 4  # it does rule poses out
 
 
 def test_by_the_belief_a_look_weighs_what_it_settles_of_the_targets_place():

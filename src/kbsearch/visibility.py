@@ -177,18 +177,22 @@ def clear_views(
     origin, u, v = corners[0], corners[1] - corners[0], corners[3] - corners[0]
     normal = np.cross(u, v)
     normal /= np.linalg.norm(normal)
-    rays, owners = [], []  # every pose's samples at once: is any of them blocked?
-    for i, (x, y) in enumerate(xy):
-        eye = np.array([x, y, spec.camera_height])
-        for target in np.vstack([corners, corners.mean(axis=0)]):
-            n = int(float(np.linalg.norm(target - eye)) / (resolution / 2))
-            if n >= 2:
-                rays.append(eye + np.outer(np.linspace(0.0, 1.0, n), target - eye))
-                owners.append(np.full(n, i))
-    if not rays:
+    # Every pose's rays to the corners and the centre, sampled every half voxel, at once:
+    # is any sample blocked?
+    eyes = np.column_stack([xy, np.full(len(xy), spec.camera_height)])
+    targets = np.vstack([corners, corners.mean(axis=0)])
+    span = (targets[None] - eyes[:, None]).reshape(-1, 3)  # (pose, target) pairs
+    counts = (np.sqrt(np.einsum("ij,ij->i", span, span)) / (resolution / 2)).astype(int)
+    counts[counts < 2] = 0
+    if not counts.any():
         return clear
-    index = (np.concatenate(rays) / resolution).astype(int)
-    owner = np.concatenate(owners)
+    pair = np.repeat(np.arange(len(span)), counts)
+    step = np.arange(len(pair)) - np.repeat(np.cumsum(counts) - counts, counts)
+    t = step * (1.0 / np.maximum(counts[pair] - 1, 1))  # np.linspace(0, 1, n) of each ray
+    t[np.cumsum(counts)[counts > 0] - 1] = 1.0
+    samples = eyes[pair // len(targets)] + t[:, None] * span[pair]
+    index = (samples / resolution).astype(int)
+    owner = pair // len(targets)
     # Layer 0 is the floor, which rays to a face's lower corners graze.
     kept = ((index >= 0) & (index < occupied.shape)).all(axis=1) & (index[:, 2] > 0)
     index, owner = index[kept], owner[kept]
@@ -221,27 +225,34 @@ def _half_angles(spec: RobotSpec, margin_deg: float) -> tuple[float, float]:
     return half_h, half_v
 
 
-def may_see_whole(xy: np.ndarray, yaws: np.ndarray, corners: np.ndarray, spec: RobotSpec):
-    """(N,) False where a camera at floor point ``xy[i]`` facing ``yaws[i]`` cannot see the
-    face whole by :func:`sees_whole`'s tests (each with a hair's slack, so never False
-    where it can): a test of many poses at once, before the exact one."""
-    slack = 1e-9
+def sees_whole_from(
+    xy: np.ndarray,
+    yaws: np.ndarray,
+    corners: np.ndarray,
+    spec: RobotSpec,
+    margin_deg: float = SEES_WHOLE_MARGIN_DEG,
+    max_angle_deg: float = SEES_WHOLE_MAX_ANGLE_DEG,
+) -> np.ndarray:
+    """(N,) whether a camera at floor point ``xy[i]`` facing ``yaws[i]`` would see the face
+    with these world corners whole: every corner at least 0.9 m ahead and in range, inside
+    the field of view less ``margin_deg``, and the face turned at most ``max_angle_deg``
+    from the camera."""
     eye = np.column_stack([xy, np.full(len(xy), spec.camera_height)])
     rel = corners[None] - eye[:, None]  # (N, 4, 3)
     c, s = np.cos(yaws)[:, None], np.sin(yaws)[:, None]
     forward = rel[..., 0] * c + rel[..., 1] * s
     left = -rel[..., 0] * s + rel[..., 1] * c
-    half_h, half_v = _half_angles(spec, SEES_WHOLE_MARGIN_DEG)
+    half_h, half_v = _half_angles(spec, margin_deg)
     normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])
     view = eye - corners.mean(axis=0)
-    facing = view @ normal >= np.cos(np.radians(SEES_WHOLE_MAX_ANGLE_DEG)) * np.linalg.norm(
+    facing = view @ normal >= np.cos(np.radians(max_angle_deg)) * np.linalg.norm(
         normal
-    ) * np.linalg.norm(view, axis=1) - slack * (1 + np.linalg.norm(view, axis=1))
+    ) * np.linalg.norm(view, axis=1)
     return (
-        (forward >= 0.9 - slack).all(axis=1)
-        & (np.linalg.norm(rel, axis=2) <= spec.max_range - 0.6 + slack).all(axis=1)
-        & (np.abs(np.arctan2(left, forward)) <= half_h + slack).all(axis=1)
-        & (np.abs(np.arctan2(rel[..., 2], forward)) <= half_v + slack).all(axis=1)
+        (forward >= 0.9).all(axis=1)
+        & (np.linalg.norm(rel, axis=2) <= spec.max_range - 0.6).all(axis=1)
+        & (np.abs(np.arctan2(left, forward)) <= half_h).all(axis=1)
+        & (np.abs(np.arctan2(rel[..., 2], forward)) <= half_v).all(axis=1)
         & facing
     )
 
@@ -253,21 +264,7 @@ def sees_whole(
     margin_deg: float = SEES_WHOLE_MARGIN_DEG,
     max_angle_deg: float = SEES_WHOLE_MAX_ANGLE_DEG,
 ) -> bool:
-    """Whether a camera at ``pose`` would see the face with these world corners whole."""
-    eye = np.array([pose.x, pose.y, spec.camera_height])
-    rel = corners - eye
-    c, s = np.cos(pose.yaw), np.sin(pose.yaw)
-    forward = rel[:, 0] * c + rel[:, 1] * s
-    left = -rel[:, 0] * s + rel[:, 1] * c
-    if (forward < 0.9).any() or (np.linalg.norm(rel, axis=1) > spec.max_range - 0.6).any():
-        return False
-    half_h, half_v = _half_angles(spec, margin_deg)
-    if (np.abs(np.arctan2(left, forward)) > half_h).any() or (
-        np.abs(np.arctan2(rel[:, 2], forward)) > half_v
-    ).any():
-        return False
-    normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])
-    view = eye - corners.mean(axis=0)
-    return float(np.dot(normal, view)) >= np.cos(np.radians(max_angle_deg)) * np.linalg.norm(
-        normal
-    ) * np.linalg.norm(view)
+    """Whether a camera at ``pose`` would see the face with these world corners whole
+    (:func:`sees_whole_from` one pose)."""
+    xy, yaw = np.array([[pose.x, pose.y]]), np.array([pose.yaw])
+    return bool(sees_whole_from(xy, yaw, corners, spec, margin_deg, max_angle_deg)[0])

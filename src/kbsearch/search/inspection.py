@@ -29,7 +29,7 @@ from kbsearch.grid import cell_centre, reachable_cells, with_way_out
 from kbsearch.mapping import OCCUPIED, UNKNOWN, VoxelMap
 from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
 from kbsearch.shapes import Shape, boxes_near, inside_boxes, posed_boxes
-from kbsearch.visibility import clear_views, may_see_whole, sees_whole
+from kbsearch.visibility import clear_views, sees_whole_from
 
 
 @dataclass(frozen=True)
@@ -144,11 +144,7 @@ def weigh(
 def _seen_whole(xy: np.ndarray, yaws, corners, spec: RobotSpec, occupied, resolution: float):
     """Which of the poses (floor points ``xy``, headings ``yaws``) see the target face
     whole, with nothing between: their indices."""
-    maybe = np.flatnonzero(may_see_whole(xy, yaws, corners, spec))
-    whole = np.array(
-        [i for i in maybe if sees_whole(Pose2D(*map(float, xy[i]), float(yaws[i])), corners, spec)],
-        int,
-    )
+    whole = np.flatnonzero(sees_whole_from(xy, yaws, corners, spec))
     return whole[clear_views(xy[whole], corners, spec, occupied, resolution)]
 
 
