@@ -104,7 +104,24 @@ def weigh(
     structure: np.ndarray | None = None,
     places: TargetPlaces | None = None,
 ) -> float:
-    """The weight of one candidate's view cone, without the target faces it sees.
+    """The weight of one candidate's view cone (:func:`weigh_all` of one pose)."""
+    return float(
+        weigh_all([pose], voxels, boxes, rays, ranges, spec, settings, structure, places)[0]
+    )
+
+
+def weigh_all(
+    poses: list[Pose2D],
+    voxels: VoxelMap,
+    boxes,
+    rays,
+    ranges,
+    spec: RobotSpec,
+    settings: InspectionSettings,
+    structure: np.ndarray | None = None,
+    places: TargetPlaces | None = None,
+) -> np.ndarray:
+    """(N,) the weight of each candidate's view cone, without the target faces it sees.
 
     Args:
         boxes: the :func:`object_boxes` of the objects the KB holds.
@@ -112,32 +129,38 @@ def weigh(
         places: weigh the probability of the target's place on the floor the cone sees
             instead of its voxels.
     """
-    points = cone_points(pose, rays, ranges, spec.camera_height)
-    shape = points.shape
+    points = np.stack([cone_points(p, rays, ranges, spec.camera_height) for p in poses])
     flat = points.reshape(-1, 3)
-    states = voxels.state_at(flat).reshape(shape[:2])
+    states = voxels.state_at(flat).reshape(points.shape[:3])
+    occupied = states == OCCUPIED
     # A ray ends at its first occupied voxel.
-    blocked = np.cumsum(states == OCCUPIED, axis=1)
-    visible = (blocked == 0) | ((blocked == 1) & (states == OCCUPIED))
+    blocked = np.cumsum(occupied, axis=2)
+    visible = (blocked == 0) | ((blocked == 1) & occupied)
     # Nothing outside the mapped AoI is worth looking at: beyond its walls is no search area.
-    visible &= voxels.contains(flat).reshape(shape[:2])
+    visible &= voxels.contains(flat).reshape(points.shape[:3])
     if places is not None:
-        low = flat[visible.ravel() & (flat[:, 2] < places.top)]
-        cells = np.unique(np.floor(low[:, :2] / voxels.resolution).astype(np.int64), axis=0)
-        return float(places.density[tuple(cells.T)].sum())
-    weight = settings.unknown_weight * float((visible & (states == UNKNOWN)).sum())
+        # Each cone's floor cells seen below the target's top, each once, in order.
+        low = visible & (points[..., 2] < places.top)
+        cells = np.floor(points[..., :2] / voxels.resolution).astype(np.int64)
+        key = cells[..., 0] * places.density.shape[1] + cells[..., 1]
+        density = places.density.ravel()
+        return np.array(
+            [density[np.unique(k[seen])].sum() for k, seen in zip(key, low, strict=True)]
+        )
+    weight = settings.unknown_weight * (visible & (states == UNKNOWN)).sum(axis=(1, 2))
     if structure is not None:  # occupied columns taller than any shape are walls, containers
         ix = np.clip((flat[:, 0] / voxels.resolution).astype(int), 0, structure.shape[0] - 1)
         iy = np.clip((flat[:, 1] / voxels.resolution).astype(int), 0, structure.shape[1] - 1)
-        candidate = ~structure[ix, iy].reshape(shape[:2])
+        candidate = ~structure[ix, iy].reshape(points.shape[:3])
     else:
         candidate = True
-    weight += settings.occupied_weight * float((visible & (states == OCCUPIED) & candidate).sum())
-    if boxes:  # only the boxes the cone can reach, and only at the points it sees
-        eye = np.array([pose.x, pose.y, spec.camera_height])
-        near = boxes_near(boxes, eye, float(ranges[-1]))
-        inside = inside_boxes(flat[visible.ravel()], near)
-        weight += settings.known_object_weight * float(inside.sum())
+    weight = weight + settings.occupied_weight * (visible & occupied & candidate).sum(axis=(1, 2))
+    if boxes:  # only the boxes each cone can reach, and only at the points it sees
+        for n, pose in enumerate(poses):
+            eye = np.array([pose.x, pose.y, spec.camera_height])
+            near = boxes_near(boxes, eye, float(ranges[-1]))
+            inside = inside_boxes(points[n][visible[n]], near)
+            weight[n] += settings.known_object_weight * float(inside.sum())
     return weight
 
 
@@ -248,11 +271,8 @@ def inspection_points(
         top = int(np.ceil(settings.structure_height / voxels.resolution))
         structure = occupied[:, :, top:].any(axis=2)
         boxes = object_boxes(objects)
-        weights = np.array(
-            [
-                weigh(p, voxels, boxes, rays, ranges, spec, settings, structure, places)
-                for p in candidates
-            ]
+        weights = weigh_all(
+            candidates, voxels, boxes, rays, ranges, spec, settings, structure, places
         )
         telling: list[set[int]] = [set() for _ in candidates]
         for k, corners in enumerate(faces):
