@@ -66,8 +66,8 @@ def predicted_faces(
         # Only what lies within reach of a face that may be predicted can hide it: a face
         # is whole within max_range, and an occluder half a metre farther along the same
         # pixel's ray has the greater depth.
-        near = np.einsum("ij,ij->i", occluders - camera.position, occluders - camera.position)
-        occluders = occluders[near <= (s.max_range + 0.5) ** 2]
+        off = occluders - camera.position
+        occluders = occluders[np.einsum("ij,ij->i", off, off) <= (s.max_range + 0.5) ** 2]
         # An object's own occupied voxels must not hide its faces.
         occluders = occluders[~inside_boxes(occluders, posed_boxes(objects, s.own_voxels))]
         uv, z = _project(occluders, world_to_cam, k)

@@ -114,9 +114,8 @@ class VoxelMap:
         self._stamp[flat] = order
         once = flat[self._stamp[flat] == order]
         view = counts.reshape(-1)
-        view[once] = np.minimum(view[once].astype(np.uint32) + 1, np.iinfo(np.uint16).max).astype(
-            np.uint16
-        )
+        bumped = view[once].astype(np.uint32) + 1
+        view[once] = np.minimum(bumped, np.iinfo(np.uint16).max).astype(np.uint16)
 
     def mark_obstacle(self, x: float, y: float, radius: float = 0.12, top: float = 0.4) -> None:
         """Mark a low column at (x, y) occupied: what a bumper felt, below the camera's
