@@ -91,13 +91,13 @@ class VoxelMap:
         n = int(np.ceil(travel.max() / (0.75 * self.resolution))) if len(travel) else 0
         if n:
             t = ((np.arange(n) + 0.5) / n).astype(np.float32)
-            samples = (
-                origin.astype(np.float32)
-                + (directions * length[:, None]).astype(np.float32)[:, None, :] * t[None, :, None]
-            )
+            start = origin.astype(np.float32)
+            span = (directions * length[:, None]).astype(np.float32)
             before = (travel[:, None] * t[None, :]) < (travel[:, None] - self.resolution)
-            self._add(self.passes, samples[before & hit[:, None]])
-            self._add(self.blind, samples[before & ~(hit | near | near_column)[:, None]])
+            # only the samples counted, each (ray, step) the point it would be of all of them
+            for counts, counted in ((self.passes, hit), (self.blind, ~(hit | near | near_column))):
+                ray, step = np.nonzero(before & counted[:, None])
+                self._add(counts, start + span[ray] * t[step][:, None])
         self._add(self.hits, ends[hit])
         self._read.clear()
 
