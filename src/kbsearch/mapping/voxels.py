@@ -127,7 +127,7 @@ class VoxelMap:
         grid = np.stack(np.meshgrid(xs, ys, zs, indexing="ij"), axis=-1).reshape(-1, 3)
         grid = grid[np.hypot(grid[:, 0] - x, grid[:, 1] - y) <= radius]
         index = (grid / self.resolution).astype(np.int32)
-        index = index[((index >= 0) & (index < np.array(self.shape))).all(axis=1)]
+        index = index[self._inside(index)]
         self.felt[tuple(index.T)] = True
         self._read.clear()
 
@@ -206,8 +206,15 @@ class VoxelMap:
 
     def contains(self, points: np.ndarray) -> np.ndarray:
         """(N,) bool: whether each (N, 3) point lies inside the mapped box."""
-        index = np.floor(np.asarray(points) / self.resolution).astype(np.int64)
-        return ((index >= 0) & (index < self.shape)).all(axis=1)
+        return self._inside(self._index(points))
+
+    def _index(self, points: np.ndarray) -> np.ndarray:
+        return np.floor(np.asarray(points) / self.resolution).astype(np.int64)
+
+    def _inside(self, index: np.ndarray) -> np.ndarray:
+        x, y, z = index.T.copy()  # by coordinate: a test along the short axis is slow
+        nx, ny, nz = self.shape
+        return (x >= 0) & (y >= 0) & (z >= 0) & (x < nx) & (y < ny) & (z < nz)
 
     def free_share(self, boxes, rotation: np.ndarray, position: np.ndarray) -> float:
         """The share of the voxels wholly inside the posed boxes that the map holds free.
@@ -238,15 +245,15 @@ class VoxelMap:
             index = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
             local = ((index + 0.5) * r - middle) @ rotation
             index = index[(np.abs(local) <= inner).all(axis=1)]
-            index = index[((index >= 0) & (index < self.shape)).all(axis=1)]
+            index = index[self._inside(index)]
             states.append(seen_free[tuple(index.T)])
         states = np.concatenate(states) if states else np.array([], bool)
         return float(np.mean(states)) if len(states) else 0.0
 
     def state_at(self, points: np.ndarray) -> np.ndarray:
         """The state of the voxel of each (N, 3) point; UNKNOWN outside the map."""
-        index = np.floor(np.asarray(points) / self.resolution).astype(np.int64)
-        inside = self.contains(points)
+        index = self._index(points)
+        inside = self._inside(index)
         out = np.full(len(index), UNKNOWN, np.uint8)
         out[inside] = self.states()[tuple(index[inside].T)]
         return out
