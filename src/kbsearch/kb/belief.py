@@ -316,19 +316,22 @@ class Belief:
         """Where the target may be, each place with its probability: the candidates, the
         heaviest first, then the unexplored regions (``target_hypothesis/3``); the
         regions are as :meth:`update_unexplored` last told them."""
+        weighed = self.kb.ask_one("findall(H-W, target_hypothesis(%p, H, W), Hs)", self.target_iri)[
+            "Hs"
+        ]  # one query: the weights are worked out over every scene
+        regions = {r["R"]: r for r in self.kb.ask("unexplored_region(R, [X, Y], A)")}
         out = []
-        for r in self.kb.ask("target_hypothesis(%p, at(P), W)", self.target_iri):
-            pose = queries.term_pose(r["P"])
-            x, y = (float(v) for v in pose.position[:2])
-            out.append(TargetHypothesis("candidate", x, y, float(r["W"]), yaw=_yaw(pose)))
-        rows = self.kb.ask(
-            "target_hypothesis(%p, unexplored(R), W), unexplored_region(R, [X, Y], A)",
-            self.target_iri,
-        )
-        out += [
-            TargetHypothesis("unexplored", float(r["X"]), float(r["Y"]), float(r["W"]), area=r["A"])
-            for r in rows
-        ]
+        for where, weight in (pair.args for pair in weighed):
+            if where.name == "at":
+                pose = self._floor_pose(where.args[0])
+                out.append(TargetHypothesis("candidate", pose.x, pose.y, float(weight), pose.yaw))
+            else:
+                r = regions[where.args[0]]
+                out.append(
+                    TargetHypothesis(
+                        "unexplored", float(r["X"]), float(r["Y"]), float(weight), area=r["A"]
+                    )
+                )
         return out
 
     def disambiguations(self) -> list[queries.Disambiguation]:
