@@ -121,7 +121,7 @@ def test_waypoints_beside_an_object_that_closes_the_way_keep_the_point():
 def test_points_look_away_from_known_objects():
     """A view cone onto an object the KB already holds weighs less than the same view of
     space not yet explained."""
-    from kbsearch.search.inspection import InspectionSettings, cone_rays, object_boxes, weigh
+    from kbsearch.search.inspection import InspectionSettings, cone_rays, object_boxes, weigh_all
 
     voxels = VoxelMap((9.0, 7.0))
     library = queries.shape_library(KnowledgeBase())
@@ -129,10 +129,11 @@ def test_points_look_away_from_known_objects():
     settings = InspectionSettings()
     rays, ranges = cone_rays(DEFAULT_ROBOT, settings)
     facing = Pose2D(1.0, 1.0, 0.0)
-    args = (voxels, rays, ranges, DEFAULT_ROBOT, settings)
-    assert weigh(facing, voxels, crate, *args[1:]) < weigh(facing, voxels, (), *args[1:])
     away = Pose2D(1.0, 1.0, np.pi / 2)  # the crate is out of this cone: no difference
-    assert weigh(away, voxels, crate, *args[1:]) == weigh(away, voxels, (), *args[1:])
+    args = (rays, ranges, DEFAULT_ROBOT, settings)
+    near, apart = weigh_all([facing, away], voxels, crate, *args)
+    assert near < weigh_all([facing], voxels, (), *args)[0]
+    assert apart == weigh_all([away], voxels, (), *args)[0]
 
 
 def test_a_robot_pressed_against_an_object_may_leave_it():

@@ -93,23 +93,6 @@ def object_boxes(objects: list[tuple[Shape, Pose]]) -> tuple:
     return posed_boxes(objects, grow=0.05)
 
 
-def weigh(
-    pose: Pose2D,
-    voxels: VoxelMap,
-    boxes,
-    rays,
-    ranges,
-    spec: RobotSpec,
-    settings: InspectionSettings,
-    structure: np.ndarray | None = None,
-    places: TargetPlaces | None = None,
-) -> float:
-    """The weight of one candidate's view cone (:func:`weigh_all` of one pose)."""
-    return float(
-        weigh_all([pose], voxels, boxes, rays, ranges, spec, settings, structure, places)[0]
-    )
-
-
 def weigh_all(
     poses: list[Pose2D],
     voxels: VoxelMap,
