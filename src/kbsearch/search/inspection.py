@@ -89,7 +89,7 @@ def cone_points(pose: Pose2D, rays, ranges, camera_height: float) -> np.ndarray:
 
 
 def object_boxes(objects: list[tuple[Shape, Pose]]) -> tuple:
-    """The boxes of the objects the KB holds, grown by 5 cm, for :func:`weigh`."""
+    """The boxes of the objects the KB holds, grown by 5 cm, for :func:`weigh_all`."""
     return posed_boxes(objects, grow=0.05)
 
 
