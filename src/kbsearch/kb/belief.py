@@ -316,9 +316,8 @@ class Belief:
         """Where the target may be, each place with its probability: the candidates, the
         heaviest first, then the unexplored regions (``target_hypothesis/3``); the
         regions are as :meth:`update_unexplored` last told them."""
-        weighed = self.kb.ask_one("findall(H-W, target_hypothesis(%p, H, W), Hs)", self.target_iri)[
-            "Hs"
-        ]  # one query: the weights are worked out over every scene
+        query = "findall(H-W, target_hypothesis(%p, H, W), Hs)"  # the scenes gone over once
+        weighed = self.kb.ask_one(query, self.target_iri)["Hs"]
         regions = {r["R"]: r for r in self.kb.ask("unexplored_region(R, [X, Y], A)")}
         out = []
         for where, weight in (pair.args for pair in weighed):

@@ -130,14 +130,18 @@ def weigh_all(
         return np.array(
             [density[np.unique(k[seen])].sum() for k, seen in zip(key, low, strict=True)]
         )
-    weight = settings.unknown_weight * (visible & (states == UNKNOWN)).sum(axis=(1, 2))
+
+    def count(seen):
+        return seen.sum(axis=(1, 2)).astype(float)
+
+    weight = settings.unknown_weight * count(visible & (states == UNKNOWN))
     if structure is not None:  # occupied columns taller than any shape are walls, containers
         ix = np.clip((flat[:, 0] / voxels.resolution).astype(int), 0, structure.shape[0] - 1)
         iy = np.clip((flat[:, 1] / voxels.resolution).astype(int), 0, structure.shape[1] - 1)
         candidate = ~structure[ix, iy].reshape(points.shape[:3])
     else:
         candidate = True
-    weight = weight + settings.occupied_weight * (visible & occupied & candidate).sum(axis=(1, 2))
+    weight += settings.occupied_weight * count(visible & occupied & candidate)
     if boxes:  # only the boxes each cone can reach, and only at the points it sees
         for n, pose in enumerate(poses):
             eye = np.array([pose.x, pose.y, spec.camera_height])
