@@ -105,3 +105,12 @@ def test_queries_from_threads_are_serialised(kb):
 def test_syntax_error_in_goal(kb):
     with pytest.raises(KbError, match="syntax_error"):
         kb.ask("foo(")
+
+
+def test_a_reset_numbers_new_individuals_as_a_fresh_kb_does(kb):
+    """Scenes and faces are ordered by IRI: a mission after another in the same process
+    (a bench's worker) is the same mission only if the numbering starts again."""
+    kb.reset()
+    first = [kb.tell("kb_new_individual(kbs:'Scene', S)")["S"] for _ in range(3)]
+    kb.reset()
+    assert [kb.tell("kb_new_individual(kbs:'Scene', S)")["S"] for _ in range(3)] == first

@@ -80,11 +80,15 @@ kb_abox_graph(kbsearch_abox).
 %!  kb_reset_abox is det.
 %
 %   Remove every triple that is not in a base graph: the mission's
-%   instances and any shapes a scenario added.
+%   instances and any shapes a scenario added. The numbering of new
+%   individuals starts again, as in a fresh process: scenes and faces are
+%   ordered by IRI, so a mission after another in the same process would
+%   otherwise not be the same mission.
 
 kb_reset_abox :-
     forall(( rdf_graph(Graph), \+ base_graph(Graph) ),
-           rdf_unload_graph(Graph)).
+           rdf_unload_graph(Graph)),
+    flag(kb_individual, _, 0).
 
 %!  kb_new_individual(+Class, -Individual) is det.
 %
