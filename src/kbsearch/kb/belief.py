@@ -50,9 +50,11 @@ class TargetHypothesis:
     area: float | None = None  # an unexplored region's floor where the target fits (m^2)
 
 
-def _yaw(pose: Pose) -> float:
+def _floor_pose(term) -> Pose2D:
+    """The floor pose of a KB pose term: its x, y and the yaw of its quaternion."""
+    pose = queries.term_pose(term)
     w, _, _, z = pose.quaternion
-    return float(2 * np.arctan2(z, w))
+    return Pose2D(float(pose.position[0]), float(pose.position[1]), float(2 * np.arctan2(z, w)))
 
 
 class Belief:
@@ -195,18 +197,13 @@ class Belief:
         each object's pose once (scenes share most of their objects)."""
         members = self.kb.ask("is_scene(S), scene_objects(S, Os)")
         placed = {
-            r["O"]: (self.names[r["Sh"]], self._floor_pose(r["P"]))
+            r["O"]: (self.names[r["Sh"]], _floor_pose(r["P"]))
             for r in self.kb.ask(
                 "setof(O, S^scene_object(S, O), Os), member(O, Os), "
                 "object_shape(O, Sh), object_pose(O, P)"
             )
         }
         return [sorted(placed[o] for o in r["Os"]) for r in sorted(members, key=lambda r: r["S"])]
-
-    @staticmethod
-    def _floor_pose(term) -> Pose2D:
-        pose = queries.term_pose(term)
-        return Pose2D(float(pose.position[0]), float(pose.position[1]), _yaw(pose))
 
     def exact(self) -> bool:
         """Whether no scene was dropped by the cap."""
@@ -220,7 +217,7 @@ class Belief:
         either the cap has dropped none or the faces seen near the place allow no world
         without the target there; else None."""
         row = self.kb.ask_one("target_located(%p, P)", self.target_iri)
-        return None if row is None else self._floor_pose(row["P"])
+        return None if row is None else _floor_pose(row["P"])
 
     def target_candidates(self) -> list[Pose2D]:
         """Where the target may be: the floor pose of each object of its shape in a scene,
@@ -230,7 +227,7 @@ class Belief:
             "list_to_set(Os0, Os), member(O, Os), object_pose(O, P)",
             self.target_iri,
         )
-        return [self._floor_pose(r["P"]) for r in rows]
+        return [_floor_pose(r["P"]) for r in rows]
 
     def face_targets(self, recent: int = 12, ranked: int = 3) -> list[tuple[np.ndarray, ...]]:
         """Faces worth seeing whole, each as world corners (4, 3) of its alternatives, the
@@ -259,8 +256,8 @@ class Belief:
                 shapes = sum(row["C"] in c for c in colours)
                 weights.append(unseen * row["S"] / shapes if row["C"] in mine else 0.0)
                 continue
-            pose = queries.term_pose(self.kb.ask_one("object_pose(%p, P)", obj)["P"])
-            x, y, yaw = float(pose.position[0]), float(pose.position[1]), _yaw(pose)
+            at = _floor_pose(self.kb.ask_one("object_pose(%p, P)", obj)["P"])
+            x, y, yaw = at.x, at.y, at.yaw
             weights.append(
                 sum(
                     h.weight
@@ -322,7 +319,7 @@ class Belief:
         out = []
         for where, weight in (pair.args for pair in weighed):
             if where.name == "at":
-                pose = self._floor_pose(where.args[0])
+                pose = _floor_pose(where.args[0])
                 out.append(TargetHypothesis("candidate", pose.x, pose.y, float(weight), pose.yaw))
             else:
                 r = regions[where.args[0]]
