@@ -370,7 +370,8 @@ def test_while_the_cap_has_dropped_scenes_only_faces_that_tell_the_target_apart_
     belief is no longer exact and the faces near it allow the twins as well, so the
     mission goes on; so it does after the right side, which TwinBlueFront shares too. The
     red front then leaves no world without the target there: it is located, though the
-    cap has dropped scenes."""
+    cap has dropped scenes. With room for all, the three sides leave one scene, exact,
+    and the target is located."""
     from kbsearch.kb.belief import Belief
     from kbsearch.mission.context import MissionOver
     from kbsearch.observations import ObservedFace
@@ -399,6 +400,14 @@ def test_while_the_cap_has_dropped_scenes_only_faces_that_tell_the_target_apart_
             assert ctx.outcome is None
         belief.add_view([side(old.library, "front")], camera)
         assert not belief.exact()
+        with pytest.raises(MissionOver):
+            ctx.check_target()
+        assert ctx.outcome == "found"
+    with _mission_context(tmp_path / "two.yaml", scenario) as ctx:
+        camera = ctx.robot.camera_pose()
+        for name in ("left", "right", "front"):
+            ctx.belief.add_view([side(ctx.belief.library, name)], camera)
+        assert ctx.belief.exact() and ctx.belief.scene_count() == 1
         with pytest.raises(MissionOver):
             ctx.check_target()
         assert ctx.outcome == "found"
