@@ -17,16 +17,22 @@ lacks are ranked after it. A distractor _lacks_ a face
 of a target candidate when it has no face of the same colour and size in
 the same place in the world, facing the same way. Seeing that face, or
 seeing that it is not there, removes those distractors.
+
+Only a _rival_ of a candidate counts: a distractor that stands where the
+candidate stands (within reach of it) and that no scene holds beside it,
+so that one of the two explains what was seen there. A distractor
+elsewhere lacks every face of the candidate, and seeing one tells it
+nothing; a face that only such distractors lack tells nothing either.
 */
 
 :- use_module(library(semweb/rdf11)).
 :- use_module(library(error), [must_be/2]).
 :- use_module(library(lists), [member/2]).
-:- use_module(library(apply), [include/3]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(poses, [point_distance/3, vector_dot/3]).
-:- use_module(shapes, [face_colour/2, face_size/3]).
-:- use_module(objects, [object_shape/2, object_face_frame/3,
+:- use_module(shapes, [face_colour/2, face_size/3, shapes_within_reach/4]).
+:- use_module(scenes, [scene_object/2]).
+:- use_module(objects, [object_shape/2, object_pose/2, object_face_frame/3,
                            object_face_centre/4]).
 :- use_module(observations, [face_used_by/2, observed_face_colour/2,
                                 observed_face_centre/3]).
@@ -76,25 +82,38 @@ disambiguating_faces(Targets, Distractors, Ranked) :-
     must_be(list(atom), Targets),
     must_be(list(atom), Distractors),
     target_shape(Targets, Shape),
+    findall(T-D, ( member(T, Targets), member(D, Distractors), rival(T, D) ), Rivals),
     findall(score(Lacking, Area, Face),
-            ( face_score(Shape, Targets, Distractors, Face, Lacking, Area),
+            ( face_score(Shape, Rivals, Face, Lacking, Area),
               Lacking > 0
             ),
             Scores),
     sort(0, @>=, Scores, Best),
     findall(face(Face, Lacking, Placements),
             ( member(score(Lacking, _, Face), Best),
-              face_placements(Targets, Face, Placements)
+              face_placements(Targets, Rivals, Face, Placements)
             ),
             Ranked).
 
-face_placements(Targets, Face, Placements) :-
+%   The targets on which Face is unobserved and lacked by a rival.
+face_placements(Targets, Rivals, Face, Placements) :-
     findall(T-Pose,
             ( member(T, Targets),
               \+ face_observed_on(T, Face),
+              once(( member(T-D, Rivals), object_lacks_face(D, T, Face) )),
               object_face_frame(T, Face, Pose)
             ),
             Placements).
+
+%!  rival(+Target, +Distractor) is semidet.
+%
+%   Distractor stands within reach of Target, and no scene holds both.
+
+rival(Target, Distractor) :-
+    object_shape(Target, ST), object_pose(Target, PT),
+    object_shape(Distractor, SD), object_pose(Distractor, PD),
+    shapes_within_reach(ST, PT, SD, PD),
+    \+ ( scene_object(Scene, Target), scene_object(Scene, Distractor) ).
 
 target_shape(Targets, Shape) :-
     (   Targets = [First|_],
@@ -104,21 +123,16 @@ target_shape(Targets, Shape) :-
     ;   throw(error(domain_error(one_target_shape, Targets), disambiguating_face/5))
     ).
 
-face_score(Shape, Targets, Distractors, Face, Lacking, Area) :-
+face_score(Shape, Rivals, Face, Lacking, Area) :-
     kb_shapes:shape_face(Shape, Face),
     face_size(Face, W, H),
     Area is W*H,
-    include(unobserved(Face), Targets, Unobserved),
-    Unobserved \== [],
     aggregate_all(count,
-                  ( member(T, Unobserved),
-                    member(D, Distractors),
+                  ( member(T-D, Rivals),
+                    \+ face_observed_on(T, Face),
                     object_lacks_face(D, T, Face)
                   ),
                   Lacking).
-
-unobserved(Face, Object) :-
-    \+ face_observed_on(Object, Face).
 
 %!  face_observed_on(+Object, ?Face) is nondet.
 %

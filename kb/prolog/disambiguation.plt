@@ -45,13 +45,31 @@ test(unobserved_front_tells_blue_twin_apart, Face == Front) :-
     place('TwinBlueFront', 2.0, 3.0, 0.0, D),
     disambiguating_face([T], [D], Face, _).
 
-test(each_target_pose_counts_its_distractor_pairs, Lacking == 4) :-
+test(each_target_pose_counts_the_rivals_that_stand_there, Lacking == 2) :-
     place('TargetBox', 2.0, 3.0, 0.0, T1),
     place('TargetBox', 4.0, 3.0, pi, T2),
     place('TwinOrange', 2.0, 3.0, 0.0, D1),
     place('TwinOrange', 4.0, 3.0, pi, D2),
     disambiguating_face([T1, T2], [D1, D2], _, Lacking, Placements),
     length(Placements, 2).
+
+test(a_distractor_elsewhere_tells_nothing, Ranked == []) :-
+    place('TargetBox', 2.0, 3.0, 0.0, T),
+    place('TwinOrange', 6.0, 3.0, 0.0, D),
+    disambiguating_faces([T], [D], Ranked).
+
+%   The blue twin's rival stands where the target stands, and the orange
+%   one beside it in the same scene: only the front (red, where the blue
+%   twin's is blue) tells them apart, and only on that target.
+test(a_neighbour_in_the_same_scene_is_no_rival, Ranked == [face(Front, 1, [T-Pose])]) :-
+    rdf_global_id(shape:'TargetBox_front', Front),
+    place('TargetBox', 2.0, 3.0, 0.0, T),
+    place('TwinBlueFront', 2.0, 3.0, 0.0, Blue),
+    place('TwinOrange', 2.0, 3.5, 0.0, Orange),
+    kb_scenes:scene_assert([T, Orange]),
+    kb_scenes:scene_assert([Blue, Orange]),
+    object_face_frame(T, Front, Pose),
+    disambiguating_faces([T], [Blue, Orange], Ranked).
 
 test(faces_ranked_best_first) :-
     rdf_global_id(shape:'TargetBox_right', Right),

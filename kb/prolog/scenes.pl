@@ -46,7 +46,7 @@ as terms. The belief's options and flags are in kb_belief.
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(ontology, [kb_new_individual/2, kb_abox_graph/1, kb_message_text/2]).
 :- use_module(poses, [point_distance/3]).
-:- use_module(shapes, [face_colour/2, shape_reach/2]).
+:- use_module(shapes, [face_colour/2, shape_reach/2, shapes_within_reach/4]).
 :- use_module(objects, [object_create/3, object_shape/2, object_pose/2,
                         object_face_centre/4]).
 :- use_module(observations, [observed_face_create/4, observed_face_use/2,
@@ -245,17 +245,12 @@ relation(A, B, Relation) :-
 placed_relation(o(SA, PA), o(SB, PB), Relation) :-
     (   SA == SB, same_placement(SA, PA, PB)
     ->  Relation = same
-    ;   out_of_reach(SA, PA, SB, PB)
+    ;   \+ shapes_within_reach(SA, PA, SB, PB)
     ->  Relation = apart
     ;   shapes_collide(SA, PA, SB, PB)
     ->  Relation = collide
     ;   Relation = apart
     ).
-
-out_of_reach(SA, pose([XA, YA|_], _), SB, pose([XB, YB|_], _)) :-
-    shape_reach(SA, RA),
-    shape_reach(SB, RB),
-    (XA-XB)**2 + (YA-YB)**2 > (RA+RB)**2.
 
 pairs_keys_sorted(Results, Scenes) :-
     findall(Os, member(Os-_, Results), Scenes0),
@@ -419,7 +414,7 @@ near_face(Shape, Pose, Face) :-
     setof(O, S^scene_object(S, O), Objects),
     member(O, Objects),
     object_shape(O, Other), object_pose(O, P),
-    \+ out_of_reach(Other, P, Shape, Pose),
+    shapes_within_reach(Other, P, Shape, Pose),
     face_used_by(Face, O),
     observed_face_complete(Face).
 

@@ -11,6 +11,7 @@
             face_placement/2,           % ?Face, -Pose
             face_corners/2,             % +Face, -Corners
             shape_reach/2,              % +Shape, -Radius
+            shapes_within_reach/4,      % +ShapeA, +PoseA, +ShapeB, +PoseB
 
             is_colour/1,                % ?Colour
             colour_iri/2,               % ?Colour, ?IRI
@@ -191,6 +192,16 @@ shape_reach(Shape, Radius) :-
                   ( shape_face(Shape, Face), face_corners(Face, Corners),
                     member([X, Y, _], Corners), R is sqrt(X*X + Y*Y) ),
                   Radius).
+
+%!  shapes_within_reach(+ShapeA, +PoseA, +ShapeB, +PoseB) is semidet.
+%
+%   The two shapes at these poses may touch: their origins lie no farther
+%   apart than the sum of their reaches.
+
+shapes_within_reach(SA, pose([XA, YA|_], _), SB, pose([XB, YB|_], _)) :-
+    shape_reach(SA, RA),
+    shape_reach(SB, RB),
+    (XA-XB)**2 + (YA-YB)**2 =< (RA+RB)**2.
 
 %!  is_colour(?Colour) is nondet.
 %
