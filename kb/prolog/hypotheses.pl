@@ -45,7 +45,6 @@ answers under `kbsearch repl --load`.
 :- use_module(matching, [same_pose/2, observed_face_on/3]).
 :- use_module(scenes, [is_scene/1, scene_object/2, scene_count/1]).
 :- use_module(shapes, [shape_reach/2]).
-:- use_module(poses, [point_distance/3]).
 
 :- rdf_meta
     face_unexplained_share(r, -),
@@ -204,12 +203,11 @@ normalise(Total, Where-W0, Where-W) :-
 %   no scene.
 
 face_unexplained_share(Seen, Share) :-
-    observed_face_centre(Seen, Centre, _),
+    observed_face_centre(Seen, [X, Y, _], _),
     findall(O, ( is_object(O), object_shape(O, Shape), object_pose(O, Pose),
-                 Pose = pose(Position, _),
-                 shape_reach(Shape, Reach),
-                 point_distance(Position, Centre, D),
-                 D =< Reach,
+                 Pose = pose([OX, OY, _], _),
+                 shape_reach(Shape, Reach),     % a reach in the floor plane
+                 (X-OX)**2 + (Y-OY)**2 =< Reach**2,
                  observed_face_on(Seen, Shape, Pose) ),
             Explaining),
     scene_count(N),

@@ -108,6 +108,17 @@ test(a_face_seen_in_part_on_an_object_of_some_scenes_is_explained_in_those,
     face_unexplained_share(Off, S2),
     Shares = [S1, S2].
 
+%   The top of a box lies higher above its origin than the box reaches in
+%   the floor plane: it is explained all the same.
+test(a_face_seen_in_part_on_top_of_an_object_is_explained,
+     [ setup(fresh), Share == 0.5 ]) :-
+    target(2.0, 3.0, A),
+    scene([A]),
+    scene([]),
+    seen('TargetBox', top, 2.0-3.0-0.0, face(Colour, Corners, _)),
+    observed_face_create(Colour, Corners, [complete(false)], On),
+    face_unexplained_share(On, Share).
+
 :- end_tests(kb_hypotheses).
 
 %   A camera that looks out of the AoI: it sees no object, so visibility
