@@ -142,6 +142,29 @@ def test_the_way_out_of_a_margin_skips_the_centre_of_the_cell_beside_the_robot()
     assert np.hypot(path[0].x - start.x, path[0].y - start.y) > 0.1
 
 
+
+def test_a_robot_on_an_island_of_the_margins_leaves_the_way_it_fits():
+    """The robot's cell is free, but every cell around it lies within a margin: the
+    rounding of two margins left one cell free where the robot stands (search10 seed 0
+    looked around on such a cell for 1,700 s, every path out of it refused). It leaves
+    along the cells where nothing stands, as out of a margin; without them it stays."""
+    from kbsearch.grid import plan_path
+
+    walls = np.zeros((40, 20), bool)
+    walls[:30, 7] = walls[:30, 12] = True  # a corridor y = 0.8 to 1.2 m, narrower than
+    grid = ~dilate(walls, 2.5)  # the margins: none of it is free ...
+    grid[5, 9] = True  # ... but the robot's cell
+    start, goal = Pose2D(0.55, 0.95, 0.0), Pose2D(3.8, 1.0, 0.0)
+    along = plan_path(grid, start, goal, 0.1, ~walls)
+    assert along is not None and along[-1] == goal
+    assert all(7 < int(p.y / 0.1) < 12 for p in along)  # in the corridor, not across walls
+    assert reachable_cells(grid, (5, 9)).sum() == 1
+    assert plan_path(grid, start, goal, 0.1) is None  # nothing known to be passable
+    room = np.ones((40, 40), bool)
+    room[20:31, 20] = room[20:31, 30] = room[20, 20:31] = room[30, 20:31] = False
+    # from a place larger than an island, the margins ringing the goal keep it out of reach
+    assert plan_path(room, Pose2D(0.5, 0.5, 0.0), Pose2D(2.5, 2.5, 0.0), 0.1, room | True) is None
+
 def test_a_region_seen_empty_loses_its_weight(world, kb):
     library = queries.shape_library(kb)
     voxels = VoxelMap(world.scenario.aoi)

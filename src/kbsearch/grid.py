@@ -66,9 +66,16 @@ def with_way_out(grid: np.ndarray, start, passable: np.ndarray | None = None):
     inside an obstacle's margin (it got there, so it fits), joined to the nearest free
     cell: along the fewest cells of ``passable`` (where nothing stands, such as the map
     with no margin), else by a straight line (4-connected, as A* cuts no corners); None
-    when there is no free cell near."""
+    when there is no free cell near. A free cell in an island of at most
+    ``ISLAND_CELLS`` is joined to the rest along ``passable`` cells only."""
     free = grid.copy()
-    if free[start]:
+    if grid[start]:
+        island = _island(grid, start) if passable is not None else None
+        if island is not None:
+            rest = grid.copy()
+            rest[tuple(np.array(island).T)] = False
+            for cell in _way_through(rest, start, passable) or ():
+                free[cell] = True
         return free
     way = _way_through(grid, start, passable) if passable is not None else None
     if way is not None:
@@ -86,6 +93,25 @@ def with_way_out(grid: np.ndarray, start, passable: np.ndarray | None = None):
         free[a, b] = free[last[0], b] = True  # 4-connected: A* cuts no corners
         last = (a, b)
     return free
+
+
+#: cells: a free component this small around the robot is a gap that the margin's
+#: rounding leaves where it stands (it got there, so it fits), not a place to move in
+ISLAND_CELLS = 8
+
+
+def _island(grid: np.ndarray, start, most: int = ISLAND_CELLS):
+    """The free cells 4-connected to ``start`` when they are at most ``most``, else None."""
+    seen, queue = {start}, [start]
+    for x, y in queue:
+        for nxt in ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)):
+            inside = 0 <= nxt[0] < grid.shape[0] and 0 <= nxt[1] < grid.shape[1]
+            if inside and nxt not in seen and grid[nxt]:
+                seen.add(nxt)
+                queue.append(nxt)
+                if len(seen) > most:
+                    return None
+    return queue
 
 
 def _way_through(grid: np.ndarray, start, passable: np.ndarray, most: int = 400):
