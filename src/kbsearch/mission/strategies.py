@@ -259,8 +259,14 @@ def planned(
             f"{len(problem.tokens)} face tokens"
         )
         if not problem.goal_points():
-            ctx.log(f"round {rounds}: no inspection point can be reached; look around")
-            look_around(ctx)
+            # The map has ways to the points (they were drawn where the robot can go),
+            # but some scene's objects close each: go the map's way, and bump if need be.
+            # Looking around instead left the robot in place while nothing changed.
+            ctx.log(
+                f"round {rounds}: no inspection point can be reached in every scene; "
+                "the reactive choice instead"
+            )
+            _visit_greedily(ctx, points)
             continue
         start = time.perf_counter()
         try:
