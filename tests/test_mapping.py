@@ -142,7 +142,6 @@ def test_the_way_out_of_a_margin_skips_the_centre_of_the_cell_beside_the_robot()
     assert np.hypot(path[0].x - start.x, path[0].y - start.y) > 0.1
 
 
-
 def test_a_robot_on_an_island_of_the_margins_leaves_the_way_it_fits():
     """The robot's cell is free, but every cell around it lies within a margin: the
     rounding of two margins left one cell free where the robot stands (search10 seed 0
@@ -164,6 +163,7 @@ def test_a_robot_on_an_island_of_the_margins_leaves_the_way_it_fits():
     room[20:31, 20] = room[20:31, 30] = room[20, 20:31] = room[30, 20:31] = False
     # from a place larger than an island, the margins ringing the goal keep it out of reach
     assert plan_path(room, Pose2D(0.5, 0.5, 0.0), Pose2D(2.5, 2.5, 0.0), 0.1, room | True) is None
+
 
 def test_a_region_seen_empty_loses_its_weight(world, kb):
     library = queries.shape_library(kb)
