@@ -296,3 +296,22 @@ def test_a_robot_walled_in_by_what_the_bumper_felt_has_no_point_away_until_it_fo
     voxels.forget_felt()
     free = inspection_points(np.random.default_rng(0), voxels, here)
     assert not walled_in(free, here)
+
+
+def test_a_gap_closed_only_by_what_the_bumper_felt_shuts_the_robot_out_until_it_forgets():
+    """A wall across the map with a 1 m gap: a bump in the gap leaves a mark across it,
+    which keeps the robot out of the far side for good unless it is forgotten (search06
+    seeds 0 and 1 in a first version of re-routing). A mark in the open shuts nothing."""
+    from kbsearch.search.inspection import shut_out_by_felt
+
+    voxels = VoxelMap((9.0, 7.0))
+    voxels.hits[45, :, 1:8] = 1  # a wall seen at x = 4.5 m ...
+    voxels.hits[45, 30:40] = 0  # ... with a gap at y = 3 to 4 m
+    here = Pose2D(2.0, 3.5, 0.0)
+    assert not shut_out_by_felt(voxels, here)
+    voxels.mark_obstacle(2.0, 5.5)  # in the open
+    assert not shut_out_by_felt(voxels, here)
+    voxels.mark_obstacle(4.5, 3.5)  # in the gap
+    assert shut_out_by_felt(voxels, here)
+    voxels.forget_felt()
+    assert not shut_out_by_felt(voxels, here)

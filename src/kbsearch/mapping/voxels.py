@@ -184,9 +184,12 @@ class VoxelMap:
         return self._kept("states", read)
 
     def _occupied(self) -> np.ndarray:
+        return self._kept("occupied", lambda: self._seen_occupied() | self.felt)
+
+    def _seen_occupied(self) -> np.ndarray:
+        """What the camera's rays found occupied, without what the bumper felt."""
         return self._kept(
-            "occupied",
-            lambda: ((self.hits > 0) & (3 * self.hits >= self.passes + self.blind)) | self.felt,
+            "seen occupied", lambda: (self.hits > 0) & (3 * self.hits >= self.passes + self.blind)
         )
 
     def counts(self) -> MapCounts:
@@ -264,8 +267,10 @@ class VoxelMap:
         robot_height: float = 0.45,
         floor: float = 0.05,
         travelled: bool = True,
+        felt: bool = True,
     ) -> np.ndarray:
-        """(nx, ny) bool: True where the robot's centre may go.
+        """(nx, ny) bool: True where the robot's centre may go (without ``felt``, as if
+        the bumper had felt nothing).
 
         A column is blocked when a voxel between ``floor`` and ``robot_height``
         is occupied; blocked cells, and the AoI's edge, which is a wall, grow by the
@@ -275,20 +280,28 @@ class VoxelMap:
         a grid of 10 cm cells (search18 seed 0 shut the robot out of the target's room),
         except near what the bumper felt (a bump on a strip crossed would wedge it).
         """
-        free = ~dilate(self.obstacles(robot_height, floor), robot_radius / self.resolution)
+        free = ~dilate(self.obstacles(robot_height, floor, felt), robot_radius / self.resolution)
         x = (np.arange(free.shape[0]) + 0.5) * self.resolution
         y = (np.arange(free.shape[1]) + 0.5) * self.resolution
         free[(x < robot_radius) | (x > self.aoi[0] - robot_radius), :] = False
         free[:, (y < robot_radius) | (y > self.aoi[1] - robot_radius)] = False
         if travelled:  # unless the bumper has felt something there since
-            felt = self._columns(self.felt, robot_height, floor)
-            free |= self.travelled & ~dilate(felt, robot_radius / self.resolution)
+            bumped = self._columns(self.felt, robot_height, floor) if felt else None
+            free |= (
+                self.travelled
+                if bumped is None
+                else self.travelled & ~dilate(bumped, robot_radius / self.resolution)
+            )
         return free
 
-    def obstacles(self, robot_height: float = 0.45, floor: float = 0.05) -> np.ndarray:
+    def obstacles(
+        self, robot_height: float = 0.45, floor: float = 0.05, felt: bool = True
+    ) -> np.ndarray:
         """(nx, ny) bool: columns with an occupied voxel between ``floor`` and
-        ``robot_height``, where the robot's body cannot be."""
-        return self._columns(self.states() == OCCUPIED, robot_height, floor)
+        ``robot_height``, where the robot's body cannot be (without ``felt``, as the
+        camera found them)."""
+        occupied = self.states() == OCCUPIED if felt else self._seen_occupied()
+        return self._columns(occupied, robot_height, floor)
 
     def _columns(self, voxels: np.ndarray, robot_height: float, floor: float) -> np.ndarray:
         """(nx, ny) bool: columns with one of ``voxels`` between ``floor`` and

@@ -53,6 +53,7 @@ from kbsearch.search.inspection import (
     InspectionSettings,
     TargetPlaces,
     inspection_points,
+    shut_out_by_felt,
     walled_in,
 )
 from kbsearch.search.problem import write_problem
@@ -113,7 +114,7 @@ def reactive(ctx: MissionContext, **_) -> None:
         if not first:
             ctx.record.replans += 1
         first = False
-        if not points:
+        if not points or shut_out_by_felt(ctx.voxels, ctx.robot.pose(), ctx.spec):
             look_around(ctx)
             continue
         _visit_greedily(ctx, points)
@@ -227,7 +228,9 @@ def planned(
             places=places,
         )
         first = False
-        if walled_in(points, ctx.robot.pose()):
+        if walled_in(points, ctx.robot.pose()) or shut_out_by_felt(
+            ctx.voxels, ctx.robot.pose(), ctx.spec
+        ):
             ctx.record.planning_s += time.perf_counter() - start
             look_around(ctx)
             continue

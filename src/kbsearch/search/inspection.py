@@ -281,6 +281,27 @@ def walled_in(points: list[InspectionPoint], here: Pose2D, near: float = 0.5) ->
     return all(np.hypot(p.pose.x - here.x, p.pose.y - here.y) <= near for p in points)
 
 
+def shut_out_by_felt(
+    voxels: VoxelMap, here: Pose2D, spec: RobotSpec = DEFAULT_ROBOT, least: float = 1.0
+) -> bool:
+    """Whether what the bumper felt cuts the robot off more than ``least`` m^2 of floor
+    it could reach without it, beyond the felt marks' own margins: a bump in a narrow gap
+    marks the gap, and the mark stays (a robot was shut in one room so, for good)."""
+    if not voxels.felt.any():
+        return False
+    start = (int(here.x / voxels.resolution), int(here.y / voxels.resolution))
+    margin = spec.radius + 0.05
+    reach = {}
+    for felt in (True, False):
+        grid = with_way_out(voxels.navigation_grid(margin, felt=felt), start)
+        reach[felt] = (
+            np.zeros(voxels.shape[:2], bool) if grid is None else reachable_cells(grid, start)
+        )
+    marks = ~voxels.navigation_grid(margin) & voxels.navigation_grid(margin, felt=False)
+    cut = int((reach[False] & ~reach[True] & ~marks).sum())
+    return cut * voxels.resolution**2 > least
+
+
 def _choose(candidates, weights, tells, bonus, settings: InspectionSettings):
     """The ``settings.count`` best candidates, kept apart, chosen one at a time.
 
