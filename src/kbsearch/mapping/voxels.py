@@ -285,13 +285,12 @@ class VoxelMap:
         y = (np.arange(free.shape[1]) + 0.5) * self.resolution
         free[(x < robot_radius) | (x > self.aoi[0] - robot_radius), :] = False
         free[:, (y < robot_radius) | (y > self.aoi[1] - robot_radius)] = False
-        if travelled:  # unless the bumper has felt something there since
-            bumped = self._columns(self.felt, robot_height, floor) if felt else None
-            free |= (
-                self.travelled
-                if bumped is None
-                else self.travelled & ~dilate(bumped, robot_radius / self.resolution)
-            )
+        if travelled:
+            crossed = self.travelled
+            if felt:  # unless the bumper has felt something there since
+                bumped = self._columns(self.felt, robot_height, floor)
+                crossed = crossed & ~dilate(bumped, robot_radius / self.resolution)
+            free |= crossed
         return free
 
     def obstacles(
