@@ -264,15 +264,16 @@ def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
     from kbsearch.search.problem import SearchProblem
 
     corridor = {
-        **ONE_OBJECT,  # a corridor 1 m wide, which the box across it closes
+        **ONE_OBJECT,  # a corridor 1 m wide, which a kerb across it closes
         "aoi": [9.0, 1.0],
         "robot": [1.0, 0.5, 0.0],
-        "objects": [{"shape": "TargetBox", "pose": [2.2, 0.5, 1.5708]}],
-        "obstacles": [],
+        "objects": [{"shape": "TargetBox", "pose": [8.3, 0.5, 1.5708]}],
+        "obstacles": [{"size": [0.2, 1.0, 0.04], "pose": [2.3, 0.5, 0.0]}],
     }
     with _mission_context(tmp_path / "wall.yaml", corridor) as ctx:
         world, voxels = ctx.robot, ctx.voxels
-        # The box is below the camera's view at this range: only the bumper finds it.
+        # The kerb is lower than what the map holds as an obstacle: only the bumper finds
+        # it (the camera finds what is taller, and the robot goes round or stops before).
         # The move is a planned round's NAVIGATE; its failure ends the round, so that the
         # problem is built anew (a replan).
         problem = SearchProblem("blocked", (world.pose(), Pose2D(4.0, 0.5, 0.0)), (), (), 1, ())
@@ -289,6 +290,25 @@ def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
         look_around(ctx)
         assert not voxels.felt.any()
         assert "forgot" in " ".join(ctx.record.events)
+
+
+def test_a_wall_the_camera_maps_on_the_way_is_gone_round_without_a_bump(tmp_path):
+    """The straight way to the goal crosses a wall the map does not hold yet. The camera
+    maps it as the robot drives, the way ahead closes, and the robot plans anew from
+    where it stands: round the wall's end, no bump (search21 seed 0 bumped 18 times)."""
+    room = {
+        **ONE_OBJECT,
+        "aoi": [6.0, 4.0],
+        "robot": [1.0, 2.0, 0.0],
+        "objects": [{"shape": "TargetBox", "pose": [5.5, 3.5, 0.0]}],
+        "obstacles": [{"size": [0.2, 1.2, 1.0], "pose": [3.0, 2.0, 0.0]}],  # y 1.4 to 2.6 m
+    }
+    with _mission_context(tmp_path / "room.yaml", room) as ctx:
+        assert not ctx.voxels.obstacles().any()
+        assert ctx.go_to(Pose2D(5.0, 2.0, 0.0))
+        assert ctx.record.blocked_moves == 0
+        assert any(abs(p.y - 2.0) > 0.8 for p in ctx.record.track)  # round one end
+        assert np.hypot(ctx.robot.pose().x - 5.0, ctx.robot.pose().y - 2.0) < 0.05
 
 
 def test_a_target_candidate_the_plan_did_not_know_ends_the_round(tmp_path):
@@ -378,7 +398,7 @@ def test_while_the_cap_has_dropped_scenes_only_faces_that_tell_the_target_apart_
 
     scenario = {
         "aoi": [9.0, 7.0],
-        "robot": [1.0, 1.0, 0.0],
+        "robot": [1.0, 2.0, 0.0],
         "target": "TargetBox",
         "objects": [{"shape": "TargetBox", "pose": [4.5, 3.5, 0.0]}],
         "obstacles": [],

@@ -55,6 +55,7 @@ class FollowResult:
     pose: Pose2D  # where the robot stands now
     failed_step: int | None = None  # index into the path of the pose it could not reach
     distance: float = 0.0  # metres driven
+    closed_ahead: bool = False  # stopped, not blocked: the map closed the way ahead
 
 
 @dataclass(frozen=True)

@@ -5,6 +5,7 @@ measured compute time (planning, perception and mapping, KB updates),
 unless compute time is left out for exact repeatability.
 """
 
+import itertools
 import signal
 import time
 from dataclasses import dataclass, field
@@ -12,7 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from kbsearch.geometry import Pose2D
-from kbsearch.grid import plan_path
+from kbsearch.grid import line_free, plan_path, to_cell
 from kbsearch.kb.belief import Belief, TargetHypothesis
 from kbsearch.mapping import VoxelMap
 from kbsearch.mapping.unexplored import REGION_M
@@ -32,6 +33,7 @@ class MissionStopped(Exception):
 
 
 WEDGED_AFTER = 50  # moves in a row blocked before the robot moved: it cannot get free
+REROUTES = 4  # new paths in one move, each time the map closes the way ahead
 
 
 class StopRequest:
@@ -250,23 +252,33 @@ class MissionContext:
     # ---- moving ------------------------------------------------------------------------
 
     def go_to(self, goal: Pose2D) -> bool:
-        """Drive to ``goal`` through the navigation grid; False when no path or blocked."""
+        """Drive to ``goal`` through the navigation grid; False when no path or blocked.
+        When what the camera maps on the way closes the path ahead, the robot stops and
+        plans anew from where it stands, up to ``REROUTES`` times."""
         self.check_time()
-        start = time.perf_counter()
-        grid = self.voxels.navigation_grid(self.spec.radius + NAVIGATION_MARGIN_M)
-        here = self.robot.pose()
-        # out of an obstacle's margin the way the robot came: where no obstacle stands
-        path = plan_path(grid, here, goal, self.voxels.resolution, ~self.voxels.obstacles())
-        self.record.planning_s += time.perf_counter() - start
-        if path is None:
-            self.log(f"no path to ({goal.x:.2f}, {goal.y:.2f})")
-            return False
-        before = self.robot.clock()
-        try:
-            result = self.follow_mapping(path)
-        finally:
-            self.record.motion_s += self.robot.clock() - before
-        self.record.path_length_m += result.distance
+        for _ in range(REROUTES + 1):
+            start = time.perf_counter()
+            grid = self.voxels.navigation_grid(self.spec.radius + NAVIGATION_MARGIN_M)
+            here = self.robot.pose()
+            # out of an obstacle's margin the way the robot came: where no obstacle stands
+            path = plan_path(grid, here, goal, self.voxels.resolution, ~self.voxels.obstacles())
+            self.record.planning_s += time.perf_counter() - start
+            if path is None:
+                self.log(f"no path to ({goal.x:.2f}, {goal.y:.2f})")
+                return False
+            before = self.robot.clock()
+            try:
+                result = self.follow_mapping(path, open_then=grid)
+            finally:
+                self.record.motion_s += self.robot.clock() - before
+            self.record.path_length_m += result.distance
+            if not result.closed_ahead:
+                return self._moved(here, goal, result)
+        self.log(f"the way to ({goal.x:.2f}, {goal.y:.2f}) closed ahead {REROUTES + 1} times")
+        return False
+
+    def _moved(self, here: Pose2D, goal: Pose2D, result) -> bool:
+        """Note how a move from ``here`` ended: a bump marks the map."""
         self._stuck = self._stuck + 1 if not result.completed and result.distance < 1e-3 else 0
         if self._stuck >= WEDGED_AFTER:
             # Each such move takes no time, so the mission would never reach its limit.
@@ -287,9 +299,11 @@ class MissionContext:
             )
         return result.completed
 
-    def follow_mapping(self, path: list[Pose2D], every: float = 0.5):
+    def follow_mapping(self, path: list[Pose2D], every: float = 0.5, open_then=None):
         """Follow ``path`` in pieces of at most ``every`` metres, mapping from the stream.
-        The mission's time is checked before each piece: a move is cut short at the limit."""
+        The mission's time is checked before each piece: a move is cut short at the limit.
+        Given ``open_then``, the navigation grid the path was planned on, the robot stops
+        (``closed_ahead``) where the map now closes a cell of the way ahead it left open."""
         pieces, here = [], self.robot.pose()
         for goal in path:
             n = max(1, int(np.ceil(np.hypot(goal.x - here.x, goal.y - here.y) / every)))
@@ -315,6 +329,9 @@ class MissionContext:
                     self.voxels.mark_travelled(self.record.track[-1], self.robot.pose())
                 self.record.track.append(self.robot.pose())
                 self.glance()
+                if result.completed and open_then is not None and index + 1 < len(pieces):
+                    if self._closed_ahead(pieces[index:], open_then):
+                        return FollowResult(False, self.robot.pose(), None, distance, True)
                 if not result.completed:
                     failed = (
                         next(i for i, p in enumerate(path) if p == piece)
@@ -326,6 +343,16 @@ class MissionContext:
             self.record.path_length_m += distance
             raise
         return FollowResult(True, self.robot.pose(), None, distance)
+
+    def _closed_ahead(self, pieces: list[Pose2D], open_then: np.ndarray) -> bool:
+        """Whether the map now closes a cell on the way through ``pieces`` (from the one
+        reached) that was open in ``open_then``."""
+        now = self.voxels.navigation_grid(self.spec.radius + NAVIGATION_MARGIN_M)
+        closed = open_then & ~now
+        if not closed.any():
+            return False
+        cells = [to_cell(p.x, p.y, self.voxels.resolution) for p in pieces]
+        return any(not line_free(~closed, a, b) for a, b in itertools.pairwise(cells))
 
     def glance(self) -> None:
         """Take a frame from the camera's stream while moving: map it and, when
