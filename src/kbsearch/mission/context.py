@@ -329,9 +329,9 @@ class MissionContext:
                     self.voxels.mark_travelled(self.record.track[-1], self.robot.pose())
                 self.record.track.append(self.robot.pose())
                 self.glance()
-                if result.completed and open_then is not None and index + 1 < len(pieces):
-                    if self._closed_ahead(pieces[index:], open_then):
-                        return FollowResult(False, self.robot.pose(), None, distance, True)
+                ahead = pieces[index:] if result.completed and open_then is not None else []
+                if len(ahead) > 1 and self._closed_ahead(ahead, open_then):
+                    return FollowResult(False, self.robot.pose(), None, distance, closed_ahead=True)
                 if not result.completed:
                     failed = (
                         next(i for i, p in enumerate(path) if p == piece)

@@ -290,14 +290,12 @@ def shut_out_by_felt(
     if not voxels.felt.any():
         return False
     start = (int(here.x / voxels.resolution), int(here.y / voxels.resolution))
-    margin = spec.radius + 0.05
+    grids = {felt: voxels.navigation_grid(spec.radius + 0.05, felt=felt) for felt in (True, False)}
     reach = {}
-    for felt in (True, False):
-        grid = with_way_out(voxels.navigation_grid(margin, felt=felt), start)
-        reach[felt] = (
-            np.zeros(voxels.shape[:2], bool) if grid is None else reachable_cells(grid, start)
-        )
-    marks = ~voxels.navigation_grid(margin) & voxels.navigation_grid(margin, felt=False)
+    for felt, grid in grids.items():
+        joined = with_way_out(grid, start)
+        reach[felt] = np.zeros_like(grid) if joined is None else reachable_cells(joined, start)
+    marks = grids[False] & ~grids[True]
     cut = int((reach[False] & ~reach[True] & ~marks).sum())
     return cut * voxels.resolution**2 > least
 
