@@ -398,7 +398,7 @@ def test_while_the_cap_has_dropped_scenes_only_faces_that_tell_the_target_apart_
 
     scenario = {
         "aoi": [9.0, 7.0],
-        "robot": [1.0, 2.0, 0.0],
+        "robot": [1.0, 1.0, 0.0],
         "target": "TargetBox",
         "objects": [{"shape": "TargetBox", "pose": [4.5, 3.5, 0.0]}],
         "obstacles": [],
