@@ -25,11 +25,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from kbsearch.geometry import Pose, Pose2D
-from kbsearch.grid import cell_centre, reachable_cells, with_way_out
+from kbsearch.grid import cell_centre, reachable_cells, to_cell, with_way_out
 from kbsearch.mapping import OCCUPIED, UNKNOWN, VoxelMap
 from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
 from kbsearch.shapes import Shape, boxes_near, inside_boxes, posed_boxes
 from kbsearch.visibility import clear_views, sees_whole_from
+
+#: m the robot's centre keeps from what the map holds, beyond its radius, where views are
+#: drawn (a little more than navigation's margin)
+VIEW_MARGIN_M = 0.05
 
 
 @dataclass(frozen=True)
@@ -223,11 +227,7 @@ def inspection_points(
         first: draw the points at random over the AoI, as before anything is known.
         places: weigh views by the belief over the target's place (module docstring).
     """
-    start = (int(robot.x / voxels.resolution), int(robot.y / voxels.resolution))
-    grid = with_way_out(voxels.navigation_grid(spec.radius + 0.05), start)
-    if grid is None:
-        return []
-    reach = reachable_cells(grid, start)
+    reach = _reach(voxels.navigation_grid(spec.radius + VIEW_MARGIN_M), robot, voxels.resolution)
     # Views of the open AoI keep clear of what is occupied: faces are seen whole only
     # from some way off.
     clear = reach & voxels.navigation_grid(settings.clearance, travelled=False)
@@ -289,15 +289,20 @@ def shut_out_by_felt(
     marks the gap, and the mark stays (a robot was shut in one room so, for good)."""
     if not voxels.felt.any():
         return False
-    start = (int(here.x / voxels.resolution), int(here.y / voxels.resolution))
-    grids = {felt: voxels.navigation_grid(spec.radius + 0.05, felt=felt) for felt in (True, False)}
-    reach = {}
-    for felt, grid in grids.items():
-        joined = with_way_out(grid, start)
-        reach[felt] = np.zeros_like(grid) if joined is None else reachable_cells(joined, start)
+    margin = spec.radius + VIEW_MARGIN_M
+    grids = {felt: voxels.navigation_grid(margin, felt=felt) for felt in (True, False)}
+    reach = {felt: _reach(grid, here, voxels.resolution) for felt, grid in grids.items()}
     marks = grids[False] & ~grids[True]
     cut = int((reach[False] & ~reach[True] & ~marks).sum())
     return cut * voxels.resolution**2 > least
+
+
+def _reach(grid: np.ndarray, here: Pose2D, resolution: float) -> np.ndarray:
+    """(nx, ny) bool: the cells of ``grid`` the robot at ``here`` reaches, out of a
+    margin it stands in; none when no free cell is near."""
+    start = to_cell(here.x, here.y, resolution)
+    joined = with_way_out(grid, start)
+    return np.zeros_like(grid) if joined is None else reachable_cells(joined, start)
 
 
 def _choose(candidates, weights, tells, bonus, settings: InspectionSettings):
