@@ -170,14 +170,32 @@ def test_visibility_prunes_a_scene_whose_face_was_not_seen(belief, library):
     assert update.pruned == 0 and belief.scene_count() == before
 
 
-def test_the_cap_drops_scenes_and_says_so(kb, library):
-    belief = Belief(kb, library, "TargetBox", (9.0, 7.0), max_scenes=5)
+def three_boxes_apart(belief, library):
+    """Three green sides 2 m apart, each of three shapes: three places that do not touch."""
     for k in range(3):
         belief.add_view(
             [seen(library, "TargetBox", Pose2D(2.0 + 2.0 * k, 3.0, 0.0), "left")],
             camera_looking_at([2.0 + 2.0 * k, 3, 0.2], [2.0 + 2.0 * k, 5.0]),
         )
-    assert belief.scene_count() == 5 and not belief.exact()
+
+
+def test_places_that_do_not_touch_are_factors_not_a_cross_product(belief, library):
+    three_boxes_apart(belief, library)
+    assert [len(ways) for ways in belief.factors()] == [3, 3, 3]
+    assert belief.scene_count() == 27 and belief.exact()
+    scenes = belief.scenes()
+    assert len({tuple(scene) for scene in scenes}) == 27
+    assert all(len(scene) == 3 for scene in scenes)
+    assert belief.scenes(limit=4) == scenes[:4]
+    rows = belief.kb.ask("is_scene(S)")
+    assert len(rows) == 27
+
+
+def test_the_cap_drops_ways_of_a_factor_and_says_so(kb, library):
+    belief = Belief(kb, library, "TargetBox", (9.0, 7.0), max_scenes=2)
+    three_boxes_apart(belief, library)
+    assert [len(ways) for ways in belief.factors()] == [2, 2, 2]
+    assert belief.scene_count() == 8 and not belief.exact()
 
 
 def test_a_callback_exception_names_the_callback(kb, library):

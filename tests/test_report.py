@@ -236,6 +236,7 @@ def test_the_report_says_how_the_belief_held_up():
             unexplained_causes={"partial": 2, "belief": 1},
             belief_rebuilds=1,
             scenes_max=40,
+            largest_factor_max=12,
             kb_ms_per_observation=[10.0, 11.0, 12.0, 15.0],
             round_planning_s=[0.5, 1.5],
         ),
@@ -251,6 +252,6 @@ def test_the_report_says_how_the_belief_held_up():
     ]
     text = markdown(rows)
     assert (
-        "| planned | 400 | 4 (1.0 %) | 1/2 | 1 | 40 | 1 | 2.00 (2.50) | 0.70 (1.50) "
+        "| planned | 400 | 4 (1.0 %) | 1/2 | 1 | 40 | 12 | 1 | 2.00 (2.50) | 0.70 (1.50) "
         "| partial 3, belief 1 |" in text
     )

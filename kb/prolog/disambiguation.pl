@@ -31,7 +31,7 @@ nothing; a face that only such distractors lack tells nothing either.
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(poses, [point_distance/3, vector_dot/3]).
 :- use_module(shapes, [face_colour/2, face_size/3, shapes_within_reach/4]).
-:- use_module(scenes, [scene_object/2]).
+:- use_module(scenes, [objects_share_a_scene/2]).
 :- use_module(objects, [object_shape/2, object_pose/2, object_face_frame/3,
                            object_face_centre/4]).
 :- use_module(observations, [face_used_by/2, observed_face_colour/2,
@@ -113,7 +113,7 @@ rival(Target, Distractor) :-
     object_shape(Target, ST), object_pose(Target, PT),
     object_shape(Distractor, SD), object_pose(Distractor, PD),
     shapes_within_reach(ST, PT, SD, PD),
-    \+ ( scene_object(Scene, Target), scene_object(Scene, Distractor) ).
+    \+ objects_share_a_scene(Target, Distractor).
 
 target_shape(Targets, Shape) :-
     (   Targets = [First|_],

@@ -1,4 +1,5 @@
 :- use_module(ontology, [kb_reset_abox/0]).
+:- use_module(scenes, [factor_assert/1]).
 
 :- begin_tests(kb_disambiguation, [setup(kb_reset_abox), cleanup(kb_reset_abox)]).
 
@@ -66,8 +67,9 @@ test(a_neighbour_in_the_same_scene_is_no_rival, Ranked == [face(Front, 1, [T-Pos
     place('TargetBox', 2.0, 3.0, 0.0, T),
     place('TwinBlueFront', 2.0, 3.0, 0.0, Blue),
     place('TwinOrange', 2.0, 3.5, 0.0, Orange),
-    kb_scenes:scene_assert([T, Orange]),
-    kb_scenes:scene_assert([Blue, Orange]),
+    msort([T, Orange], S1),
+    msort([Blue, Orange], S2),
+    factor_assert([S1, S2]),
     object_face_frame(T, Front, Pose),
     disambiguating_faces([T], [Blue, Orange], Ranked).
 

@@ -43,7 +43,7 @@ answers under `kbsearch repl --load`.
 :- use_module(objects, [is_object/1, object_shape/2, object_pose/2]).
 :- use_module(observations, [observed_face_centre/3]).
 :- use_module(matching, [same_pose/2, observed_face_on/3]).
-:- use_module(scenes, [is_scene/1, scene_object/2, scene_count/1]).
+:- use_module(scenes, [scene_count/1, scene_shape_objects/3, scenes_without/2]).
 :- use_module(shapes, [shape_reach/2]).
 
 :- rdf_meta
@@ -127,12 +127,12 @@ target_hypothesis(Shape, Where, Weight) :-
     member(Where-Weight, Hypotheses).
 
 hypotheses(Shape, Hypotheses) :-
-    findall(S, is_scene(S), Scenes0),
-    (   Scenes0 == []
-    ->  Scenes = [empty]
-    ;   Scenes = Scenes0
+    findall(Os-N, scene_shape_objects(Shape, Os, N), Groups0),
+    (   Groups0 == []
+    ->  Groups = [[]-1]                 % no scene: the one empty world
+    ;   Groups = Groups0
     ),
-    foldl(scene_share(Shape), Scenes, []-0, Shares-Elsewhere),
+    foldl(group_share, Groups, []-0, Shares-Elsewhere),
     msort(Shares, Sorted),
     group_pairs_by_key(Sorted, ByObject),
     foldl(add_candidate, ByObject, [], Candidates0),
@@ -154,16 +154,16 @@ hypotheses(Shape, Hypotheses) :-
     append(Candidates, Regions, Hypotheses0),
     maplist(normalise(Total), Hypotheses0, Hypotheses).
 
-%   scene_share(+Shape, +Scene, +Shares0-Elsewhere0, -Shares-Elsewhere):
-%   a scene's weight of 1 goes to its objects of Shape, shared among them,
-%   or, when it holds none, to the floor not yet seen.
-scene_share(Shape, Scene, Shares0-Elsewhere0, Shares-Elsewhere) :-
-    findall(O, ( Scene \== empty, scene_object(Scene, O), object_shape(O, Shape) ), Os),
+%   group_share(+Objects-Count, +Shares0-Elsewhere0, -Shares-Elsewhere):
+%   each of the Count scenes that hold just Objects of the target's shape
+%   gives its weight of 1 to them, shared among them, or, when it holds
+%   none, to the floor not yet seen.
+group_share(Os-N, Shares0-Elsewhere0, Shares-Elsewhere) :-
     length(Os, K),
     (   K =:= 0
     ->  Shares = Shares0,
-        Elsewhere is Elsewhere0 + 1
-    ;   W is 1/K,
+        Elsewhere is Elsewhere0 + N
+    ;   W is N/K,
         foldl(add_share(W), Os, Shares0, Shares),
         Elsewhere = Elsewhere0
     ).
@@ -213,8 +213,6 @@ face_unexplained_share(Seen, Share) :-
     scene_count(N),
     (   N =:= 0
     ->  Share = 1.0
-    ;   aggregate_all(count,
-                      ( is_scene(S), once(( member(O, Explaining), scene_object(S, O) )) ),
-                      Explained),
-        Share is float((N - Explained) / N)
+    ;   scenes_without(Explaining, Unexplained),
+        Share is float(Unexplained / N)
     ).

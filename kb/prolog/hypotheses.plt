@@ -1,7 +1,7 @@
-:- use_module(ontology, [kb_reset_abox/0, kb_new_individual/2, kb_abox_graph/1]).
+:- use_module(ontology, [kb_reset_abox/0]).
 :- use_module(belief, [belief_reset/0]).
 :- use_module(objects, [object_create/3]).
-:- use_module(scenes, [belief_add_view/3]).
+:- use_module(scenes, [belief_add_view/3, factor_assert/1]).
 :- use_module(observations, [observed_face_create/4]).
 :- use_module(shapes, [face_colour/2, face_corners/2, shape_face/2]).
 :- use_module(poses, [pose2d_pose/2, pose_apply/3]).
@@ -20,10 +20,10 @@ target(X, Y, Object) :-
     pose2d_pose(pose2d(X, Y, 0.0), Pose),
     object_create(shape:'TargetBox', Pose, Object).
 
-scene(Objects) :-
-    kb_abox_graph(G),
-    kb_new_individual(kbs:'Scene', S),
-    forall(member(O, Objects), rdf_assert(S, kbs:containsObject, O, G)).
+%   The scenes, as the ways of one factor.
+scenes(Scenes) :-
+    maplist(msort, Scenes, Sorted),
+    factor_assert(Sorted).
 
 weights(Weights) :-
     findall(W, target_hypothesis(shape:'TargetBox', _, W), Weights0),
@@ -46,9 +46,7 @@ test(each_scene_weighs_the_same,
      [ setup(fresh), Weights == [0.333, 0.333, 0.167, 0.167] ]) :-
     target(2.0, 3.0, A),
     target(5.0, 1.0, B),
-    scene([A]),
-    scene([B]),
-    scene([]),
+    scenes([[A], [B], []]),
     unexplored_set([region([1.5,1.5], 2.0), region([4.5,2.5], 2.0)]),
     weights(Weights).
 
@@ -56,8 +54,7 @@ test(the_same_pose_in_two_scenes_is_one_candidate,
      [ setup(fresh), Weights == [1.0] ]) :-
     target(2.0, 3.0, A),
     target(2.02, 3.01, B),
-    scene([A]),
-    scene([B]),
+    scenes([[A], [B]]),
     unexplored_set([region([1.5,1.5], 2.0)]),
     findall(W, target_hypothesis(shape:'TargetBox', W, _), [at(_)]),
     weights(Weights).
@@ -66,9 +63,7 @@ test(with_no_floor_unexplored_the_candidates_share_all,
      [ setup(fresh), Weights == [0.5, 0.5] ]) :-
     target(2.0, 3.0, A),
     target(5.0, 1.0, B),
-    scene([A]),
-    scene([B]),
-    scene([]),
+    scenes([[A], [B], []]),
     unexplored_set([]),
     weights(Weights).
 
@@ -76,7 +71,7 @@ test(the_search_target_names_the_shape, [ setup(fresh), Weights == [1.0] ]) :-
     search_set_target(shape:'TargetBox'),
     search_set_target(shape:'TargetBox'),
     target(2.0, 3.0, A),
-    scene([A]),
+    scenes([[A]]),
     findall(W, target_hypothesis(_, W), Weights).
 
 test(a_telling_face_seen_whole_leaves_one_hypothesis,
@@ -98,8 +93,7 @@ test(a_telling_face_seen_whole_leaves_one_hypothesis,
 test(a_face_seen_in_part_on_an_object_of_some_scenes_is_explained_in_those,
      [ setup(fresh), Shares == [0.5, 1.0] ]) :-
     target(2.0, 3.0, A),
-    scene([A]),
-    scene([]),
+    scenes([[A], []]),
     seen('TargetBox', left, 2.0-3.0-0.0, face(Colour, Corners, _)),
     observed_face_create(Colour, Corners, [complete(false)], On),
     seen('TargetBox', left, 6.0-1.0-0.0, face(Colour, Elsewhere, _)),
@@ -113,8 +107,7 @@ test(a_face_seen_in_part_on_an_object_of_some_scenes_is_explained_in_those,
 test(a_face_seen_in_part_on_top_of_an_object_is_explained,
      [ setup(fresh), Share == 0.5 ]) :-
     target(2.0, 3.0, A),
-    scene([A]),
-    scene([]),
+    scenes([[A], []]),
     seen('TargetBox', top, 2.0-3.0-0.0, face(Colour, Corners, _)),
     observed_face_create(Colour, Corners, [complete(false)], On),
     face_unexplained_share(On, Share).

@@ -114,6 +114,31 @@ test(reset_forgets_the_flags, [ condition(callbacks_registered), setup(fresh) ])
     \+ unexplained_face(_),
     belief_exact.
 
+test(ways_that_combine_freely_are_separate_factors,
+     Parts == [[[a]], [[b1], [b2]], [[c1], [c2], [c3]]]) :-
+    findall(Way, ( member(B, [b1, b2]), member(C, [c1, c2, c3]), sort([a, B, C], Way) ),
+            Ways0),
+    sort(Ways0, Ways),
+    independent_parts(Ways, Parts).
+
+test(ways_that_are_tied_stay_one_factor, Parts == [[[b1, c1], [b2, c2]]]) :-
+    independent_parts([[b1, c1], [b2, c2]], Parts).
+
+test(places_apart_are_factors_and_a_telling_face_settles_its_own,
+     [ condition(callbacks_registered), setup(fresh), Counts == [9-2, 3-2] ]) :-
+    seen('TargetBox', left, 2.0-3.0-0.0, [complete(true)], A),
+    seen('TargetBox', left, 6.0-3.0-0.0, [complete(true)], B),
+    seen('TargetBox', front, 2.0-3.0-0.0, [complete(true)], Front),
+    seen('TargetBox', right, 2.0-3.0-0.0, [complete(true)], Right),
+    view([A], _),
+    view([B], view(_, _, 0, _, N1)),
+    aggregate_all(count, belief_factor(_), F1),
+    aggregate_all(count, is_scene(_), N1),
+    view([Front], _),
+    view([Right], view(_, _, 0, _, N2)),
+    aggregate_all(count, belief_factor(_), F2),
+    Counts = [N1-F1, N2-F2].
+
 test(an_unknown_option_is_refused, error(domain_error(belief_option, wobble(1)))) :-
     belief_configure([wobble(1)]).
 

@@ -293,15 +293,17 @@ def kb_growth(row: MissionResult) -> float | None:
 
 def _belief(rows: list[MissionResult]) -> list[str]:
     """Per strategy: the faces no scene explained (and their causes, held against the
-    truth), the rebuilds, the largest scene count, the trials whose scenes met the cap,
+    truth), the rebuilds, the largest scene count and the largest factor (what the cap
+    bounds), the trials whose belief met the cap,
     and how the KB's time per observation grew from a mission's first quarter to its
     last."""
     lines = [
         "",
         "| strategy | face observations | unexplained | trials with a rebuild "
-        "| most rebuilds | scenes max | at the cap | KB last/first quarter, median (max) "
+        "| most rebuilds | scenes max | largest factor | at the cap "
+        "| KB last/first quarter, median (max) "
         "| a round's planning, median (max) s | causes of the unexplained |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for strategy in sorted({r.strategy for r in rows}):
         mine = [r for r in rows if r.strategy == strategy]
@@ -318,6 +320,7 @@ def _belief(rows: list[MissionResult]) -> list[str]:
             f"| {strategy} | {observations} | {unexplained}{share} "
             f"| {sum(r.belief_rebuilds > 0 for r in mine)}/{len(mine)} "
             f"| {max(r.belief_rebuilds for r in mine)} | {max(r.scenes_max for r in mine)} "
+            f"| {max(r.largest_factor_max for r in mine)} "
             f"| {sum(not r.belief_exact for r in mine)} "
             f"| {_fmt(statistics.median(growth) if growth else None, 2)} "
             f"({_fmt(max(growth) if growth else None, 2)}) "

@@ -4,6 +4,7 @@ Python never keeps a copy of the scenes; every answer here is a query.
 Faces with non-finite corners or an unknown colour are ignored and logged.
 """
 
+import heapq
 import logging
 import time
 from dataclasses import dataclass
@@ -32,6 +33,7 @@ class ViewUpdate:
     unexplained: int  # complete faces no scene could take in
     pruned: int  # scenes deleted by visibility
     scenes: int  # scenes after the view
+    largest_factor: int  # ways of the belief's largest factor after the view (what the cap bounds)
     seconds: float  # wall time of the update, callbacks included
     #: the unexplained faces, each with why (face_rejection/2): "size", "fit", "floor",
     #: "aoi", "free_space", "contradicted", or "passed" (a candidate every scene refused)
@@ -79,6 +81,7 @@ class Belief:
         self.geometry = geometry or GeometryContext.of(library)
         self.kb = kb = kb.with_geometry(self.geometry)
         self.library, self.target = library, target
+        self.max_scenes = max_scenes
         self.target_iri = library[target].iri
         kb.tell("belief_reset")
         kb.tell(
@@ -107,7 +110,9 @@ class Belief:
             for f in finite
         ]
         update = self.kb.tell(
-            "belief_add_view(%p, %p, view(A, R, U, P, N))", terms, queries.pose_term(camera)
+            "belief_add_view(%p, %p, view(A, R, U, P, N)), factor_ways_max(W)",
+            terms,
+            queries.pose_term(camera),
         )
         for message in update["R"]:
             _log.warning("ignored a face: %s", message)
@@ -124,6 +129,7 @@ class Belief:
             update["U"],
             update["P"],
             scenes,
+            self.largest_factor() if update["U"] else update["W"],
             time.perf_counter() - start,
             rejected,
         )
@@ -192,18 +198,43 @@ class Belief:
     def scene_count(self) -> int:
         return self.kb.tell("scene_count(N)")["N"]
 
-    def scenes(self) -> list[list[tuple[str, Pose2D]]]:
-        """Every scene, as its objects' (shape name, floor pose): the scenes' members, and
-        each object's pose once (scenes share most of their objects)."""
-        members = self.kb.ask("is_scene(S), scene_objects(S, Os)")
+    def largest_factor(self) -> int:
+        """The number of ways of the belief's largest factor: what the cap bounds."""
+        return self.kb.tell("factor_ways_max(N)")["N"]
+
+    def factors(self) -> list[list[list[tuple[str, Pose2D]]]]:
+        """The belief's factors, in the KB's order, each as its ways: each way its
+        objects' (shape name, floor pose), sorted, the fewest objects first."""
+        rows = self.kb.ask("belief_factor(F), factor_alternatives(F, Ws)")
         placed = {
             r["O"]: (self.names[r["Sh"]], _floor_pose(r["P"]))
-            for r in self.kb.ask(
-                "setof(O, S^scene_object(S, O), Os), member(O, Os), "
-                "object_shape(O, Sh), object_pose(O, P)"
-            )
+            for r in self.kb.ask("belief_object(O), object_shape(O, Sh), object_pose(O, P)")
         }
-        return [sorted(placed[o] for o in r["Os"]) for r in sorted(members, key=lambda r: r["S"])]
+        return [
+            sorted((sorted(placed[o] for o in way) for way in r["Ws"]), key=len) for r in rows
+        ]
+
+    def scenes(self, limit: int | None = None) -> list[list[tuple[str, Pose2D]]]:
+        """The scenes, each as its objects' (shape name, floor pose), sorted: one way of
+        each factor, the scenes with the fewest objects first, at most ``limit`` of them
+        (by default the belief's cap on the ways of a factor)."""
+        factors = self.factors()
+        if not factors:
+            return []
+        limit = self.max_scenes if limit is None else limit
+        sizes = [[len(way) for way in ways] for ways in factors]
+        start = (0,) * len(factors)
+        heap, out = [(sum(s[0] for s in sizes), start)], []
+        while heap and len(out) < limit:
+            total, choice = heapq.heappop(heap)
+            out.append(sorted(o for ways, k in zip(factors, choice) for o in ways[k]))
+            # Each choice is reached once: from the one before it in its last changed place.
+            last = max((i for i, k in enumerate(choice) if k), default=0)
+            for i in range(last, len(choice)):
+                if choice[i] + 1 < len(sizes[i]):
+                    nxt = choice[:i] + (choice[i] + 1,) + choice[i + 1 :]
+                    heapq.heappush(heap, (total - sizes[i][choice[i]] + sizes[i][nxt[i]], nxt))
+        return out
 
     def exact(self) -> bool:
         """Whether no scene was dropped by the cap."""
@@ -221,10 +252,9 @@ class Belief:
 
     def target_candidates(self) -> list[Pose2D]:
         """Where the target may be: the floor pose of each object of its shape in a scene,
-        in the order the scenes first hold them."""
+        in the order the KB made them."""
         rows = self.kb.ask(
-            "findall(O, ( scene_object(_, O), object_shape(O, %p) ), Os0), "
-            "list_to_set(Os0, Os), member(O, Os), object_pose(O, P)",
+            "belief_object(O), object_shape(O, %p), object_pose(O, P)",
             self.target_iri,
         )
         return [_floor_pose(r["P"]) for r in rows]
@@ -295,8 +325,7 @@ class Belief:
         regions, hiding = [], None
         if voxels is not None:
             rows = self.kb.ask(
-                "once(is_scene(First)), scene_object(First, O), "
-                "forall(is_scene(S), scene_object(S, O)), object_shape(O, Sh), object_pose(O, P)"
+                "certain_object(O), object_shape(O, Sh), object_pose(O, P)"
             )
             known = posed_boxes(
                 [(self.library[self.names[r["Sh"]]], queries.term_pose(r["P"])) for r in rows]
@@ -333,7 +362,7 @@ class Belief:
     def disambiguations(self) -> list[queries.Disambiguation]:
         """The faces to look at next, the best first, over the target candidates in all
         scenes."""
-        rows = self.kb.ask("setof(O, S^scene_object(S, O), Os), member(O, Os), object_shape(O, Sh)")
+        rows = self.kb.ask("belief_object(O), object_shape(O, Sh)")
         targets = sorted(r["O"] for r in rows if r["Sh"] == self.target_iri)
         if not targets:
             return []

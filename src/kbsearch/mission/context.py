@@ -71,6 +71,7 @@ class Record:
     blocked_moves: int = 0
     first_target_sight_s: float | None = None
     scenes_max: int = 0
+    largest_factor_max: int = 0
     events: list[str] = field(default_factory=list)
     scenes_over_time: list[tuple[float, int]] = field(default_factory=list)
     track: list[Pose2D] = field(default_factory=list)
@@ -384,6 +385,7 @@ class MissionContext:
         r.rejected += [(t, face, why, camera) for face, why in update.rejected]
         r.kb_views.append((update.faces, update.seconds))
         r.scenes_max = max(r.scenes_max, update.scenes)
+        r.largest_factor_max = max(r.largest_factor_max, update.largest_factor)
         r.scenes_over_time.append((t, update.scenes))
         return update
 

@@ -166,6 +166,7 @@ class Mission:
             planner_fallbacks=r.planner_fallbacks,
             scenes_max=r.scenes_max,
             scenes_final=ctx.belief.scene_count(),
+            largest_factor_max=r.largest_factor_max,
             belief_exact=ctx.belief.exact(),
             belief_rebuilds=ctx.belief.revisions,
             captures=r.captures,

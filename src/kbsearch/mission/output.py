@@ -69,6 +69,8 @@ class MissionResult:
     planner_fallbacks: int = 0
     scenes_max: int = 0
     scenes_final: int = 0
+    #: the most ways one factor of the belief had: what the cap (max_scenes) bounds
+    largest_factor_max: int = 0
     belief_exact: bool = True
     belief_rebuilds: int = 0
     captures: int = 0

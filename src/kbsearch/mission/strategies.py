@@ -210,7 +210,7 @@ def planned(
         began, planning_before = ctx.mission_time(), ctx.record.planning_s
         start = time.perf_counter()
         belief, library = ctx.belief, ctx.belief.library
-        scenes = sorted(belief.scenes(), key=len)[:PLANNING_SCENES]
+        scenes = belief.scenes(limit=PLANNING_SCENES)
         objects = [(library[n], pose_from_2d(p)) for scene in scenes for n, p in scene]
         places = None
         if by_belief:
