@@ -210,9 +210,7 @@ class Belief:
             r["O"]: (self.names[r["Sh"]], _floor_pose(r["P"]))
             for r in self.kb.ask("belief_object(O), object_shape(O, Sh), object_pose(O, P)")
         }
-        return [
-            sorted((sorted(placed[o] for o in way) for way in r["Ws"]), key=len) for r in rows
-        ]
+        return [sorted((sorted(placed[o] for o in way) for way in r["Ws"]), key=len) for r in rows]
 
     def scenes(self, limit: int | None = None) -> list[list[tuple[str, Pose2D]]]:
         """The scenes, each as its objects' (shape name, floor pose), sorted: one way of
@@ -227,7 +225,7 @@ class Belief:
         heap, out = [(sum(s[0] for s in sizes), start)], []
         while heap and len(out) < limit:
             total, choice = heapq.heappop(heap)
-            out.append(sorted(o for ways, k in zip(factors, choice) for o in ways[k]))
+            out.append(sorted(o for ways, k in zip(factors, choice, strict=True) for o in ways[k]))
             # Each choice is reached once: from the one before it in its last changed place.
             last = max((i for i, k in enumerate(choice) if k), default=0)
             for i in range(last, len(choice)):
@@ -324,9 +322,7 @@ class Belief:
         voxels = self.geometry.voxels
         regions, hiding = [], None
         if voxels is not None:
-            rows = self.kb.ask(
-                "certain_object(O), object_shape(O, Sh), object_pose(O, P)"
-            )
+            rows = self.kb.ask("certain_object(O), object_shape(O, Sh), object_pose(O, P)")
             known = posed_boxes(
                 [(self.library[self.names[r["Sh"]]], queries.term_pose(r["P"])) for r in rows]
             )
