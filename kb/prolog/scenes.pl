@@ -187,11 +187,11 @@ times_alternatives(Factor, N0, N) :-
 %   scenes bounds), 0 while there is no factor.
 
 factor_ways_max(Count) :-
-    aggregate_all(max(K), ( belief_factor(F), aggregate_all(count, factor_alternative(F, _), K) ),
-                  Count0),
-    !,
-    Count = Count0.
-factor_ways_max(0).
+    (   aggregate_all(max(K), ( belief_factor(F), aggregate_all(count, factor_alternative(F, _), K) ),
+                      Max)
+    ->  Count = Max
+    ;   Count = 0
+    ).
 
 %!  belief_object(?Object) is nondet.
 %
