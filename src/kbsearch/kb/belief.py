@@ -214,24 +214,29 @@ class Belief:
 
     def scenes(self, limit: int | None = None) -> list[list[tuple[str, Pose2D]]]:
         """The scenes, each as its objects' (shape name, floor pose), sorted: one way of
-        each factor, the scenes with the fewest objects first, at most ``limit`` of them
-        (by default the belief's cap on the ways of a factor)."""
+        each factor, at most ``limit`` of them (by default the belief's cap on the ways of
+        a factor). The scenes with the fewest objects come first, and of those the ones
+        nearest the most economical scene (the fewest factors not in their first way):
+        a few scenes show each way of each factor before they show ways combined."""
         factors = self.factors()
         if not factors:
             return []
         limit = self.max_scenes if limit is None else limit
         sizes = [[len(way) for way in ways] for ways in factors]
         start = (0,) * len(factors)
-        heap, out = [(sum(s[0] for s in sizes), start)], []
+        heap, out = [(sum(s[0] for s in sizes), 0, start)], []
         while heap and len(out) < limit:
-            total, choice = heapq.heappop(heap)
+            total, moved, choice = heapq.heappop(heap)
             out.append(sorted(o for ways, k in zip(factors, choice, strict=True) for o in ways[k]))
             # Each choice is reached once: from the one before it in its last changed place.
+            # No key falls on the way, so the heap gives the choices in the key's order.
             last = max((i for i, k in enumerate(choice) if k), default=0)
             for i in range(last, len(choice)):
-                if choice[i] + 1 < len(sizes[i]):
-                    nxt = choice[:i] + (choice[i] + 1,) + choice[i + 1 :]
-                    heapq.heappush(heap, (total - sizes[i][choice[i]] + sizes[i][nxt[i]], nxt))
+                k = choice[i]
+                if k + 1 < len(sizes[i]):
+                    nxt = choice[:i] + (k + 1,) + choice[i + 1 :]
+                    more = total - sizes[i][k] + sizes[i][k + 1]
+                    heapq.heappush(heap, (more, moved + (k == 0), nxt))
         return out
 
     def exact(self) -> bool:
