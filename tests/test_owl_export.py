@@ -19,6 +19,8 @@ CLASSES = [
     "ObservedFace",
     "ObjectInScene",
     "Scene",
+    "BeliefFactor",
+    "PartialScene",
     "Pose",
     "Pose2D",
     "InspectionPoint",
