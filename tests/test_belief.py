@@ -288,17 +288,16 @@ def test_a_belief_wedged_by_a_false_face_is_rebuilt(belief, library):
     assert belief.revisions == 1
 
 
-def test_a_face_no_rebuild_explains_is_rebuilt_for_only_once(belief, library):
+def test_a_face_no_shape_fits_rebuilds_nothing(belief, library):
     """A side floating 1 m above the floor fits no shape standing on it: unexplained each
-    time it is seen. Its third sighting rebuilds the scenes once; later sightings, new
-    observed faces of the same face, do not rebuild again."""
+    time it is seen, in any belief, so no sighting rebuilds the scenes."""
     floating = seen(library, "TargetBox", Pose2D(4.0, 3.0, 0.3), "left")
     floating = dataclasses.replace(floating, corners=floating.corners + [0.0, 0.0, 1.0])
     camera = camera_looking_at([4, 3, 1.2], [3.5, 5.0])
     for _ in range(6):
         update = belief.add_view([floating], camera)
         assert update.unexplained == 1 and [why for _, why in update.rejected] == ["floor"]
-    assert belief.revisions == 1
+    assert belief.revisions == 0
 
 
 def test_a_face_seen_in_part_may_be_the_target_by_the_share_of_shapes_of_its_colour(
@@ -317,3 +316,4 @@ def test_a_face_seen_in_part_may_be_the_target_by_the_share_of_shapes_of_its_col
     with_green = [s for s in library.values() if any(f.colour == "green" for f in s.faces)]
     assert by_colour["green"] == pytest.approx(0.8 / len(with_green))
     assert by_colour["orange"] == 0.0  # TargetBox has no orange face
+

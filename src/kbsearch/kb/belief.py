@@ -149,12 +149,15 @@ class Belief:
         """Rebuild the scenes when one face, seen complete again and again, is unexplained
         each time: an earlier false face (a part taken for a whole) has put a wrong object
         there in every scene. The rebuild replays the complete faces, the best supported
-        first, so the false one comes after what contradicts it. A face that stays
-        unexplained after a rebuild (a shape the library lacks) triggers no other."""
+        first, so the false one comes after what contradicts it. Only a face that some
+        shape would take in, but no scene, counts (``face_rejection/2`` says "passed"):
+        a face no shape fits (a part seen as a whole, of a size no shape has) is
+        unexplained in any belief, and a rebuild would not change that. A face that stays
+        unexplained after a rebuild triggers no other."""
         rows = self.kb.ask(
             "is_observed_face(F), observed_face_complete(F), observed_face_colour(F, C), "
             "observed_face_centre(F, P, N), observed_face_size(F, W, H), "
-            "( unexplained_face(F) -> U = true ; U = false )"
+            "( unexplained_face(F), face_rejection(F, passed) -> U = true ; U = false )"
         )
         if not rows:
             return
