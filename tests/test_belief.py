@@ -316,4 +316,3 @@ def test_a_face_seen_in_part_may_be_the_target_by_the_share_of_shapes_of_its_col
     with_green = [s for s in library.values() if any(f.colour == "green" for f in s.faces)]
     assert by_colour["green"] == pytest.approx(0.8 / len(with_green))
     assert by_colour["orange"] == 0.0  # TargetBox has no orange face
-
