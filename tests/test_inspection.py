@@ -50,6 +50,19 @@ def test_a_face_to_be_seen_whole_counts_once():
     assert sorted(sees) == [(False, True), (True, False)]
 
 
+def test_a_face_is_told_from_the_nearest_view_that_tells_it():
+    """Every view that sees a face whole tells it as much: of two, the nearer by the way
+    the robot goes is chosen, though the farther sees more of the unknown."""
+    from kbsearch.search.inspection import InspectionSettings, _choose
+
+    far, near, other = Pose2D(8.0, 1.0, 0.0), Pose2D(2.0, 3.0, 0.0), Pose2D(5.0, 6.0, 0.0)
+    tells = [frozenset({0}), frozenset({0}), frozenset()]
+    settings = InspectionSettings(count=2)
+    args = ([far, near, other], [0.2, 0.1, 0.05], tells, [1.0], settings)
+    assert [p.pose for p in _choose(*args)] == [far, near]
+    assert [p.pose for p in _choose(*args, travel=[60.0, 20.0, 30.0])] == [near, far]
+
+
 def test_a_face_no_camera_can_see_gives_way_to_the_next():
     """A face against the AoI's wall, facing it, has no viewpoint: the target's next
     alternative, which can be seen, draws the point instead."""
@@ -282,7 +295,7 @@ def test_by_the_belief_a_look_weighs_what_it_settles_of_the_targets_place():
     told = TargetPlaces(density, top=0.4, face_weights=(0.9,))
     telling = inspection_points(np.random.default_rng(0), voxels, here, targets=[FACE], places=told)
     assert sees_whole(telling[0].pose, FACE, DEFAULT_ROBOT)
-    assert 0.9 < telling[0].weight <= 1.0
+    assert 0.9 <= telling[0].weight <= 1.0  # the nearest view that tells it: its own floor aside
     assert all(p.weight <= 0.1 for p in telling[1:])  # the face counts once
 
 

@@ -10,7 +10,8 @@ generator all use these.
 import heapq
 
 import numpy as np
-from scipy import ndimage
+from scipy import ndimage, sparse
+from scipy.sparse import csgraph
 
 from kbsearch.geometry import Pose2D
 
@@ -217,20 +218,28 @@ def _astar(grid: np.ndarray, start, goal):
 
 
 def distances(free: np.ndarray, start) -> np.ndarray:
-    """Shortest 8-connected path lengths (cells) from ``start`` over ``free`` (Dijkstra)."""
+    """Shortest 8-connected path lengths (cells) from ``start`` over ``free`` (Dijkstra),
+    inf where no path goes."""
+    nodes = free.copy()
+    nodes[start] = True
+    index = np.full(free.shape, -1)
+    cells = np.argwhere(nodes)
+    index[tuple(cells.T)] = np.arange(len(cells))
+    tails, heads, steps = [], [], []
+    for dx, dy, step in GRID_STEPS:
+        to = cells + (dx, dy)
+        inside = (to >= 0).all(axis=1) & (to < free.shape).all(axis=1)
+        ok = np.flatnonzero(inside)[free[tuple(to[inside].T)]]
+        tails.append(ok)
+        heads.append(index[tuple(to[ok].T)])
+        steps.append(np.full(len(ok), step))
+    graph = sparse.csr_matrix(
+        (np.concatenate(steps), (np.concatenate(tails), np.concatenate(heads))),
+        shape=(len(cells), len(cells)),
+    )
+    reached = csgraph.dijkstra(graph, indices=index[start])
     dist = np.full(free.shape, np.inf)
-    dist[start] = 0.0
-    queue = [(0.0, start)]
-    while queue:
-        d, (x, y) = heapq.heappop(queue)
-        if d > dist[x, y]:
-            continue
-        for dx, dy, step in GRID_STEPS:
-            a, b = x + dx, y + dy
-            if 0 <= a < free.shape[0] and 0 <= b < free.shape[1] and free[a, b]:
-                if d + step < dist[a, b]:
-                    dist[a, b] = d + step
-                    heapq.heappush(queue, (d + step, (a, b)))
+    dist[tuple(cells.T)] = reached
     return dist
 
 

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from kbsearch.geometry import Pose, Pose2D
-from kbsearch.grid import cell_centre, reachable_cells, to_cell, with_way_out
+from kbsearch.grid import cell_centre, distances, reachable_cells, to_cell, with_way_out
 from kbsearch.mapping import OCCUPIED, UNKNOWN, VoxelMap
 from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
 from kbsearch.shapes import Shape, boxes_near, inside_boxes, posed_boxes
@@ -270,7 +270,13 @@ def inspection_points(
         bonus = [settings.disambiguating_weight * 100.0] * len(faces)
     else:
         bonus = list(places.face_weights)
-    return _choose(candidates, weights, tells, bonus, settings)
+    travel = None
+    if any(tells):
+        start = to_cell(robot.x, robot.y, voxels.resolution)
+        cells_of = np.array([to_cell(p.x, p.y, voxels.resolution) for p in candidates])
+        cells_of = np.clip(cells_of, 0, np.array(reach.shape) - 1)
+        travel = distances(reach, start)[tuple(cells_of.T)]
+    return _choose(candidates, weights, tells, bonus, settings, travel)
 
 
 def walled_in(points: list[InspectionPoint], here: Pose2D, near: float = 0.5) -> bool:
@@ -305,12 +311,14 @@ def _reach(grid: np.ndarray, here: Pose2D, resolution: float) -> np.ndarray:
     return np.zeros_like(grid) if joined is None else reachable_cells(joined, start)
 
 
-def _choose(candidates, weights, tells, bonus, settings: InspectionSettings):
+def _choose(candidates, weights, tells, bonus, settings: InspectionSettings, travel=None):
     """The ``settings.count`` best candidates, kept apart, chosen one at a time.
 
     A target face counts (its ``bonus``) only for the first point chosen that sees it
     whole: a second look at a face adds nothing a first did not, so the bonus goes to the
-    faces no point chosen yet tells.
+    faces no point chosen yet tells. Its bonus is the same from every view that tells it,
+    so where ``travel`` gives each candidate's path length from the robot, a point chosen
+    for the faces it tells is the nearest of the candidates that tell them all.
     """
     told: set[int] = set()
     chosen: list[InspectionPoint] = []
@@ -327,6 +335,12 @@ def _choose(candidates, weights, tells, bonus, settings: InspectionSettings):
         best = next((i for i in np.argsort(-gain) if apart(candidates[i])), None)
         if best is None:
             break
+        new = tells[best] - told
+        if new and travel is not None:
+            best = min(
+                (i for i, t in enumerate(tells) if new <= t and apart(candidates[i])),
+                key=lambda i: (travel[i], -gain[i]),
+            )
         chosen.append(InspectionPoint(candidates[best], float(gain[best]), bool(tells[best])))
         told |= tells[best]
     return chosen
