@@ -124,6 +124,31 @@ test(ways_that_combine_freely_are_separate_factors,
 test(ways_that_are_tied_stay_one_factor, Parts == [[[b1, c1], [b2, c2]]]) :-
     independent_parts([[b1, c1], [b2, c2]], Parts).
 
+%   Two factors of two ways each, over objects a1, a2 and b1, b2 (every one
+%   in view); the ways of the belief after keep_choices/3 keeps Kept.
+kept_ways(Kept, Ways) :-
+    fresh,
+    maplist([L, I]>>rdf_global_id(kbi:L, I), [a1, a2, b1, b2], [A1, A2, B1, B2]),
+    factor_assert([[A1], [A2]]),
+    factor_assert([[B1], [B2]]),
+    object_factor(A1, FA),
+    object_factor(B1, FB),
+    msort([A1, A2, B1, B2], InView),
+    maplist([C0, C]>>maplist([L0, [O0]]>>rdf_global_id(kbi:L0, O0), C0, C), Kept, Choices),
+    keep_choices([FA, FB], InView, Choices),
+    findall(W, ( belief_factor(F), factor_alternatives(F, W0),
+                 maplist([Os, Ls]>>maplist([O1, L1]>>rdf_global_id(kbi:L1, O1), Os, Ls), W0, W) ),
+            Ways0),
+    msort(Ways0, Ways).
+
+test(a_view_that_ties_two_factors_makes_them_one,
+     Ways == [[[a1, b1], [a2, b2]]]) :-
+    kept_ways([[a1, b1], [a2, b2]], Ways).
+
+test(a_view_that_prunes_each_factor_on_its_own_keeps_them_apart,
+     Ways == [[[a1]], [[b1], [b2]]]) :-
+    kept_ways([[a1, b1], [a1, b2]], Ways).
+
 test(places_apart_are_factors_and_a_telling_face_settles_its_own,
      [ condition(callbacks_registered), setup(fresh), Counts == [9-2, 3-2] ]) :-
     seen('TargetBox', left, 2.0-3.0-0.0, [complete(true)], A),
