@@ -232,7 +232,7 @@ class Belief:
             total, moved, choice = heapq.heappop(heap)
             out.append(sorted(o for ways, k in zip(factors, choice, strict=True) for o in ways[k]))
             # Each choice is reached once: from the one before it in its last changed place.
-            # No key falls on the way, so the heap gives the choices in the key's order.
+            # A choice's key is never below the one it came from: the heap gives them in order.
             last = max((i for i, k in enumerate(choice) if k), default=0)
             for i in range(last, len(choice)):
                 k = choice[i]
