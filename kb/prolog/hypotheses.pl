@@ -37,7 +37,6 @@ answers under `kbsearch repl --load`.
 :- use_module(library(error), [must_be/2]).
 :- use_module(library(lists), [member/2, append/3, sum_list/2]).
 :- use_module(library(apply), [foldl/4, maplist/3]).
-:- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(library(pairs), [pairs_values/2, group_pairs_by_key/2]).
 :- use_module(ontology, [kb_abox_graph/1, kb_number/3, kb_assert_number/3]).
 :- use_module(objects, [is_object/1, object_shape/2, object_pose/2]).
