@@ -288,6 +288,54 @@ def test_a_belief_wedged_by_a_false_face_is_rebuilt(belief, library):
     assert belief.revisions == 1
 
 
+def test_an_unexplained_face_whose_place_is_seen_consistently_fades(belief, library, kb):
+    """A part of the target's green side taken for a whole, after the whole side placed
+    the target: it fits only shapes that collide with the target, so it is unexplained.
+    Each later view whose whole side, taken in, lies over it halves and thirds its weight:
+    three such sightings between views of the whole weigh 1/3 + 1/2 + 1 and rebuild
+    nothing, where three in a row weigh 3 and rebuild the scenes."""
+    pose = Pose2D(4.0, 3.0, 0.3)
+    left = seen(library, "TargetBox", pose, "left")
+    false = dataclasses.replace(part_of(left, 0.82), complete=True)
+    camera = camera_looking_at([4, 3, 0.2], [3.5, 5.0])
+    belief.add_view([left], camera)
+    for _ in range(2):
+        assert belief.add_view([false], camera).rejected[0][1] == "passed"
+        assert belief.add_view([left], camera).unexplained == 0
+    belief.add_view([false], camera)
+    weights = sorted(r["W"] for r in kb.ask("unexplained_face_weight(_, W)"))
+    assert weights == pytest.approx([1 / 3, 1 / 2, 1])
+    assert belief.revisions == 0
+    for _ in range(2):
+        belief.add_view([false], camera)
+    assert belief.revisions == 1  # 1/3 + 1/2 + 1 + 1 + 1 >= 3
+
+
+def test_a_rebuild_keeps_the_target_where_the_wedged_face_leaves_it(belief, library):
+    """Far from a wedged face (the belief wedged by a false face, as above), the target's
+    telling side placed it, and a false face over it, seen twice, stayed unexplained. The
+    rebuild replays the wedged face, then the faces that placed the target, then the rest
+    by support: the target's candidate is kept and the false face, seen more often than
+    the side, stays unexplained."""
+    wedge = Pose2D(2.0, 2.0, 0.3)
+    left = seen(library, "TargetBox", wedge, "left")
+    camera = camera_looking_at([2, 2, 0.2], [1.5, 4.0])
+    belief.add_view([dataclasses.replace(part_of(left, 0.82), complete=True)], camera)
+    there = Pose2D(7.0, 5.0, 0.0)
+    beside = camera_looking_at([7, 5, 0.2], [7.0, 3.0])
+    belief.add_view([seen(library, "TargetBox", there, "right")], beside)
+    false = dataclasses.replace(
+        part_of(seen(library, "TargetBox", there, "left"), 0.82), complete=True
+    )
+    for _ in range(2):
+        assert belief.add_view([false], camera_looking_at([7, 5, 0.2], [7.0, 7.0])).unexplained
+    for _ in range(3):
+        belief.add_view([left], camera)
+    assert belief.revisions == 1
+    near = [p for p in belief.target_candidates() if np.hypot(p.x - 7.0, p.y - 5.0) < 0.1]
+    assert near, belief.target_candidates()
+
+
 def test_a_face_no_shape_fits_rebuilds_nothing(belief, library):
     """A side floating 1 m above the floor fits no shape standing on it: unexplained each
     time it is seen, in any belief, so no sighting rebuilds the scenes."""

@@ -5,7 +5,9 @@
             belief_exact/0,
             belief_mark_inexact/0,
             unexplained_face/1,         % ?ObservedFace
+            unexplained_face_weight/2,  % ?ObservedFace, -Weight
             belief_mark_unexplained/1,  % +ObservedFace
+            belief_seen_consistently/1, % +ObservedFace
             belief_forget_unexplained/0
           ]).
 
@@ -14,7 +16,8 @@
 The options of the belief (its tolerances, the AoI and the cap on the
 number of scenes), the two flags it keeps beside the scenes (whether a
 scene was ever dropped by the cap, and which complete faces no scene could
-take in), and the reset that forgets them. The modules that match faces
+take in, each with how often its place was seen consistently since: two
+triples of the ABox), and the reset that forgets them. The modules that match faces
 and update the scenes read their options here, and add what they memoise
 to the reset with the hook belief_reset_hook/0.
 
@@ -26,14 +29,16 @@ holds the two to the same values.
 :- use_module(library(lists), [member/2]).
 
 :- use_module(library(semweb/rdf11)).
+:- use_module(ontology, [kb_abox_graph/1]).
 
 :- rdf_meta
     unexplained_face(r),
-    belief_mark_unexplained(r).
+    unexplained_face_weight(r, -),
+    belief_mark_unexplained(r),
+    belief_seen_consistently(r).
 
 :- dynamic option_value/2.
 :- dynamic inexact/0.
-:- dynamic unexplained/1.
 
 %!  belief_reset_hook is nondet.
 %
@@ -96,7 +101,8 @@ belief_option(Option) :-
 
 belief_reset :-
     retractall(inexact),
-    retractall(unexplained(_)),
+    rdf_retractall(_, kbs:unexplained, _),
+    rdf_retractall(_, kbs:consistentViews, _),
     forall(belief_reset_hook, true).
 
 %!  belief_exact is semidet.
@@ -118,21 +124,56 @@ belief_mark_inexact :-
 
 %!  unexplained_face(?ObservedFace) is nondet.
 %
-%   A complete observed face that no scene could take in.
+%   A complete observed face that no scene could take in. The mark is a
+%   triple of the ABox (kbs:unexplained), so a snapshot keeps it.
 
 unexplained_face(Face) :-
-    unexplained(Face).
+    rdf(Face, kbs:unexplained, true^^xsd:boolean).
+
+%!  unexplained_face_weight(?ObservedFace, -Weight) is nondet.
+%
+%   An unexplained face weighs 1/(1+K) as evidence, K the later views
+%   that saw its place consistently (kbs:consistentViews): a complete
+%   face that the scenes took in lay over it (belief_seen_consistently/1).
+%   A face seen again and again, and unexplained each time, keeps its
+%   weight; one whose place the belief explains whenever it is seen again
+%   fades.
+
+unexplained_face_weight(Face, Weight) :-
+    unexplained_face(Face),
+    consistent_views(Face, K),
+    Weight is 1/(1+K).
+
+consistent_views(Face, K) :-
+    (   rdf(Face, kbs:consistentViews, K0^^xsd:integer)
+    ->  K = K0
+    ;   K = 0
+    ).
+
+%!  belief_seen_consistently(+ObservedFace) is det.
+%
+%   Record that one more view saw the place of the unexplained
+%   ObservedFace consistently with the scenes.
+
+belief_seen_consistently(Face) :-
+    consistent_views(Face, K0),
+    K is K0 + 1,
+    kb_abox_graph(Graph),
+    rdf_retractall(Face, kbs:consistentViews, _),
+    rdf_assert(Face, kbs:consistentViews, K^^xsd:integer, Graph).
 
 %!  belief_mark_unexplained(+ObservedFace) is det.
 
 belief_mark_unexplained(Face) :-
-    assertz(unexplained(Face)).
+    kb_abox_graph(Graph),
+    rdf_assert(Face, kbs:unexplained, true^^xsd:boolean, Graph).
 
 %!  belief_forget_unexplained is det.
 %
 %   Forget which faces were unexplained and that the cap dropped scenes:
-%   the scenes are about to be rebuilt.
+%   the scenes are about to be rebuilt. How often each face's place was
+%   seen consistently is kept: it is evidence, not belief.
 
 belief_forget_unexplained :-
-    retractall(unexplained(_)),
+    rdf_retractall(_, kbs:unexplained, _),
     retractall(inexact).

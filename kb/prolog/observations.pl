@@ -6,6 +6,7 @@
             observed_face_size/3,       % ?Face, -Width, -Height
             observed_face_complete/1,   % ?Face
             observed_face_centre/3,     % +Face, -Centre, -Normal
+            observed_face_covers/3,     % +Face, +Point, +Tolerance
             observed_face_use/2,        % +Face, +Object
             face_used_by/2,             % ?Face, ?Object
             observed_faces_near/3,      % +Point, +Radius, -Faces
@@ -33,7 +34,7 @@ that the faces near a point are found without walking every face seen.
 :- use_module(library(option), [option/2, option/3]).
 :- use_module(ontology, [kb_new_individual/2, kb_abox_graph/1,
                             kb_number/3, kb_assert_number/3]).
-:- use_module(poses, [point_distance/3]).
+:- use_module(poses, [point_distance/3, vector_dot/3]).
 :- use_module(shapes, [colour_iri/2]).
 
 :- use_module(belief, []).
@@ -45,6 +46,7 @@ that the faces near a point are found without walking every face seen.
     observed_face_size(r, -, -),
     observed_face_complete(r),
     observed_face_centre(r, -, -),
+    observed_face_covers(r, +, +),
     observed_face_use(r, r),
     face_used_by(r, r).
 
@@ -180,6 +182,34 @@ observed_face_centre(Face, Centre, Normal) :-
 
 add_quarter([X,Y,Z], [X0,Y0,Z0], [X1,Y1,Z1]) :-
     X1 is X0 + X/4, Y1 is Y0 + Y/4, Z1 is Z0 + Z/4.
+
+%!  observed_face_covers(+Face, +Point, +Tolerance) is semidet.
+%
+%   Point lies on the rectangle of Face: within Tolerance (m) of its
+%   plane, and at most Tolerance beyond its edges.
+
+observed_face_covers(Face, Point, Tolerance) :-
+    observed_face_corners(Face, [A,B,_,D]),
+    observed_face_centre(Face, _, Normal),
+    difference(Point, A, P),
+    vector_dot(P, Normal, Off),
+    abs(Off) =< Tolerance,
+    within_edge(P, A, B, Tolerance),
+    within_edge(P, A, D, Tolerance).
+
+%   within_edge(+P, +A, +B, +Tolerance): P (from A) projects onto the edge
+%   from A to B, or at most Tolerance past either end.
+within_edge(P, A, B, Tolerance) :-
+    difference(B, A, U),
+    vector_dot(U, U, L2),
+    L2 > 0,
+    vector_dot(P, U, S0),
+    S is S0/sqrt(L2),
+    S >= -Tolerance,
+    S =< sqrt(L2) + Tolerance.
+
+difference([X1,Y1,Z1], [X2,Y2,Z2], [X,Y,Z]) :-
+    X is X1-X2, Y is Y1-Y2, Z is Z1-Z2.
 
 %!  observed_faces_near(+Point, +Radius, -Faces) is det.
 %

@@ -41,4 +41,12 @@ test(used_by) :-
     observed_face_use(F, some_object),
     face_used_by(F, some_object).
 
+test(covers) :-
+    square(C),
+    observed_face_create(red, C, [], F),
+    observed_face_covers(F, [0.02, 0.15, 0.2], 0.05),      % on it, just in front
+    observed_face_covers(F, [0.0, 0.33, 0.42], 0.05),      % past a corner, within reach
+    \+ observed_face_covers(F, [0.1, 0.15, 0.2], 0.05),    % off its plane
+    \+ observed_face_covers(F, [0.0, 0.4, 0.2], 0.05).     % beside it
+
 :- end_tests(kb_observations).

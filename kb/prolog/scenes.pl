@@ -32,7 +32,9 @@ pose, or that pose turned by a symmetry of the shape, merges with it (the
 face is then used by that object), and any other collision drops the pair.
 Candidates that are the same world for that reason are one candidate. When
 no scene survives, the old scenes are kept and the face is recorded as
-unexplained: the belief is never emptied.
+unexplained: the belief is never emptied. The unexplained face is kept as
+evidence that weighs less each later view that sees its place consistently
+(unexplained_face_weight/2).
 
 After each view, a scene is deleted when a face seen in the view, complete
 or not, lies on a face of one of its objects but has another colour, or
@@ -62,7 +64,8 @@ as terms. The belief's options and flags are in kb_belief.
 
 :- use_module(library(semweb/rdf11)).
 :- use_module(library(error), [must_be/2]).
-:- use_module(library(lists), [member/2, append/3, nth1/3, numlist/3, clumped/2]).
+:- use_module(library(lists), [member/2, memberchk/2, append/3, nth1/3, numlist/3,
+                                clumped/2]).
 :- use_module(library(pairs), [pairs_keys/2, pairs_values/2, map_list_to_pairs/3,
                              group_pairs_by_key/2]).
 :- use_module(library(ordsets), [ord_intersection/3, ord_subtract/3, ord_union/2, ord_union/3,
@@ -77,13 +80,15 @@ as terms. The belief's options and flags are in kb_belief.
                         object_face_centre/4]).
 :- use_module(observations, [observed_face_create/4, observed_face_use/2,
                              observed_face_colour/2, observed_face_centre/3,
-                             observed_face_complete/1, face_used_by/2]).
+                             observed_face_size/3, observed_face_covers/3,
+                             observed_faces_near/3, observed_face_complete/1,
+                             face_used_by/2]).
 :- use_module(matching, [face_candidate/2, same_pose/2, same_placement/3,
                          shape_contradicted/3]).
 :- use_module(callbacks, [shapes_collide/4, objects_in_view/3, predicted_visible_faces/3]).
 :- use_module(belief, [belief_option/1, belief_exact/0, belief_mark_inexact/0,
                        belief_mark_unexplained/1, unexplained_face/1,
-                       belief_forget_unexplained/0]).
+                       belief_seen_consistently/1, belief_forget_unexplained/0]).
 
 :- dynamic collision_memo/3.            % ObjectA, ObjectB, collide | apart | same
 
@@ -301,6 +306,7 @@ belief_add_view(Faces, Camera, view(Asserted, Refused, Unexplained, Pruned, Coun
     add_faces(Faces, Added, Refused),
     pairs_keys(Added, Asserted),
     aggregate_all(count, member(_-unexplained, Added), Unexplained),
+    seen_consistently(Added),
     (   is_scene(_)
     ->  scene_prune_view(Camera, Asserted, Pruned)
     ;   Pruned = 0
@@ -320,6 +326,29 @@ add_faces([face(Colour, Corners, Options)|Faces], Added, Refused) :-
         Refused = [Message|Refused1]
     ),
     add_faces(Faces, Added1, Refused1).
+
+%   seen_consistently(+Added): each face unexplained before this view
+%   whose centre a complete face of the view lies over, a face the scenes
+%   took in, had its place seen consistently once more.
+seen_consistently(Added) :-
+    pairs_keys(Added, Faces),
+    belief_option(contradiction_tolerance(Tolerance)),
+    findall(U, ( member(G-updated(_), Added),
+                 covered_unexplained(G, Tolerance, U),
+                 \+ memberchk(U, Faces) ),
+            Us0),
+    sort(Us0, Us),
+    maplist(belief_seen_consistently, Us).
+
+covered_unexplained(Face, Tolerance, Unexplained) :-
+    observed_face_centre(Face, Centre, _),
+    observed_face_size(Face, W, H),
+    Radius is sqrt(W*W + H*H)/2 + Tolerance,
+    observed_faces_near(Centre, Radius, Near),
+    member(Unexplained, Near),
+    unexplained_face(Unexplained),
+    observed_face_centre(Unexplained, Point, _),
+    observed_face_covers(Face, Point, Tolerance).
 
 %!  belief_replay(+ObservedFaces, -Unexplained) is det.
 %

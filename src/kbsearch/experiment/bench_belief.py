@@ -8,6 +8,10 @@ and 972 scenes. The figure is the wall time of one more face observation
 against the number of scenes it updates, callbacks included, the median
 over a few repeats of the whole walk, how the scene count grows, and how
 many queries (round trips to Prolog) one view takes.
+
+A rebuild of the scenes (``belief_replay/2``) is timed the same way, on
+beliefs of 8 to 64 objects apart, each seen by two faces: its cost per face
+replayed should not grow with the evidence.
 """
 
 import statistics
@@ -22,6 +26,7 @@ from kbsearch.observations import ObservedFace
 
 SIDES = ("left", "left", "left", "right", "right", "left", "left", "right")
 REPEATS = 3
+REBUILD_OBJECTS = (8, 16, 32, 64)
 
 
 def _camera(point, eye_xy) -> Pose:
@@ -67,11 +72,33 @@ def _walk(kb: KnowledgeBase, library) -> list[dict]:
     return rows
 
 
+def _rebuild(kb: KnowledgeBase, library, objects: int) -> float:
+    """The wall time of replaying every face of a belief of ``objects`` objects apart,
+    each seen by its green left and its yellow right side, in a 30 x 20 m AoI."""
+    kb.reset()
+    belief = Belief(kb, library, "TargetBox", (30.0, 20.0), max_scenes=5000)
+    for k in range(objects):
+        x, y = 0.8 + 1.1 * (k % 25), 1.5 + 3.0 * (k // 25)
+        for side in ("left", "right"):
+            belief.add_view(*_side_face(library, side, x, y))
+    faces = [r["F"] for r in kb.ask("is_observed_face(F)")]
+    start = time.perf_counter()
+    kb.tell("belief_replay(%p, _)", faces)
+    return time.perf_counter() - start
+
+
 def run(out=None, repeats: int = REPEATS) -> dict:
     """Grow the belief object by object, `repeats` times; time each face update."""
     kb = KnowledgeBase()
     library = queries.shape_library(kb)
     walks = [_walk(kb, library) for _ in range(repeats)]
+    rebuilds = [
+        {
+            "faces": 2 * n,
+            "rebuild_s": statistics.median(_rebuild(kb, library, n) for _ in range(repeats)),
+        }
+        for n in REBUILD_OBJECTS
+    ]
     kb.reset()
     rows = [
         {**same[0], "update_s": statistics.median(row["update_s"] for row in same)}
@@ -90,6 +117,8 @@ def run(out=None, repeats: int = REPEATS) -> dict:
         "update_s_near_1000_scenes": t1000,
         "scenes_near_1000": s1000,
         "queries_per_view": max(row["queries"] for row in rows),
+        "rebuild_ms_per_face": {r["faces"]: 1000 * r["rebuild_s"] / r["faces"] for r in rebuilds},
         "repeats": repeats,
         "rows": rows,
+        "rebuilds": rebuilds,
     }

@@ -21,7 +21,7 @@ from kbsearch.tolerances import KB, SAME_OBSERVED_FACE_M
 
 _log = logging.getLogger(__name__)
 
-REVISE_AFTER = 3  # times one face is unexplained before the scenes are rebuilt
+REVISE_AFTER = 3  # the weight of one face's unexplained sightings that rebuilds the scenes
 
 
 @dataclass(frozen=True)
@@ -148,16 +148,25 @@ class Belief:
     def _revise_if_wedged(self) -> None:
         """Rebuild the scenes when one face, seen complete again and again, is unexplained
         each time: an earlier false face (a part taken for a whole) has put a wrong object
-        there in every scene. The rebuild replays the complete faces, the best supported
-        first, so the false one comes after what contradicts it. Only a face that some
-        shape would take in, but no scene, counts (``face_rejection/2`` says "passed"):
-        a face no shape fits (a part seen as a whole, of a size no shape has) is
-        unexplained in any belief, and a rebuild would not change that. A face that stays
-        unexplained after a rebuild triggers no other."""
+        there in every scene. Only a face that some shape would take in, but no scene,
+        counts (``face_rejection/2`` says "passed"): a face no shape fits (a part seen as
+        a whole, of a size no shape has) is unexplained in any belief, and a rebuild would
+        not change that. Each sighting counts by its weight (``unexplained_face_weight/2``):
+        one whose place later views saw consistently with the scenes counts less. A face
+        that stays unexplained after a rebuild triggers no other.
+
+        The rebuild replays the complete faces: the wedged face first, then the faces
+        that placed the target's candidates, then the rest, the best supported first. So
+        the false face comes after what contradicts it, and every candidate pose of the
+        target that the wedged face leaves possible is kept."""
         rows = self.kb.ask(
             "is_observed_face(F), observed_face_complete(F), observed_face_colour(F, C), "
             "observed_face_centre(F, P, N), observed_face_size(F, W, H), "
-            "( unexplained_face(F), face_rejection(F, passed) -> U = true ; U = false )"
+            "( unexplained_face(F), face_rejection(F, passed) "
+            "-> unexplained_face_weight(F, U) ; U = 0 ), "
+            "( face_used_by(F, O), object_shape(O, %p), belief_object(O) -> T = true "
+            "; T = false )",
+            self.target_iri,
         )
         if not rows:
             return
@@ -172,21 +181,23 @@ class Belief:
             & (np.abs(size[:, None] - size[None]).max(axis=2) < SAME_OBSERVED_FACE_M)
         )
         support = same.sum(axis=1)
-        unexplained = np.array([r["U"] == "true" for r in rows])
+        weight = np.array([float(r["U"]) for r in rows])
         # A face counts as revised once any sighting of it has been: later sightings of
         # the same face, still unexplained, trigger no other rebuild.
         revised = np.array([r["F"] in self._revised for r in rows])
         wedged = [
             i
-            for i in np.flatnonzero(unexplained)
-            if (same[i] & unexplained).sum() >= REVISE_AFTER and not (same[i] & revised).any()
+            for i in np.flatnonzero(weight > 0)
+            if same[i] @ weight >= REVISE_AFTER - 1e-9 and not (same[i] & revised).any()
         ]
         if not wedged:
             return
-        order = sorted(range(len(rows)), key=lambda i: (-support[i], i))
+        first = same[wedged].any(axis=0)
+        target = np.array([r["T"] == "true" for r in rows])
+        order = sorted(range(len(rows)), key=lambda i: (not first[i], not target[i], -support[i], i))
         faces = [rows[i]["F"] for i in order]
         left = self.kb.tell("belief_replay(%p, U)", faces)["U"]
-        self._revised |= {rows[j]["F"] for i in wedged for j in np.flatnonzero(same[i])}
+        self._revised |= {rows[j]["F"] for j in np.flatnonzero(first)}
         self.revisions += 1
         _log.info(
             "a face seen %d times was unexplained each time: the scenes were rebuilt from "
