@@ -194,7 +194,9 @@ class Belief:
             return
         first = same[wedged].any(axis=0)
         target = np.array([r["T"] == "true" for r in rows])
-        order = sorted(range(len(rows)), key=lambda i: (not first[i], not target[i], -support[i], i))
+        order = sorted(
+            range(len(rows)), key=lambda i: (not first[i], not target[i], -support[i], i)
+        )
         faces = [rows[i]["F"] for i in order]
         left = self.kb.tell("belief_replay(%p, U)", faces)["U"]
         self._revised |= {rows[j]["F"] for j in np.flatnonzero(first)}
