@@ -82,6 +82,8 @@ def test_a_one_object_scenario_is_found(one_object, tmp_path, strategy):
     ):
         assert key in saved
     assert len(saved["kb_ms_per_observation"]) in (0, 4)
+    by_history = saved["kb_by_faces_seen"]  # every face observation in one bin
+    assert sum(faces for faces, _ in by_history) == saved["observations"]
     if strategy == "planned":  # each planned round's compute, beside its plan
         assert len(saved["round_planning_s"]) == len(saved["plans"])
     assert (out / "events.log").read_text().strip()

@@ -238,6 +238,7 @@ def test_the_report_says_how_the_belief_held_up():
             scenes_max=40,
             largest_factor_max=12,
             kb_ms_per_observation=[10.0, 11.0, 12.0, 15.0],
+            kb_by_faces_seen=[[250, 2.5], [50, 1.0], [0, 0.0], [0, 0.0], [0, 0.0]],
             round_planning_s=[0.5, 1.5],
         ),
         replace(
@@ -247,6 +248,7 @@ def test_the_report_says_how_the_belief_held_up():
             unexplained_causes={"partial": 1},
             belief_exact=False,
             kb_ms_per_observation=[10.0, 10.0, 10.0, 25.0],
+            kb_by_faces_seen=[[100, 1.5], [0, 0.0], [0, 0.0], [0, 0.0], [0, 0.0]],
             round_planning_s=[0.7],
         ),
     ]
@@ -255,3 +257,5 @@ def test_the_report_says_how_the_belief_held_up():
         "| planned | 400 | 4 (1.0 %) | 1/2 | 1 | 40 | 12 | 1 | 2.00 (2.50) | 0.70 (1.50) "
         "| partial 3, belief 1 |" in text
     )
+    # pooled: 4 s over 350 faces in the first bin, 1 s over 50 in the second
+    assert "| planned | 11.4 (350) | 20.0 (50) | - | - | - |" in text

@@ -20,7 +20,7 @@ from scipy import stats
 
 from kbsearch.errors import KbsearchError
 from kbsearch.files import write_text_atomically
-from kbsearch.mission.output import MissionResult, read_results
+from kbsearch.mission.output import FACES_SEEN_BINS, MissionResult, read_results
 
 _log = logging.getLogger(__name__)
 
@@ -188,6 +188,7 @@ def markdown(rows: list[MissionResult], oracle: dict[str, float | None] | None =
     lines += _against_oracle(rows, strategies, oracle)
     lines += _branching(rows)
     lines += _belief(rows)
+    lines += _kb_by_faces_seen(rows)
     return "\n".join(lines) + "\n"
 
 
@@ -328,6 +329,34 @@ def _belief(rows: list[MissionResult]) -> list[str]:
             f"({_fmt(max(rounds) if rounds else None, 2)}) "
             f"| {', '.join(f'{c} {n}' for c, n in sorted(causes.items(), key=lambda x: -x[1]))} |"
         )
+    return lines
+
+
+def _kb_by_faces_seen(rows: list[MissionResult]) -> list[str]:
+    """Per strategy: the KB's milliseconds per face observation by how many faces it held
+    before, pooled over the trials (each bin: its seconds over its faces): the KB's time
+    against the mission's length, with no one place's views deciding a trial's figure."""
+    ends = [*FACES_SEEN_BINS[1:], None]
+    heads = [f"{a}-{b}" if b else f"{a}+" for a, b in zip(FACES_SEEN_BINS, ends, strict=True)]
+    lines = [
+        "",
+        "KB ms per face observation by the faces the KB held before it, pooled over the "
+        "trials (observations in brackets):",
+        "",
+        "| strategy | " + " | ".join(heads) + " |",
+        "|---|" + "---|" * len(heads),
+    ]
+    for strategy in sorted({r.strategy for r in rows}):
+        bins = [r.kb_by_faces_seen for r in rows if r.strategy == strategy and r.kb_by_faces_seen]
+        if not bins:
+            continue
+        faces = np.sum([[b[0] for b in trial] for trial in bins], axis=0)
+        seconds = np.sum([[b[1] for b in trial] for trial in bins], axis=0)
+        cells = [
+            f"{1000 * t / n:.1f} ({int(n)})" if n else "-"
+            for n, t in zip(faces, seconds, strict=True)
+        ]
+        lines.append(f"| {strategy} | " + " | ".join(cells) + " |")
     return lines
 
 

@@ -28,7 +28,7 @@ from kbsearch.loading import open_scenario
 from kbsearch.mapping import VoxelMap
 from kbsearch.mission import strategies, unexplained
 from kbsearch.mission.context import MissionContext, MissionOver, MissionStopped, StopRequest
-from kbsearch.mission.output import PDDL_FOLDER, MissionResult, write_mission
+from kbsearch.mission.output import FACES_SEEN_BINS, PDDL_FOLDER, MissionResult, write_mission
 from kbsearch.mission.recording import NoRecording, Recording
 from kbsearch.perception import FaceDetector
 from kbsearch.robot import DEFAULT_ROBOT
@@ -175,6 +175,7 @@ class Mission:
             unexplained_causes=unexplained.causes(diagnosed),
             unexplained=diagnosed,
             kb_ms_per_observation=_per_quarter(r.kb_views),
+            kb_by_faces_seen=_by_faces_seen(r.kb_views),
             path_length_m=r.path_length_m,
             blocked_moves=r.blocked_moves,
             first_target_sight_s=r.first_target_sight_s,
@@ -231,6 +232,19 @@ def _per_quarter(views: list[tuple[int, float]]) -> list[float]:
     return [
         round(1000 * seconds[quarter == q].sum() / max(faces[quarter == q].sum(), 1), 3)
         for q in range(4)
+    ]
+
+
+def _by_faces_seen(views: list[tuple[int, float]]) -> list[list[float]]:
+    """Each view's faces and KB seconds summed by how many faces the KB held before it,
+    in the bins that start at ``FACES_SEEN_BINS``: [faces, seconds] per bin."""
+    faces = np.array([n for n, _ in views], int)
+    seconds = np.array([s for _, s in views])
+    before = np.cumsum(faces) - faces
+    which = np.searchsorted(FACES_SEEN_BINS, before, side="right") - 1
+    return [
+        [int(faces[which == b].sum()), round(float(seconds[which == b].sum()), 4)]
+        for b in range(len(FACES_SEEN_BINS))
     ]
 
 

@@ -20,6 +20,7 @@ from kbsearch.files import write_text_atomically
 _log = logging.getLogger(__name__)
 
 OUTCOMES = ("found", "false_find", "timeout", "error")
+FACES_SEEN_BINS = (0, 250, 500, 1000, 2000)  # starts of the bins of kb_by_faces_seen
 #: the fields of a result that measure the wall clock, not the mission: they differ
 #: between two runs of one mission, with or without compute counted
 WALL_CLOCK_FIELDS = (
@@ -29,6 +30,7 @@ WALL_CLOCK_FIELDS = (
     "kb_s",
     "compute_share",
     "kb_ms_per_observation",
+    "kb_by_faces_seen",
     "round_planning_s",
 )
 _REQUIRED = ("scenario", "strategy", "seed", "outcome", "mission_time_s")  # of a result
@@ -83,6 +85,9 @@ class MissionResult:
     unexplained: list[dict] | None = None
     #: KB time (ms) per face observation in each quarter of the mission's observations
     kb_ms_per_observation: list[float] = field(default_factory=list)
+    #: the KB's [face observations, seconds] by the faces it held before them, in the bins
+    #: that start at FACES_SEEN_BINS (KB time against the mission's length)
+    kb_by_faces_seen: list[list[float]] = field(default_factory=list)
     path_length_m: float = 0.0
     blocked_moves: int = 0  # moves the bumper stopped
     #: mission time of the first detection of a face of the true target (ground truth,
