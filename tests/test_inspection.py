@@ -242,6 +242,26 @@ def test_the_problem_file_reads_back_as_the_problem_the_planner_was_given(tmp_pa
     assert read_problem(path, search_domain()) == to_pddl(problem)
 
 
+def test_a_cone_does_not_see_through_a_wall_one_voxel_thick():
+    """The floor behind a wall seen as one layer of occupied voxels weighs nothing in a
+    cone that faces the wall: its rays are sampled no more than a voxel apart."""
+    from kbsearch.search.inspection import InspectionSettings, TargetPlaces, cone_rays, weigh_all
+
+    voxels = VoxelMap((9.0, 7.0))
+    voxels.hits[30, :, :] = 1  # x in [3.0, 3.1): a wall, seen, everything else unknown
+    density = np.zeros(voxels.shape[:2])
+    density[31:, :] = 1.0 / density[31:, :].size  # the target is behind it
+    places = TargetPlaces(density, top=0.4)
+    settings = InspectionSettings()
+    facing = [Pose2D(1.0, 3.5, yaw) for yaw in np.linspace(-0.6, 0.6, 7)]
+    rays, ranges = cone_rays(DEFAULT_ROBOT, settings, voxels.resolution)
+    seen = weigh_all(facing, voxels, (), rays, ranges, DEFAULT_ROBOT, settings, places=places)
+    assert (seen == 0).all()
+    coarse = cone_rays(DEFAULT_ROBOT, settings)  # 0.2 m apart: some rays step over it
+    leaked = weigh_all(facing, voxels, (), *coarse, DEFAULT_ROBOT, settings, places=places)
+    assert (leaked > 0).any()
+
+
 def test_the_cheap_tests_first_never_drop_what_the_exact_ones_keep():
     """The boxes near a cone hold every cone point any box holds, and the many-poses test
     of a face agrees with the test of each pose: they make rounds fast, not different."""

@@ -70,8 +70,12 @@ class InspectionPoint:
     telling: bool = False  # it sees a target face whole: look there first
 
 
-def cone_rays(spec: RobotSpec, settings: InspectionSettings) -> tuple[np.ndarray, np.ndarray]:
-    """Unit directions (R, 3) of a view cone facing +x, and the ranges (D,) sampled on them."""
+def cone_rays(
+    spec: RobotSpec, settings: InspectionSettings, resolution: float = np.inf
+) -> tuple[np.ndarray, np.ndarray]:
+    """Unit directions (R, 3) of a view cone facing +x, and the ranges (D,) sampled on them:
+    ``settings.range_step`` apart, and no more than a voxel (``resolution``), so that a ray
+    does not step over a wall one voxel thick into the unknown behind it."""
     aspect = spec.width / spec.height_px
     half_v = np.radians(spec.fov_vertical_deg) / 2
     half_h = np.arctan(np.tan(half_v) * aspect)
@@ -79,7 +83,8 @@ def cone_rays(spec: RobotSpec, settings: InspectionSettings) -> tuple[np.ndarray
     pitches = np.linspace(-half_v, half_v, settings.pitch_samples)
     y, p = np.meshgrid(yaws, pitches)
     rays = np.stack([np.cos(p) * np.cos(y), np.cos(p) * np.sin(y), np.sin(p)], axis=-1)
-    ranges = np.arange(spec.min_range, spec.max_range + 1e-9, settings.range_step)
+    step = min(settings.range_step, resolution)
+    ranges = np.arange(spec.min_range, spec.max_range + 1e-9, step)
     return rays.reshape(-1, 3), ranges
 
 
@@ -254,7 +259,7 @@ def inspection_points(
         weights = rng.random(len(candidates))
         tells = [frozenset()] * len(candidates)
     else:
-        rays, ranges = cone_rays(spec, settings)
+        rays, ranges = cone_rays(spec, settings, voxels.resolution)
         top = int(np.ceil(settings.structure_height / voxels.resolution))
         structure = occupied[:, :, top:].any(axis=2)
         boxes = object_boxes(objects)
