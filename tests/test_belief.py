@@ -336,6 +336,22 @@ def test_a_rebuild_keeps_the_target_where_the_wedged_face_leaves_it(belief, libr
     assert near, belief.target_candidates()
 
 
+def test_a_scene_count_beyond_64_bits_is_reported_at_the_largest(kb, library):
+    """Forty boxes apart, each seen by the green side three shapes share: 3^40 scenes as
+    40 factors, more than a 64-bit integer holds. The KB counts them exactly; Python,
+    which pyswip gives no larger integer, gets the largest."""
+    belief = Belief(kb, library, "TargetBox", (30.0, 20.0))
+    for k in range(40):
+        pose = Pose2D(0.8 + 1.1 * (k % 25), 1.5 + 3.0 * (k // 25), 0.0)
+        face = seen(library, "TargetBox", pose, "left")
+        update = belief.add_view(
+            [face], camera_looking_at([pose.x, pose.y, 0.2], [pose.x, pose.y + 2])
+        )
+    assert update.scenes == belief.scene_count() == 2**63 - 1
+    assert belief.largest_factor() == 3 and belief.exact()
+    assert kb.holds("\\+ \\+ (scene_count(N), N =:= 3^40)")  # N never comes to Python
+
+
 def test_a_face_no_shape_fits_rebuilds_nothing(belief, library):
     """A side floating 1 m above the floor fits no shape standing on it: unexplained each
     time it is seen, in any belief, so no sighting rebuilds the scenes."""

@@ -80,10 +80,11 @@ def _rebuild(kb: KnowledgeBase, library, objects: int) -> float:
     for k in range(objects):
         x, y = 0.8 + 1.1 * (k % 25), 1.5 + 3.0 * (k // 25)
         for side in ("left", "right"):
-            belief.add_view(*_side_face(library, side, x, y))
-    faces = [r["F"] for r in kb.ask("is_observed_face(F)")]
+            face, camera = _side_face(library, side, x, y)
+            belief.add_view([face], camera)
+    faces = [r["F"] for r in belief.kb.ask("is_observed_face(F)")]
     start = time.perf_counter()
-    kb.tell("belief_replay(%p, _)", faces)
+    belief.kb.tell("belief_replay(%p, _)", faces)  # with the belief's callbacks
     return time.perf_counter() - start
 
 

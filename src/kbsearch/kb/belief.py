@@ -22,6 +22,9 @@ from kbsearch.tolerances import KB, SAME_OBSERVED_FACE_M
 _log = logging.getLogger(__name__)
 
 REVISE_AFTER = 3  # the weight of one face's unexplained sightings that rebuilds the scenes
+#: the scene count as N, at most the largest 64-bit integer: a product of factors may be
+#: larger, and pyswip takes no larger integer
+_SCENE_COUNT = f"findall(C1, (scene_count(C0), C1 is min(C0, {2**63 - 1})), [N])"
 
 
 @dataclass(frozen=True)
@@ -110,7 +113,7 @@ class Belief:
             for f in finite
         ]
         update = self.kb.tell(
-            "belief_add_view(%p, %p, view(A, R, U, P, N)), factor_ways_max(W)",
+            "belief_add_view(%p, %p, view(A, R, U, P, _)), factor_ways_max(W), " + _SCENE_COUNT,
             terms,
             queries.pose_term(camera),
         )
@@ -212,7 +215,8 @@ class Belief:
     # ---- questions ------------------------------------------------------------------
 
     def scene_count(self) -> int:
-        return self.kb.tell("scene_count(N)")["N"]
+        """The number of scenes (``scene_count/1``), at most 2^63 - 1."""
+        return self.kb.tell(_SCENE_COUNT)["N"]
 
     def largest_factor(self) -> int:
         """The number of ways of the belief's largest factor: what the cap bounds."""
