@@ -311,6 +311,34 @@ def test_an_unexplained_face_whose_place_is_seen_consistently_fades(belief, libr
     assert belief.revisions == 1  # 1/3 + 1/2 + 1 + 1 + 1 >= 3
 
 
+def test_an_unexplained_face_the_camera_saw_through_fades(kb, library):
+    """A side floating 1 m above the floor is unexplained. A later view whose rays pass
+    through the map just behind it (the frame's passes there grow) halves its weight;
+    a view that passes nothing there leaves it."""
+    from kbsearch.mapping import VoxelMap
+
+    voxels = VoxelMap((9.0, 7.0))
+    geometry = GeometryContext.of(library, voxels)
+    belief = Belief(kb, library, "TargetBox", (9.0, 7.0), geometry=geometry)
+    floating = seen(library, "TargetBox", Pose2D(4.0, 3.0, 0.3), "left")
+    floating = dataclasses.replace(floating, corners=floating.corners + [0.0, 0.0, 1.0])
+    camera = camera_looking_at([4, 3, 1.2], [3.5, 5.0])
+    assert belief.add_view([floating], camera).unexplained == 1
+
+    def weight():
+        return kb.ask_one("unexplained_face_weight(_, W)")["W"]
+
+    belief.add_view([], camera)
+    assert weight() == 1.0
+    centre, normal = floating.corners.mean(axis=0), floating.normal
+    behind = np.floor((centre - 1.5 * voxels.resolution * normal) / voxels.resolution)
+    voxels.passes[tuple(behind.astype(int))] += 1  # one frame saw through it
+    belief.add_view([], camera)
+    assert weight() == 0.5
+    belief.add_view([], camera)
+    assert weight() == 0.5
+
+
 def test_a_rebuild_keeps_the_target_where_the_wedged_face_leaves_it(belief, library):
     """Far from a wedged face (the belief wedged by a false face, as above), the target's
     telling side placed it, and a false face over it, seen twice, stayed unexplained. The

@@ -98,6 +98,8 @@ class Belief:
         kb.tell("search_set_target(%p)", self.target_iri)
         self.names = {shape.iri: name for name, shape in library.items()}
         self._revised: set[str] = set()  # faces whose wedge a rebuild has dealt with
+        #: the map's passes behind each unexplained face when last looked at (_seen_through)
+        self._passes_behind: dict[str, int] = {}
         self.revisions = 0  # rebuilds of the scenes (see _revise_if_wedged)
 
     def add_view(self, faces: list[ObservedFace], camera: Pose) -> ViewUpdate:
@@ -113,12 +115,15 @@ class Belief:
             for f in finite
         ]
         update = self.kb.tell(
-            "belief_add_view(%p, %p, view(A, R, U, P, _)), factor_ways_max(W), " + _SCENE_COUNT,
+            "belief_add_view(%p, %p, view(A, R, U, P, _)), factor_ways_max(W), "
+            "findall([F, C, D], (unexplained_face(F), observed_face_centre(F, C, D)), Us), "
+            + _SCENE_COUNT,
             terms,
             queries.pose_term(camera),
         )
         for message in update["R"]:
             _log.warning("ignored a face: %s", message)
+        self._seen_through(update["Us"])
         rejected = ()
         if update["U"]:
             rejected = self._rejections(update["A"])
@@ -147,6 +152,31 @@ class Belief:
         return tuple((ObservedFace.from_corners(r["C"], r["K"]), r["T"]) for r in rows)
 
     # ---- recovering from a false face ------------------------------------------------
+
+    def _seen_through(self, unexplained: list) -> None:
+        """Count, for each unexplained face, a view whose rays passed through the map
+        just behind it (``belief_seen_consistently/1``): were the face there, its object
+        would have stopped them. The view that marked the face sets where its count
+        starts; the map's counts are per frame, so a view counts once.
+
+        Args:
+            unexplained: [face, centre, normal] of each unexplained face.
+        """
+        voxels = self.geometry.voxels
+        if voxels is None or not unexplained:
+            return
+        centre = np.array([c for _, c, _ in unexplained], float)
+        normal = np.array([n for _, _, n in unexplained], float)
+        # A voxel and a half behind the face: wholly behind its plane, though the plane be
+        # a few cm off, so rays that end on the face itself do not pass through it.
+        passes = voxels.passes_at(centre - normal * 1.5 * voxels.resolution)
+        through = []
+        for (face, _, _), n in zip(unexplained, passes, strict=True):
+            if n > self._passes_behind.setdefault(face, n):
+                through.append(face)
+            self._passes_behind[face] = n
+        if through:
+            self.kb.tell("maplist(belief_seen_consistently, %p)", through)
 
     def _revise_if_wedged(self) -> None:
         """Rebuild the scenes when one face, seen complete again and again, is unexplained

@@ -261,6 +261,15 @@ class VoxelMap:
         out[inside] = self.states()[tuple(index[inside].T)]
         return out
 
+    def passes_at(self, points: np.ndarray) -> np.ndarray:
+        """How many frames' rays that returned a depth passed through the voxel of each
+        (N, 3) point, occupied or not; 0 outside the map."""
+        index = self._index(points)
+        inside = self._inside(index)
+        out = np.zeros(len(index), np.int64)
+        out[inside] = self.passes[tuple(index[inside].T)]
+        return out
+
     def navigation_grid(
         self,
         robot_radius: float = 0.18,
