@@ -74,8 +74,9 @@ def cone_rays(
     spec: RobotSpec, settings: InspectionSettings, resolution: float = np.inf
 ) -> tuple[np.ndarray, np.ndarray]:
     """Unit directions (R, 3) of a view cone facing +x, and the ranges (D,) sampled on them:
-    ``settings.range_step`` apart, and no more than a voxel (``resolution``), so that a ray
-    does not step over a wall one voxel thick into the unknown behind it."""
+    ``settings.range_step`` apart, or a whole fraction of it no more than a voxel
+    (``resolution``), so that a ray does not step over a wall one voxel thick into the
+    unknown behind it (:func:`weigh_all` weighs the samples ``range_step`` apart)."""
     aspect = spec.width / spec.height_px
     half_v = np.radians(spec.fov_vertical_deg) / 2
     half_h = np.arctan(np.tan(half_v) * aspect)
@@ -83,7 +84,7 @@ def cone_rays(
     pitches = np.linspace(-half_v, half_v, settings.pitch_samples)
     y, p = np.meshgrid(yaws, pitches)
     rays = np.stack([np.cos(p) * np.cos(y), np.cos(p) * np.sin(y), np.sin(p)], axis=-1)
-    step = min(settings.range_step, resolution)
+    step = settings.range_step / max(1, int(np.ceil(settings.range_step / resolution - 1e-9)))
     ranges = np.arange(spec.min_range, spec.max_range + 1e-9, step)
     return rays.reshape(-1, 3), ranges
 
@@ -130,6 +131,13 @@ def weigh_all(
     visible = (blocked == 0) | ((blocked == 1) & occupied)
     # Nothing outside the mapped AoI is worth looking at: beyond its walls is no search area.
     visible &= voxels.contains(flat).reshape(points.shape[:3])
+    # Visibility is tested at every voxel a ray crosses (the ranges are no more than a
+    # voxel apart); what the cone sees is weighed at its own spacing, settings.range_step.
+    every = max(1, round(settings.range_step / (ranges[1] - ranges[0]))) if len(ranges) > 1 else 1
+    points, states, occupied, visible = (
+        a[:, :, ::every] for a in (points, states, occupied, visible)
+    )
+    flat = points.reshape(-1, 3)
     if places is not None:
         # Each cone's floor cells seen below the target's top, each once, in order.
         low = visible & (points[..., 2] < places.top)
