@@ -260,6 +260,12 @@ def test_a_cone_does_not_see_through_a_wall_one_voxel_thick():
     coarse = cone_rays(DEFAULT_ROBOT, settings)  # 0.2 m apart: some rays step over it
     leaked = weigh_all(facing, voxels, (), *coarse, DEFAULT_ROBOT, settings, places=places)
     assert (leaked > 0).any()
+    # Where nothing stops the rays, the finer test weighs just what the cone's own samples
+    # see: the weights are those of the samples range_step apart.
+    open_floor = VoxelMap((9.0, 7.0))
+    args = (DEFAULT_ROBOT, settings)
+    fine = weigh_all(facing, open_floor, (), rays, ranges, *args, places=places)
+    assert np.allclose(fine, weigh_all(facing, open_floor, (), *coarse, *args, places=places))
 
 
 def test_the_cheap_tests_first_never_drop_what_the_exact_ones_keep():
