@@ -133,11 +133,12 @@ unexplained_face(Face) :-
 %!  unexplained_face_weight(?ObservedFace, -Weight) is nondet.
 %
 %   An unexplained face weighs 1/(1+K) as evidence, K the later views
-%   that saw its place consistently (kbs:consistentViews): a complete
-%   face that the scenes took in lay over it (belief_seen_consistently/1).
-%   A face seen again and again, and unexplained each time, keeps its
-%   weight; one whose place the belief explains whenever it is seen again
-%   fades.
+%   that saw its place consistently (kbs:consistentViews,
+%   belief_seen_consistently/1): a complete face that the scenes took in
+%   lay over it, or the camera saw through it (Python tells that, from the
+%   map). A face seen again and again, and unexplained each time, keeps
+%   its weight; one whose place the belief explains whenever it is seen
+%   again fades.
 
 unexplained_face_weight(Face, Weight) :-
     unexplained_face(Face),

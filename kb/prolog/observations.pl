@@ -34,7 +34,7 @@ that the faces near a point are found without walking every face seen.
 :- use_module(library(option), [option/2, option/3]).
 :- use_module(ontology, [kb_new_individual/2, kb_abox_graph/1,
                             kb_number/3, kb_assert_number/3]).
-:- use_module(poses, [point_distance/3, vector_dot/3]).
+:- use_module(poses, [point_distance/3, vector_dot/3, vector_subtract/3]).
 :- use_module(shapes, [colour_iri/2]).
 
 :- use_module(belief, []).
@@ -191,7 +191,7 @@ add_quarter([X,Y,Z], [X0,Y0,Z0], [X1,Y1,Z1]) :-
 observed_face_covers(Face, Point, Tolerance) :-
     observed_face_corners(Face, [A,B,_,D]),
     observed_face_centre(Face, _, Normal),
-    difference(Point, A, P),
+    vector_subtract(Point, A, P),
     vector_dot(P, Normal, Off),
     abs(Off) =< Tolerance,
     within_edge(P, A, B, Tolerance),
@@ -200,16 +200,13 @@ observed_face_covers(Face, Point, Tolerance) :-
 %   within_edge(+P, +A, +B, +Tolerance): P (from A) projects onto the edge
 %   from A to B, or at most Tolerance past either end.
 within_edge(P, A, B, Tolerance) :-
-    difference(B, A, U),
+    vector_subtract(B, A, U),
     vector_dot(U, U, L2),
     L2 > 0,
     vector_dot(P, U, S0),
     S is S0/sqrt(L2),
     S >= -Tolerance,
     S =< sqrt(L2) + Tolerance.
-
-difference([X1,Y1,Z1], [X2,Y2,Z2], [X,Y,Z]) :-
-    X is X1-X2, Y is Y1-Y2, Z is Z1-Z2.
 
 %!  observed_faces_near(+Point, +Radius, -Faces) is det.
 %

@@ -6,7 +6,8 @@
             rdf_pose/2,                 % +Node, -Pose
             rdf_assert_pose/2,          % +Pose, -Node
             point_distance/3,           % +P, +Q, -Distance
-            vector_dot/3                % +U, +V, -Dot
+            vector_dot/3,               % +U, +V, -Dot
+            vector_subtract/3           % +U, +V, -Difference
           ]).
 
 /** <module> Rigid poses
@@ -97,6 +98,11 @@ vector_dot([X1,Y1,Z1], [X2,Y2,Z2], D) :-
 
 vector_add([X1,Y1,Z1], [X2,Y2,Z2], [X,Y,Z]) :-
     X is X1+X2, Y is Y1+Y2, Z is Z1+Z2.
+
+%!  vector_subtract(+U, +V, -Difference) is det.
+
+vector_subtract([X1,Y1,Z1], [X2,Y2,Z2], [X,Y,Z]) :-
+    X is X1-X2, Y is Y1-Y2, Z is Z1-Z2.
 
 quaternion_multiply([W1,X1,Y1,Z1], [W2,X2,Y2,Z2], [W,X,Y,Z]) :-
     W is W1*W2 - X1*X2 - Y1*Y2 - Z1*Z2,
