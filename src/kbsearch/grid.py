@@ -189,31 +189,44 @@ def path_length(start: Pose2D, path: list[Pose2D]) -> float:
 
 
 def _astar(grid: np.ndarray, start, goal):
+    """The cells of a shortest 8-connected path from ``start`` to ``goal`` (no corner cut),
+    or None: A* with the straight-line distance, ties broken by the path length so far and
+    then by the cell. Cells are flat indices into the grid with a border of blocked
+    cells, whose order is the cells' own, so the search runs in plain Python lists."""
     nx, ny = grid.shape
-    frontier = [(0.0, 0.0, start)]
-    came = {start: None}
-    cost = {start: 0.0}
+    width = ny + 2
+    free = np.zeros((nx + 2, width), bool)
+    free[1:-1, 1:-1] = grid
+    passable = free.ravel().tolist()
+    xs, ys = np.divmod(np.arange(free.size), width)
+    h = np.hypot(goal[0] + 1 - xs, goal[1] + 1 - ys).tolist()
+    steps = [(dx * width + dy, dx * width, dy, step) for dx, dy, step in GRID_STEPS]
+    first, last = (start[0] + 1) * width + start[1] + 1, (goal[0] + 1) * width + goal[1] + 1
+    cost = [np.inf] * free.size
+    came = [-1] * free.size
+    cost[first] = 0.0
+    frontier = [(0.0, 0.0, first)]
+    push, pop = heapq.heappush, heapq.heappop
     while frontier:
-        _, g, cell = heapq.heappop(frontier)
-        if cell == goal:
+        _, g, cell = pop(frontier)
+        if cell == last:
             out = [cell]
-            while came[out[-1]] is not None:
+            while out[-1] != first:
                 out.append(came[out[-1]])
-            return out[::-1]
+            return [(k // width - 1, k % width - 1) for k in reversed(out)]
         if g > cost[cell]:
             continue
-        for dx, dy, step in GRID_STEPS:
-            nxt = (cell[0] + dx, cell[1] + dy)
-            if not (0 <= nxt[0] < nx and 0 <= nxt[1] < ny) or not grid[nxt]:
+        for offset, across, along, step in steps:
+            nxt = cell + offset
+            if not passable[nxt]:
                 continue
-            if dx and dy and not (grid[cell[0] + dx, cell[1]] and grid[cell[0], cell[1] + dy]):
+            if across and along and not (passable[cell + across] and passable[cell + along]):
                 continue
             new = g + step
-            if new < cost.get(nxt, np.inf):
+            if new < cost[nxt]:
                 cost[nxt] = new
                 came[nxt] = cell
-                h = np.hypot(goal[0] - nxt[0], goal[1] - nxt[1])
-                heapq.heappush(frontier, (new + h, new, nxt))
+                push(frontier, (new + h[nxt], new, nxt))
     return None
 
 
