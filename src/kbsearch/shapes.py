@@ -47,6 +47,11 @@ class Shape:
         return self._bounds
 
     @cached_property
+    def face_corners(self) -> tuple[np.ndarray, ...]:
+        """Each face's (4, 3) corners in the object frame (``ShapeFace.corners``), once."""
+        return tuple(face.corners() for face in self.faces)
+
+    @cached_property
     def _bounds(self) -> tuple[np.ndarray, np.ndarray]:
         points = np.vstack([f.corners() for f in self.faces])
         lo, hi = points.min(axis=0), points.max(axis=0)

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kbsearch.geometry import Pose, Pose2D
+from kbsearch.geometry import Pose, Pose2D, quaternion_to_matrix
 from kbsearch.robot import Intrinsics, RobotSpec
 from kbsearch.shapes import Shape, inside_boxes, posed_boxes
 
@@ -53,15 +53,24 @@ def predicted_faces(
     w, h = k.width // s.scale, k.height // s.scale
     zbuffer = np.full((h, w), np.inf)
     grid = (np.arange(s.samples) + 0.5) / s.samples
-    uu, vv = np.meshgrid(grid, grid)
-    sampled = []
-    for i, (shape, pose) in enumerate(objects):
-        for j, face in enumerate(shape.faces):
-            c = pose.apply(face.corners())
-            points = c[0] + np.outer(uu.ravel(), c[1] - c[0]) + np.outer(vv.ravel(), c[3] - c[0])
-            uv, z = _project(points, world_to_cam, k)
-            sampled.append((i, j, c, uv, z))
-            _splat(zbuffer, uv / s.scale, z)
+    uu, vv = (a.ravel()[None, :, None] for a in np.meshgrid(grid, grid))
+    which = [(i, j) for i, (shape, _) in enumerate(objects) for j in range(len(shape.faces))]
+    if which:  # every face's samples, projected and splatted at once
+        posed = np.concatenate([_posed_corners(shape, pose) for shape, pose in objects])
+        points = (
+            posed[:, :1]
+            + uu * (posed[:, 1] - posed[:, 0])[:, None]
+            + vv * (posed[:, 3] - posed[:, 0])[:, None]
+        )
+        uv, z = _project(points.reshape(-1, 3), world_to_cam, k)
+        _splat(zbuffer, uv / s.scale, z)
+        n = points.shape[1]
+        sampled = [
+            (i, j, posed[f], uv[f * n : (f + 1) * n], z[f * n : (f + 1) * n])
+            for f, (i, j) in enumerate(which)
+        ]
+    else:
+        sampled = []
     if occluders is not None and len(occluders):
         # Only what lies within reach of a face that may be predicted can hide it: a face
         # is whole within max_range, and an occluder half a metre farther along the same
@@ -72,6 +81,20 @@ def predicted_faces(
         occluders = occluders[~inside_boxes(occluders, posed_boxes(objects, s.own_voxels))]
         uv, z = _project(occluders, world_to_cam, k)
         _splat(zbuffer, uv / s.scale, z)
+    # Faces plainly out of range or out of the image (by a pixel's slack, as the
+    # projections are batched) are not in sight; the rest are tested one by one.
+    if sampled:
+        near = np.linalg.norm(posed - camera.position, axis=2).max(axis=1) <= s.max_range + 1e-6
+        cuv, cz = _project(posed.reshape(-1, 3), world_to_cam, k)
+        cuv, cz = cuv.reshape(-1, 4, 2), cz.reshape(-1, 4)
+        with np.errstate(invalid="ignore"):
+            inside = (
+                (cz > s.min_range - 1e-6).all(axis=1)
+                & (cuv >= s.margin_px - 1).all(axis=(1, 2))
+                & (cuv[..., 0] <= k.width - s.margin_px + 1).all(axis=1)
+                & (cuv[..., 1] <= k.height - s.margin_px + 1).all(axis=1)
+            )
+        sampled = [f for f, keep in zip(sampled, near & inside, strict=True) if keep]
     out = []
     for i, j, corners, uv, z in sampled:
         if not _in_sight(corners, world_to_cam, camera.position, k, s):
@@ -81,6 +104,12 @@ def predicted_faces(
         if hidden.mean() <= s.max_hidden:
             out.append((i, j))
     return out
+
+
+def _posed_corners(shape: Shape, pose: Pose) -> np.ndarray:
+    """(F, 4, 3) the world corners of each of the shape's faces (``Pose.apply`` of each)."""
+    rotation = quaternion_to_matrix(pose.quaternion).T
+    return np.stack([corners @ rotation + pose.position for corners in shape.face_corners])
 
 
 def in_sight(
