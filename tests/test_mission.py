@@ -230,6 +230,33 @@ def test_a_failing_part_ends_the_mission_with_a_written_failure(tmp_path):
     assert done.returncode == 1 and "mission failed" in done.stderr
 
 
+@pytest.mark.slow
+def test_a_planner_that_crashes_mid_mission_leaves_the_round_to_the_greedy_choice(
+    tmp_path, monkeypatch
+):
+    """The planned strategy with an ``ff`` on the PATH that crashes on every call: each
+    round falls back to visiting its inspection points greedily (``_visit_greedily``),
+    says so, and the mission goes on to find the target."""
+    ff = tmp_path / "bin" / "ff"
+    ff.parent.mkdir()
+    ff.write_text("#!/bin/sh\necho 'Segmentation fault' >&2\nexit 139\n")
+    ff.chmod(0o755)
+    monkeypatch.setenv("PATH", f"{ff.parent}{os.pathsep}{os.environ['PATH']}")
+    scenario = tmp_path / "away.yaml"  # facing away: the first round must call the planner
+    scenario.write_text(yaml.safe_dump({**ONE_OBJECT, "robot": [6.3, 1.8, -0.756]}))
+    out = tmp_path / "crashing"
+    result = run_mission(
+        MissionConfig(
+            scenario, "planned", 0, out, 600, False, planner="ff", pictures=False, record=False
+        )
+    )
+    assert result.outcome == "found", result.error
+    assert result.planner_fallbacks >= 1
+    events = (out / "events.log").read_text()
+    assert "the planner failed (FF found no plan (status 139))" in events
+    assert "the reactive choice instead" in events
+
+
 @contextlib.contextmanager
 def _mission_context(path, scenario: dict):
     """A mission's context in ``scenario`` (written to ``path``): the simulated world,
