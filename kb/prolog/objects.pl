@@ -3,6 +3,7 @@
             is_object/1,                % ?Object
             object_shape/2,             % ?Object, ?Shape
             object_pose/2,              % ?Object, -Pose
+            object_delete/1,            % +Object
             object_face_frame/3,        % +Object, ?Face, -WorldPose
             object_face_corners/3,      % +Object, ?Face, -Corners
             object_face_centre/4        % +Object, ?Face, -Centre, -Normal
@@ -13,6 +14,8 @@
 An ObjectInScene is a Shape at a 6D pose in the world. Scenes (see
 kb_scenes) hold such objects; the same object individual can be shared by
 several scenes. The relations here place an object's faces in the world.
+An object's pose never changes, so it is read from its triples once and
+kept as a term (the matching reads poses hundreds of times a face).
 */
 
 :- use_module(library(semweb/rdf11)).
@@ -23,8 +26,15 @@ several scenes. The relations here place an object's faces in the world.
 :- use_module(shapes, [is_shape/1, shape_face/2, face_placement/2,
                           face_corners/2]).
 
+:- dynamic pose_term/2.                % Object, Pose: its pose, read once
+
+%   The poses kept as terms go with the ABox.
+kb_ontology:abox_reset_hook :-
+    retractall(pose_term(_, _)).
+
 :- rdf_meta
     object_create(r, +, -),
+    object_delete(r),
     object_shape(r, r),
     object_face_frame(r, r, -),
     object_face_corners(r, r, -),
@@ -66,8 +76,25 @@ object_shape(Object, Shape) :-
 
 object_pose(Object, Pose) :-
     rdf(Object, rdf:type, kbs:'ObjectInScene'),
-    rdf(Object, kbs:hasPose, Node),
-    rdf_pose(Node, Pose).
+    (   pose_term(Object, Pose0)
+    ->  true
+    ;   rdf(Object, kbs:hasPose, Node),
+        rdf_pose(Node, Pose0),
+        assertz(pose_term(Object, Pose0))
+    ),
+    Pose = Pose0.
+
+%!  object_delete(+Object) is det.
+%
+%   Remove Object, its pose and every triple about it.
+
+object_delete(Object) :-
+    (   rdf(Object, kbs:hasPose, Pose)
+    ->  rdf_retractall(Pose, _, _)
+    ;   true
+    ),
+    rdf_retractall(Object, _, _),
+    retractall(pose_term(Object, _)).
 
 %!  object_face_frame(+Object, ?Face, -WorldPose) is nondet.
 %

@@ -83,12 +83,21 @@ kb_abox_graph(kbsearch_abox).
 %   instances and any shapes a scenario added. The numbering of new
 %   individuals starts again, as in a fresh process: scenes and faces are
 %   ordered by IRI, so a mission after another in the same process would
-%   otherwise not be the same mission.
+%   otherwise not be the same mission. What modules memoise of the
+%   individuals goes too (abox_reset_hook/0).
 
 kb_reset_abox :-
     forall(( rdf_graph(Graph), \+ base_graph(Graph) ),
            rdf_unload_graph(Graph)),
-    flag(kb_individual, _, 0).
+    flag(kb_individual, _, 0),
+    forall(abox_reset_hook, true).
+
+%!  abox_reset_hook is nondet.
+%
+%   Multifile: each clause forgets what a module memoises of the ABox's
+%   individuals, whose names kb_reset_abox/0 gives out again.
+
+:- multifile abox_reset_hook/0.
 
 %!  kb_new_individual(+Class, -Individual) is det.
 %

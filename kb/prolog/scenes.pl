@@ -77,7 +77,7 @@ as terms. The belief's options and flags are in kb_belief.
 :- use_module(poses, [point_distance/3]).
 :- use_module(shapes, [face_colour/2, shape_reach/2, shapes_within_reach/4]).
 :- use_module(objects, [object_create/3, object_shape/2, object_pose/2,
-                        object_face_centre/4]).
+                        object_delete/1, object_face_centre/4]).
 :- use_module(observations, [observed_face_create/4, observed_face_use/2,
                              observed_face_colour/2, observed_face_centre/3,
                              observed_face_size/3, observed_face_covers/3,
@@ -594,11 +594,7 @@ forget_unused(Objects) :-
            object_forget(O)).
 
 object_forget(Object) :-
-    (   rdf(Object, kbs:hasPose, Pose)
-    ->  rdf_retractall(Pose, _, _)
-    ;   true
-    ),
-    rdf_retractall(Object, _, _),
+    object_delete(Object),
     rdf_retractall(_, kbs:usedBy, Object),
     retractall(collision_memo(Object, _, _)),
     retractall(collision_memo(_, Object, _)).
