@@ -28,7 +28,10 @@ TBox and are named here by their label atom (`red`, `green`, ...).
 
 Shape files are Turtle. shapes_load/1 checks a file before it is accepted,
 so no shape without faces, face without a colour, face of unknown colour
-or face of non-positive size reaches the rest of the KB.
+or face of non-positive size reaches the rest of the KB. A face's size and
+placement are read from its triples once and kept as terms (the matching
+reads them thousands of times a rebuild); loading a file, or resetting the
+ABox, which unloads the shapes a scenario added, forgets them.
 */
 
 :- use_module(library(semweb/rdf11)).
@@ -39,6 +42,16 @@ or face of non-positive size reaches the rest of the KB.
 :- use_module(poses, [rdf_pose/2, pose_apply/3]).
 
 :- multifile prolog:message//1.
+
+:- dynamic size_term/3.                 % Face, Width, Height: read once
+:- dynamic placement_term/2.            % Face, Pose: read once
+
+kb_ontology:abox_reset_hook :-
+    forget_face_terms.
+
+forget_face_terms :-
+    retractall(size_term(_, _, _)),
+    retractall(placement_term(_, _)).
 
 :- rdf_meta
     is_shape(r),
@@ -74,6 +87,7 @@ shapes_load_default :-
 shapes_load(File0) :-
     must_be(text, File0),
     absolute_file_name(File0, File, [access(read)]),
+    forget_face_terms,
     rdf_unload_graph(File),
     catch(rdf_load(File, [graph(File), format(turtle), silent(true),
                           on_error(error)]),
@@ -154,7 +168,21 @@ face_colour(Face, Colour) :-
 %   Face is Width by Height metres.
 
 face_size(Face, Width, Height) :-
+    var(Face),
+    !,
     rdf(Face, rdf:type, kbs:'ShapeFace'),
+    face_size_triples(Face, Width, Height).
+face_size(Face, Width, Height) :-
+    (   size_term(Face, Width0, Height0)
+    ->  true
+    ;   rdf(Face, rdf:type, kbs:'ShapeFace'),
+        face_size_triples(Face, Width0, Height0)
+    ->  assertz(size_term(Face, Width0, Height0))
+    ),
+    Width = Width0,
+    Height = Height0.
+
+face_size_triples(Face, Width, Height) :-
     kb_number(Face, kbs:width, Width),
     kb_number(Face, kbs:height, Height).
 
@@ -163,8 +191,18 @@ face_size(Face, Width, Height) :-
 %   Pose is the face frame in the object frame of its shape.
 
 face_placement(Face, Pose) :-
+    var(Face),
+    !,
     rdf(Face, kbs:hasPlacement, Node),
     rdf_pose(Node, Pose).
+face_placement(Face, Pose) :-
+    (   placement_term(Face, Pose0)
+    ->  true
+    ;   rdf(Face, kbs:hasPlacement, Node),
+        rdf_pose(Node, Pose0)
+    ->  assertz(placement_term(Face, Pose0))
+    ),
+    Pose = Pose0.
 
 %!  face_corners(+Face, -Corners) is det.
 %
