@@ -12,6 +12,21 @@ test(create_and_read_back) :-
     object_pose(O, pose([X,Y,_], _)),
     abs(X-2.0) < 1.0e-9, abs(Y-3.0) < 1.0e-9.
 
+test(an_object_made_again_under_a_name_given_out_again_has_its_new_pose) :-
+    kb_reset_abox,
+    rdf_global_id(shape:'TargetBox', S),
+    pose2d_pose(pose2d(2.0, 3.0, 0.0), P1),
+    object_create(S, P1, O1),
+    object_pose(O1, pose([2.0|_], _)),
+    kb_reset_abox,
+    pose2d_pose(pose2d(5.0, 1.0, 0.0), P2),
+    object_create(S, P2, O2),
+    O2 == O1,
+    object_pose(O2, pose([X|_], _)),
+    X =:= 5.0,
+    object_delete(O2),
+    \+ object_pose(O2, _).
+
 test(face_centre_in_world) :-
     rdf_global_id(shape:'TargetBox', S),
     rdf_global_id(shape:'TargetBox_front', F),

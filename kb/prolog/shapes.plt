@@ -50,6 +50,31 @@ test(front_face_corners) :-
 test(colour_rgb, [nondet, Hex == '#d62728']) :-
     colour_rgb(red, Hex).
 
+test(a_face_read_again_after_its_file_changes_has_its_new_size) :-
+    Face = 't:F a kbs:ShapeFace ; kbs:hasColour kbs:Red ; kbs:width ~w ; kbs:height 0.4e0 ;
+    kbs:hasPlacement t:FP .
+t:FP a kbs:Pose ; kbs:x 0.0e0 ; kbs:y 0.0e0 ; kbs:z ~w ;
+    kbs:qw 1.0e0 ; kbs:qx 0.0e0 ; kbs:qy 0.0e0 ; kbs:qz 0.0e0 .',
+    Shape = 't:Extra a kbs:Shape ; rdfs:label "Extra" ; kbs:hasFace t:F .~n',
+    atom_concat(Shape, Face, Template),
+    format(atom(Before), Template, ['0.3e0', '0.2e0']),
+    format(atom(After), Template, ['0.5e0', '0.1e0']),
+    write_temp_turtle(Before, File),
+    write_temp_turtle(After, Changed),
+    shapes_load(File),
+    shape_name(S, 'Extra'),
+    shape_face(S, F),
+    face_size(F, 0.3, 0.4),
+    face_placement(F, pose([_, _, 0.2], _)),
+    read_file_to_string(Changed, Text, []),
+    setup_call_cleanup(open(File, write, Out), write(Out, Text), close(Out)),
+    shapes_load(File),
+    face_size(F, W, _),
+    face_placement(F, pose([_, _, Z], _)),
+    kb_reset_abox,
+    W =:= 0.5,
+    Z =:= 0.1.
+
 test(scenario_library_adds_shape) :-
     good_face(F),
     format(atom(T), 't:Extra a kbs:Shape ; rdfs:label "Extra" ; kbs:hasFace t:F .~n~w', [F]),
