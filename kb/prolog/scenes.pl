@@ -91,10 +91,17 @@ as terms. The belief's options and flags are in kb_belief.
                        belief_seen_consistently/1, belief_forget_unexplained/0]).
 
 :- dynamic collision_memo/3.            % ObjectA, ObjectB, collide | apart | same
+:- dynamic extent_term/4.               % Factor, X, Y, Reach: a disc round its objects
 
-%   The memo of collisions goes with the ABox.
+%   The memos of collisions and of factors' extents go with the ABox.
 kb_belief:belief_reset_hook :-
-    retractall(collision_memo(_, _, _)).
+    forget_memos.
+kb_ontology:abox_reset_hook :-
+    forget_memos.
+
+forget_memos :-
+    retractall(collision_memo(_, _, _)),
+    retractall(extent_term(_, _, _, _)).
 
 :- rdf_meta
     scene_object(?, r),
@@ -428,12 +435,49 @@ update(Face, Candidates, Outcome) :-
     ).
 
 touched_by(New, Factor) :-
+    factor_extent(Factor, X, Y, Reach),
+    member(C, New),
+    object_shape(C, Shape),
+    object_pose(C, pose([CX, CY|_], _)),
+    shape_reach(Shape, R),
+    (CX-X)**2 + (CY-Y)**2 =< (Reach+R+1.0e-6)**2,
+    !,
     factor_objects(Factor, Objects),
     member(O, Objects),
-    member(C, New),
-    relation(O, C, R),
-    R \== apart,
+    member(C1, New),
+    relation(O, C1, Relation),
+    Relation \== apart,
     !.
+
+%   factor_extent(+Factor, -X, -Y, -Reach): every object of Factor, with its
+%   reach, lies within Reach of (X, Y). A candidate farther than its own
+%   reach beyond that is apart from all of them (shapes_within_reach/4),
+%   so the factor's objects need not be walked.
+factor_extent(Factor, X, Y, Reach) :-
+    (   extent_term(Factor, X0, Y0, Reach0)
+    ->  true
+    ;   factor_objects(Factor, Objects),
+        objects_extent(Objects, X0, Y0, Reach0),
+        assertz(extent_term(Factor, X0, Y0, Reach0))
+    ),
+    X = X0, Y = Y0, Reach = Reach0.
+
+objects_extent([], 0.0, 0.0, -1.0) :- !.
+objects_extent(Objects, X, Y, Reach) :-
+    findall(OX-OY-R,
+            ( member(O, Objects),
+              object_shape(O, Shape),
+              object_pose(O, pose([OX, OY|_], _)),
+              shape_reach(Shape, R)
+            ),
+            Discs),
+    length(Discs, N),
+    aggregate_all(sum(OX), member(OX-_-_, Discs), SX),
+    aggregate_all(sum(OY), member(_-OY-_, Discs), SY),
+    X is SX / N,
+    Y is SY / N,
+    aggregate_all(max(D), ( member(OX-OY-R, Discs), D is sqrt((OX-X)**2 + (OY-Y)**2) + R ),
+                  Reach).
 
 factor_objects(Factor, Objects) :-
     findall(O, ( factor_alternative(Factor, A), rdf(A, kbs:containsObject, O) ), Objects0),
@@ -517,7 +561,8 @@ factor_assert(Alternatives) :-
 
 factor_delete(Factor) :-
     forall(factor_alternative(Factor, A), rdf_retractall(A, _, _)),
-    rdf_retractall(Factor, _, _).
+    rdf_retractall(Factor, _, _),
+    retractall(extent_term(Factor, _, _, _)).
 
 %   independent_parts(+Alternatives, -Parts): Parts are lists of ways whose
 %   product is Alternatives. Each object every way holds is a part of its

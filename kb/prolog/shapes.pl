@@ -29,9 +29,10 @@ TBox and are named here by their label atom (`red`, `green`, ...).
 Shape files are Turtle. shapes_load/1 checks a file before it is accepted,
 so no shape without faces, face without a colour, face of unknown colour
 or face of non-positive size reaches the rest of the KB. A face's size and
-placement are read from its triples once and kept as terms (the matching
-reads them thousands of times a rebuild); loading a file, or resetting the
-ABox, which unloads the shapes a scenario added, forgets them.
+placement, and the palette's names, are read from their triples once and
+kept as terms (the matching reads them thousands of times a rebuild);
+loading a file, or resetting the ABox, which unloads the shapes a scenario
+added, forgets them.
 */
 
 :- use_module(library(semweb/rdf11)).
@@ -45,13 +46,17 @@ ABox, which unloads the shapes a scenario added, forgets them.
 
 :- dynamic size_term/3.                 % Face, Width, Height: read once
 :- dynamic placement_term/2.            % Face, Pose: read once
+:- dynamic colour_term/2.               % Colour, IRI: the palette, read once
+:- dynamic colours_read/0.
 
 kb_ontology:abox_reset_hook :-
     forget_face_terms.
 
 forget_face_terms :-
     retractall(size_term(_, _, _)),
-    retractall(placement_term(_, _)).
+    retractall(placement_term(_, _)),
+    retractall(colour_term(_, _)),
+    retractall(colours_read).
 
 :- rdf_meta
     is_shape(r),
@@ -253,9 +258,19 @@ is_colour(Colour) :-
 %   IRI is the kbs:Colour individual named Colour.
 
 colour_iri(Colour, IRI) :-
-    rdf(IRI, rdf:type, kbs:'Colour'),
-    rdf(IRI, rdfs:label, Label),
-    literal_atom(Label, Colour).
+    read_colours,
+    colour_term(Colour, IRI).
+
+read_colours :-
+    colours_read,
+    !.
+read_colours :-
+    forall(( rdf(IRI, rdf:type, kbs:'Colour'),
+             rdf(IRI, rdfs:label, Label),
+             literal_atom(Label, Colour)
+           ),
+           assertz(colour_term(Colour, IRI))),
+    assertz(colours_read).
 
 %!  colour_rgb(?Colour, ?HexRGB) is nondet.
 %
