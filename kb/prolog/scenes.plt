@@ -124,6 +124,20 @@ test(ways_that_combine_freely_are_separate_factors,
 test(ways_that_are_tied_stay_one_factor, Parts == [[[b1, c1], [b2, c2]]]) :-
     independent_parts([[b1, c1], [b2, c2]], Parts).
 
+test(a_factors_extent_holds_each_of_its_objects_with_its_reach, [setup(fresh)]) :-
+    rdf_global_id(shape:'TargetBox', Box),
+    rdf_global_id(shape:'StepL', Step),
+    maplist([S0-X0-Y0, O0]>>( pose2d_pose(pose2d(X0, Y0, 0.3), P0), object_create(S0, P0, O0) ),
+            [Box-1.0-1.0, Step-4.0-2.0, Box-2.0-5.0], Objects),
+    factor_assert([Objects]),
+    belief_factor(F),
+    factor_extent(F, X, Y, Reach),
+    forall(( member(O, Objects), object_shape(O, S), object_pose(O, pose([OX, OY|_], _)) ),
+           ( shape_reach(S, R), sqrt((OX-X)**2 + (OY-Y)**2) + R =< Reach + 1.0e-9 )),
+    Reach < 5.0,
+    factor_delete(F),
+    \+ extent_term(F, _, _, _).
+
 %   Two factors of two ways each, over objects a1, a2 and b1, b2 (every one
 %   in view); the ways of the belief after keep_choices/3 keeps Kept.
 kept_ways(Kept, Ways) :-
