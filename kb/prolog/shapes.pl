@@ -32,7 +32,7 @@ or face of non-positive size reaches the rest of the KB. A face's size and
 placement, and the palette's names, are read from their triples once and
 kept as terms (the matching reads them thousands of times a rebuild);
 loading a file, or resetting the ABox, which unloads the shapes a scenario
-added, forgets them.
+added, forgets them, and what is tabled of the shapes too.
 */
 
 :- use_module(library(semweb/rdf11)).
@@ -56,7 +56,8 @@ forget_face_terms :-
     retractall(size_term(_, _, _)),
     retractall(placement_term(_, _)),
     retractall(colour_term(_, _)),
-    retractall(colours_read).
+    retractall(colours_read),
+    abolish_all_tables.                 % shape_reach/2 and kb_matching's shape_turn/2
 
 :- rdf_meta
     is_shape(r),

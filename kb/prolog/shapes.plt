@@ -50,7 +50,7 @@ test(front_face_corners) :-
 test(colour_rgb, [nondet, Hex == '#d62728']) :-
     colour_rgb(red, Hex).
 
-test(a_face_read_again_after_its_file_changes_has_its_new_size) :-
+test(a_face_read_again_after_its_file_changes_has_its_new_size_and_reach) :-
     Face = 't:F a kbs:ShapeFace ; kbs:hasColour kbs:Red ; kbs:width ~w ; kbs:height 0.4e0 ;
     kbs:hasPlacement t:FP .
 t:FP a kbs:Pose ; kbs:x 0.0e0 ; kbs:y 0.0e0 ; kbs:z ~w ;
@@ -66,14 +66,18 @@ t:FP a kbs:Pose ; kbs:x 0.0e0 ; kbs:y 0.0e0 ; kbs:z ~w ;
     shape_face(S, F),
     face_size(F, 0.3, 0.4),
     face_placement(F, pose([_, _, 0.2], _)),
+    shape_reach(S, Reach0),
     read_file_to_string(Changed, Text, []),
     setup_call_cleanup(open(File, write, Out), write(Out, Text), close(Out)),
     shapes_load(File),
     face_size(F, W, _),
     face_placement(F, pose([_, _, Z], _)),
+    shape_reach(S, Reach),
     kb_reset_abox,
     W =:= 0.5,
-    Z =:= 0.1.
+    Z =:= 0.1,
+    abs(Reach0 - 0.25) < 1.0e-9,
+    abs(Reach - sqrt(0.25**2 + 0.2**2)) < 1.0e-9.
 
 test(scenario_library_adds_shape) :-
     good_face(F),
