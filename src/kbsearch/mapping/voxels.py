@@ -255,19 +255,20 @@ class VoxelMap:
 
     def state_at(self, points: np.ndarray) -> np.ndarray:
         """The state of the voxel of each (N, 3) point; UNKNOWN outside the map."""
-        index = self._index(points)
-        inside = self._inside(index)
-        out = np.full(len(index), UNKNOWN, np.uint8)
-        out[inside] = self.states()[tuple(index[inside].T)]
-        return out
+        return self._at(self.states(), points, np.uint8(UNKNOWN))
 
     def passes_at(self, points: np.ndarray) -> np.ndarray:
         """How many frames' rays that returned a depth passed through the voxel of each
         (N, 3) point, occupied or not; 0 outside the map."""
+        return self._at(self.passes, points, np.int64(0))
+
+    def _at(self, grid: np.ndarray, points: np.ndarray, outside) -> np.ndarray:
+        """``grid``'s value at the voxel of each (N, 3) point; ``outside`` (whose type the
+        answer takes) outside the map."""
         index = self._index(points)
         inside = self._inside(index)
-        out = np.zeros(len(index), np.int64)
-        out[inside] = self.passes[tuple(index[inside].T)]
+        out = np.full(len(index), outside)
+        out[inside] = grid[tuple(index[inside].T)]
         return out
 
     def navigation_grid(
