@@ -25,6 +25,10 @@ REVISE_AFTER = 3  # the weight of one face's unexplained sightings that rebuilds
 #: the scene count as N, at most the largest 64-bit integer: a product of factors may be
 #: larger, and pyswip takes no larger integer
 _SCENE_COUNT = f"findall(C1, (scene_count(C0), C1 is min(C0, {2**63 - 1})), [N])"
+#: an observed face F's colour C, centre P, normal N and size W x H, as _same_faces reads
+_FACE_FORM = (
+    "observed_face_colour(F, C), observed_face_centre(F, P, N), observed_face_size(F, W, H)"
+)
 
 
 @dataclass(frozen=True)
@@ -53,6 +57,21 @@ class TargetHypothesis:
     weight: float
     yaw: float | None = None  # a candidate's
     area: float | None = None  # an unexplored region's floor where the target fits (m^2)
+
+
+def _same_faces(rows) -> np.ndarray:
+    """(K, K) bool: which of the observed faces (rows with ``_FACE_FORM``'s fields) are
+    sightings of one face: of one colour, facing one way, alike in place and size."""
+    centre = np.array([r["P"] for r in rows], float)
+    normal = np.array([r["N"] for r in rows], float)
+    size = np.sort(np.array([[r["W"], r["H"]] for r in rows], float), axis=1)
+    colour = np.array([r["C"] for r in rows])
+    return (
+        (colour[:, None] == colour[None])
+        & (np.linalg.norm(centre[:, None] - centre[None], axis=2) < SAME_OBSERVED_FACE_M)
+        & (normal @ normal.T > 0.95)
+        & (np.abs(size[:, None] - size[None]).max(axis=2) < SAME_OBSERVED_FACE_M)
+    )
 
 
 def _floor_pose(term) -> Pose2D:
@@ -192,39 +211,30 @@ class Belief:
         that placed the target's candidates, then the rest, the best supported first. So
         the false face comes after what contradicts it, and every candidate pose of the
         target that the wedged face leaves possible is kept."""
-        rows = self.kb.ask(
-            "is_observed_face(F), observed_face_complete(F), observed_face_colour(F, C), "
-            "observed_face_centre(F, P, N), observed_face_size(F, W, H), "
+        # Whether a face is wedged depends only on the faces that weigh (unexplained, of
+        # a size some shape takes) and on those a rebuild has dealt with: those first.
+        weighing = self.kb.ask(
+            "( unexplained_face(F) ; member(F, %p), \\+ unexplained_face(F) ), "
+            "observed_face_complete(F), "
             "( unexplained_face(F), face_rejection(F, passed) "
-            "-> unexplained_face_weight(F, U) ; U = 0 ), "
+            "-> unexplained_face_weight(F, U) ; U = 0 ), " + _FACE_FORM,
+            sorted(self._revised),
+        )
+        if not self._wedged(weighing):
+            return
+        rows = self.kb.ask(
+            "is_observed_face(F), observed_face_complete(F), "
+            "( unexplained_face(F), face_rejection(F, passed) "
+            "-> unexplained_face_weight(F, U) ; U = 0 ), " + _FACE_FORM + ", "
             "( face_used_by(F, O), object_shape(O, %p), belief_object(O) -> T = true "
             "; T = false )",
             self.target_iri,
         )
-        if not rows:
-            return
-        centre = np.array([r["P"] for r in rows], float)
-        normal = np.array([r["N"] for r in rows], float)
-        size = np.sort(np.array([[r["W"], r["H"]] for r in rows], float), axis=1)
-        colour = np.array([r["C"] for r in rows])
-        same = (
-            (colour[:, None] == colour[None])
-            & (np.linalg.norm(centre[:, None] - centre[None], axis=2) < SAME_OBSERVED_FACE_M)
-            & (normal @ normal.T > 0.95)
-            & (np.abs(size[:, None] - size[None]).max(axis=2) < SAME_OBSERVED_FACE_M)
-        )
-        support = same.sum(axis=1)
-        weight = np.array([float(r["U"]) for r in rows])
-        # A face counts as revised once any sighting of it has been: later sightings of
-        # the same face, still unexplained, trigger no other rebuild.
-        revised = np.array([r["F"] in self._revised for r in rows])
-        wedged = [
-            i
-            for i in np.flatnonzero(weight > 0)
-            if same[i] @ weight >= REVISE_AFTER - 1e-9 and not (same[i] & revised).any()
-        ]
+        same = _same_faces(rows)
+        wedged = self._wedged(rows, same)
         if not wedged:
             return
+        support = same.sum(axis=1)
         first = same[wedged].any(axis=0)
         target = np.array([r["T"] == "true" for r in rows])
         order = sorted(
@@ -241,6 +251,22 @@ class Belief:
             len(faces),
             left,
         )
+
+    def _wedged(self, rows, same: np.ndarray | None = None) -> list[int]:
+        """The faces of ``rows`` (as :meth:`_revise_if_wedged` asks for them) whose
+        sightings, each by its weight, reach ``REVISE_AFTER``, and of which no sighting
+        has been revised: a face counts as revised once any sighting of it has been, so
+        later sightings of it, still unexplained, trigger no other rebuild."""
+        if not rows:
+            return []
+        same = _same_faces(rows) if same is None else same
+        weight = np.array([float(r["U"]) for r in rows])
+        revised = np.array([r["F"] in self._revised for r in rows])
+        return [
+            i
+            for i in np.flatnonzero(weight > 0)
+            if same[i] @ weight >= REVISE_AFTER - 1e-9 and not (same[i] & revised).any()
+        ]
 
     # ---- questions ------------------------------------------------------------------
 
