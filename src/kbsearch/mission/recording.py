@@ -149,6 +149,7 @@ class Recording:
         )
         self.face_count = 0
         self.last_scenes = None
+        self.object_faces: dict[tuple[str, Pose2D], list] = {}  # made by _object_faces
         self.failed: str | None = None  # why the recording stopped, if it did
 
     @property
@@ -216,7 +217,7 @@ class Recording:
         return fm.Grid(
             timestamp=stamp,
             frame_id=WORLD_FRAME,
-            pose=_pose(np.eye(4)),
+            pose=_no_transform(),
             column_count=passable.shape[0],
             cell_size=fm.Vector2(x=voxels.resolution, y=voxels.resolution),
             row_stride=passable.shape[0] * 4,
@@ -233,7 +234,7 @@ class Recording:
         return fm.PointCloud(
             timestamp=stamp,
             frame_id=WORLD_FRAME,
-            pose=_pose(np.eye(4)),
+            pose=_no_transform(),
             point_stride=12,
             fields=[
                 fm.PackedElementField(
@@ -274,23 +275,30 @@ class Recording:
         stamp, entities = _stamp(t), []
         for k, scene in enumerate(scenes):
             for j, (shape_name, pose) in enumerate(scene):
-                placed = pose_from_2d(pose)
-                shape = self.library[shape_name]
                 entities.append(
                     _entity(
                         stamp,
                         f"scene-{k}/object-{j}",
                         {"scene": str(k), "shape": shape_name},
-                        triangles=[
-                            _quad(placed.apply(f.corners()), self._colour(f.colour, 0.8))
-                            for f in shape.faces
-                        ],
+                        triangles=self._object_faces(shape_name, pose),
                     )
                 )
         deletion = fm.SceneEntityDeletion(timestamp=stamp, type=fm.SceneEntityDeletionType.All)
         self.scenes_channel.log(
             fm.SceneUpdate(deletions=[deletion], entities=entities), log_time=_ns(t)
         )
+
+    def _object_faces(self, shape_name: str, pose: Pose2D) -> list:
+        """The faces of an object of the scenes, as triangles: made once for each object,
+        which the scenes share and which does not move."""
+        key = (shape_name, pose)
+        if key not in self.object_faces:
+            placed, shape = pose_from_2d(pose), self.library[shape_name]
+            self.object_faces[key] = [
+                _quad(placed.apply(corners), self._colour(face.colour, 0.8))
+                for face, corners in zip(shape.faces, shape.face_corners, strict=True)
+            ]
+        return self.object_faces[key]
 
     @_guarded
     def plan(self, t: float, number: int, problem, tree) -> None:
@@ -393,6 +401,12 @@ def _jpeg(stamp, rgb: np.ndarray) -> fm.CompressedImage:
     )
 
 
+@functools.cache
+def _no_transform() -> fm.Pose:
+    """The identity pose, of primitives given in their entity's frame."""
+    return _pose(np.eye(4))
+
+
 def _pose(matrix: np.ndarray) -> fm.Pose:
     position, orientation = _parts(matrix)
     return fm.Pose(position=position, orientation=orientation)
@@ -421,13 +435,13 @@ def _transform(stamp, parent: str, child: str, matrix: np.ndarray) -> fm.FrameTr
 
 def _quad(corners: np.ndarray, colour: fm.Color) -> fm.TriangleListPrimitive:
     a, b, c, d = (fm.Point3(x=float(p[0]), y=float(p[1]), z=float(p[2])) for p in corners)
-    return fm.TriangleListPrimitive(pose=_pose(np.eye(4)), points=[a, b, c, a, c, d], color=colour)
+    return fm.TriangleListPrimitive(pose=_no_transform(), points=[a, b, c, a, c, d], color=colour)
 
 
 def _line(path, thickness: float, colour: fm.Color) -> fm.LinePrimitive:
     return fm.LinePrimitive(
         type=fm.LinePrimitiveLineType.LineStrip,
-        pose=_pose(np.eye(4)),
+        pose=_no_transform(),
         thickness=thickness,
         scale_invariant=False,
         points=[fm.Point3(x=float(p.x), y=float(p.y), z=0.02) for p in path],
