@@ -419,20 +419,22 @@ class Belief:
         """Where the target may be, each place with its probability: the candidates, the
         heaviest first, then the unexplored regions (``target_hypothesis/3``); the
         regions are as :meth:`update_unexplored` last told them."""
-        query = "findall(H-W, target_hypothesis(%p, H, W), Hs)"  # the scenes gone over once
-        weighed = self.kb.ask_one(query, self.target_iri)["Hs"]
-        regions = {r["R"]: r for r in self.kb.ask("unexplored_region(R, [X, Y], A)")}
+        # One query, one list: the scenes gone over once, and no answer a row at a time.
+        query = (
+            "findall(h(H, W, C, A), ( target_hypothesis(%p, H, W), "
+            "( H = unexplored(R) -> unexplored_region(R, C, A) ; C = [], A = 0 ) ), Hs)"
+        )
         out = []
-        for where, weight in (pair.args for pair in weighed):
+        for where, weight, centre, area in (
+            h.args for h in self.kb.ask_one(query, self.target_iri)["Hs"]
+        ):
             if where.name == "at":
                 pose = _floor_pose(where.args[0])
                 out.append(TargetHypothesis("candidate", pose.x, pose.y, float(weight), pose.yaw))
             else:
-                r = regions[where.args[0]]
+                x, y = centre
                 out.append(
-                    TargetHypothesis(
-                        "unexplored", float(r["X"]), float(r["Y"]), float(weight), area=r["A"]
-                    )
+                    TargetHypothesis("unexplored", float(x), float(y), float(weight), area=area)
                 )
         return out
 

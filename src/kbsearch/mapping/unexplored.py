@@ -78,7 +78,12 @@ def _squares(hiding: np.ndarray, resolution: float, side: float):
     and each square's count of cells (S,)."""
     cells = np.argwhere(hiding)
     square = np.floor((cells + 0.5) * resolution / side).astype(np.int64).reshape(-1, 2)
-    keys, which, counts = np.unique(square, axis=0, return_inverse=True, return_counts=True)
+    # By x, then y: one number per square, which sorts as the pair does (and fast).
+    across = int(square[:, 1].max()) + 1 if len(square) else 1
+    flat, which, counts = np.unique(
+        square[:, 0] * across + square[:, 1], return_inverse=True, return_counts=True
+    )
+    keys = np.column_stack([flat // across, flat % across])
     return cells, keys, which.ravel(), counts
 
 
@@ -88,8 +93,8 @@ def unexplored_regions(
     """The :func:`hiding_cells` grouped by squares of ``side`` metres, in the order of the
     squares (by x, then y); squares with no hiding cell are left out."""
     cells, keys, which, counts = _squares(hiding, resolution, side)
-    sums = np.zeros((len(keys), 2))
-    np.add.at(sums, which, (cells + 0.5) * resolution)
+    centres = (cells + 0.5) * resolution
+    sums = np.column_stack([np.bincount(which, centres[:, i], len(keys)) for i in (0, 1)])
     means = sums / counts[:, None]
     return [
         UnexploredRegion((float(mx), float(my)), float(n * resolution * resolution))
