@@ -15,7 +15,7 @@ import numpy as np
 
 from kbsearch.geometry import Pose, Pose2D, quaternion_to_matrix
 from kbsearch.robot import Intrinsics, RobotSpec
-from kbsearch.shapes import Shape, inside_boxes, posed_boxes
+from kbsearch.shapes import Shape, boxes_near, inside_boxes, posed_boxes
 
 
 @dataclass(frozen=True)
@@ -76,9 +76,12 @@ def predicted_faces(
         # is whole within max_range, and an occluder half a metre farther along the same
         # pixel's ray has the greater depth.
         off = occluders - camera.position
-        occluders = occluders[np.einsum("ij,ij->i", off, off) <= (s.max_range + 0.5) ** 2]
-        # An object's own occupied voxels must not hide its faces.
-        occluders = occluders[~inside_boxes(occluders, posed_boxes(objects, s.own_voxels))]
+        reach = s.max_range + 0.5
+        occluders = occluders[np.einsum("ij,ij->i", off, off) <= reach**2]
+        # An object's own occupied voxels must not hide its faces (only a box within
+        # reach can hold one of these).
+        boxes = boxes_near(posed_boxes(objects, s.own_voxels), camera.position, reach)
+        occluders = occluders[~inside_boxes(occluders, boxes)]
         uv, z = _project(occluders, world_to_cam, k)
         _splat(zbuffer, uv / s.scale, z)
     # Faces plainly out of range or out of the image (by a pixel's slack, as the
@@ -95,15 +98,16 @@ def predicted_faces(
                 & (cuv[..., 1] <= k.height - s.margin_px + 1).all(axis=1)
             )
         sampled = [f for f, keep in zip(sampled, near & inside, strict=True) if keep]
-    out = []
-    for i, j, corners, uv, z in sampled:
-        if not _in_sight(corners, world_to_cam, camera.position, k, s):
-            continue
-        px = np.clip((uv / s.scale).astype(int), [0, 0], [w - 1, h - 1])
-        hidden = z > zbuffer[px[:, 1], px[:, 0]] + s.depth_tolerance
-        if hidden.mean() <= s.max_hidden:
-            out.append((i, j))
-    return out
+    if not sampled:
+        return []
+    corners = np.stack([f[2] for f in sampled])
+    uv, z = np.stack([f[3] for f in sampled]), np.stack([f[4] for f in sampled])
+    px = np.clip((uv / s.scale).astype(int), [0, 0], [w - 1, h - 1])
+    hidden = z > zbuffer[px[..., 1], px[..., 0]] + s.depth_tolerance
+    seen = _in_sight(corners, world_to_cam, camera.position, k, s) & (
+        hidden.mean(axis=1) <= s.max_hidden
+    )
+    return [f[:2] for f, keep in zip(sampled, seen, strict=True) if keep]
 
 
 def _posed_corners(shape: Shape, pose: Pose) -> np.ndarray:
@@ -121,26 +125,32 @@ def in_sight(
     """Whether the camera would see a face with these world corners completely if nothing
     hid it: well inside the image and the range, facing the camera, large enough to detect."""
     world_to_cam = np.linalg.inv(camera.matrix())
-    return _in_sight(corners, world_to_cam, camera.position, intrinsics, settings)
+    return bool(_in_sight(corners[None], world_to_cam, camera.position, intrinsics, settings)[0])
 
 
-def _in_sight(corners, world_to_cam, eye, k: Intrinsics, s: VisibilitySettings) -> bool:
-    cuv, cz = _project(corners, world_to_cam, k)
-    if (cz < s.min_range).any() or (np.linalg.norm(corners - eye, axis=1) > s.max_range).any():
-        return False
-    if (
-        (cuv < s.margin_px).any()
-        or (cuv[:, 0] > k.width - s.margin_px).any()
-        or (cuv[:, 1] > k.height - s.margin_px).any()
-    ):
-        return False
-    normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])
-    normal /= np.linalg.norm(normal)
-    view = eye - corners.mean(axis=0)
-    if np.dot(normal, view) < np.cos(np.radians(s.max_angle_deg)) * np.linalg.norm(view):
-        return False
-    across = min(np.linalg.norm(cuv[1] - cuv[0]), np.linalg.norm(cuv[3] - cuv[0]))
-    return across >= s.min_across_px
+def _in_sight(corners, world_to_cam, eye, k: Intrinsics, s: VisibilitySettings) -> np.ndarray:
+    """(F,) :func:`in_sight` of each face of (F, 4, 3) world ``corners``."""
+    cuv, cz = _project(corners.reshape(-1, 3), world_to_cam, k)
+    cuv, cz = cuv.reshape(-1, 4, 2), cz.reshape(-1, 4)
+    normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 3] - corners[:, 0])
+    normal /= np.linalg.norm(normal, axis=1, keepdims=True)
+    view = eye - corners.mean(axis=1)
+    across = np.minimum(
+        np.linalg.norm(cuv[:, 1] - cuv[:, 0], axis=1), np.linalg.norm(cuv[:, 3] - cuv[:, 0], axis=1)
+    )
+    with np.errstate(invalid="ignore"):
+        return (
+            (cz >= s.min_range).all(axis=1)
+            & (np.linalg.norm(corners - eye, axis=2) <= s.max_range).all(axis=1)
+            & (cuv >= s.margin_px).all(axis=(1, 2))
+            & (cuv[..., 0] <= k.width - s.margin_px).all(axis=1)
+            & (cuv[..., 1] <= k.height - s.margin_px).all(axis=1)
+            & (
+                np.einsum("fd,fd->f", normal, view)
+                >= np.cos(np.radians(s.max_angle_deg)) * np.linalg.norm(view, axis=1)
+            )
+            & (across >= s.min_across_px)
+        )
 
 
 def in_view_cone(
