@@ -38,7 +38,10 @@ answers under `kbsearch repl --load`.
 :- use_module(library(lists), [member/2, append/3, sum_list/2]).
 :- use_module(library(apply), [foldl/4, maplist/3]).
 :- use_module(library(pairs), [pairs_values/2, group_pairs_by_key/2]).
-:- use_module(ontology, [kb_abox_graph/1, kb_number/3, kb_assert_number/3]).
+:- use_module(ontology,
+              [ kb_abox_graph/1, kb_number/3, kb_assert_number/3,
+                kb_individual_number/2
+              ]).
 :- use_module(objects, [is_object/1, object_shape/2, object_pose/2]).
 :- use_module(observations, [observed_face_centre/3]).
 :- use_module(matching, [same_pose/2, observed_face_on/3]).
@@ -99,10 +102,20 @@ region_assert(G, region([X, Y], Area), K, K1) :-
 %!  unexplored_region(?Region, -Centre, -Area) is nondet.
 %
 %   Region is floor not yet seen where the target could stand, around
-%   Centre = [X,Y], with Area m^2 of such floor.
+%   Centre = [X,Y], with Area m^2 of such floor. The regions come in the
+%   order of the list unexplored_set/1 was given, whatever the store's.
 
 unexplored_region(Region, [X, Y], Area) :-
-    rdf(Region, rdf:type, kbs:'UnexploredRegion'),
+    (   var(Region)
+    ->  findall(K-R,
+                ( rdf(R, rdf:type, kbs:'UnexploredRegion'),
+                  kb_individual_number(R, K)
+                ),
+                Regions),
+        keysort(Regions, InOrder),
+        member(_-Region, InOrder)
+    ;   rdf(Region, rdf:type, kbs:'UnexploredRegion')
+    ),
     kb_number(Region, kbs:x, X),
     kb_number(Region, kbs:y, Y),
     kb_number(Region, kbs:standableArea, Area).

@@ -42,6 +42,15 @@ test(a_region_seen_empty_loses_its_weight,
     unexplored_set([region([4.5,2.5], 3.0)]),
     weights(Weights).
 
+test(the_regions_come_in_the_order_they_were_set,
+     [ setup(fresh), Xs == Expected ]) :-
+    numlist(1, 12, Ks),
+    unexplored_set([region([1.5,1.5], 1.0)]),
+    findall(region([X,1.0], 1.0), ( member(K, Ks), X is float(13 - K) ), Regions),
+    unexplored_set(Regions),
+    findall(X, member(region([X,_], _), Regions), Expected),
+    findall(X, unexplored_region(_, [X,_], _), Xs).
+
 test(each_scene_weighs_the_same,
      [ setup(fresh), Weights == [0.333, 0.333, 0.167, 0.167] ]) :-
     target(2.0, 3.0, A),

@@ -5,6 +5,7 @@
             kb_abox_graph/1,            % -Graph
             kb_reset_abox/0,
             kb_new_individual/2,        % +Class, -Individual
+            kb_individual_number/2,     % +Individual, -Number
             kb_instance_of/2,           % ?Individual, ?Class
             kb_number/3,                % +Subject, +Property, -Number
             kb_assert_number/3,         % +Subject, +Property, +Number
@@ -27,6 +28,7 @@ individuals).
 :- use_module(library(semweb/rdf11)).
 :- use_module(library(semweb/rdfs), [rdfs_individual_of/2]).
 :- use_module(library(error), [must_be/2]).
+:- use_module(library(lists), [last/2]).
 
 :- rdf_register_prefix(kbs, 'http://kbsearch.org/ontology#').
 :- rdf_register_prefix(shape, 'http://kbsearch.org/shapes#').
@@ -115,6 +117,20 @@ kb_new_individual(Class, Individual) :-
         \+ rdf(Individual, _, _),
     !,
     rdf_assert(Individual, rdf:type, Class, Graph).
+
+%!  kb_individual_number(+Individual, -Number) is semidet.
+%
+%   Number is the sequence number that kb_new_individual/2 gave
+%   Individual: individuals are numbered in the order they were made.
+%   The store enumerates them in an order of its own, which need not be
+%   that one, nor the same in two runs.
+
+kb_individual_number(Individual, Number) :-
+    rdf_global_id(kbi:Name, Individual),
+    atomic_list_concat(Parts, '_', Name),
+    last(Parts, Digits),
+    atom_number(Digits, Number),
+    integer(Number).
 
 %!  kb_instance_of(?Individual, ?Class) is nondet.
 %

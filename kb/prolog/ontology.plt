@@ -12,6 +12,15 @@ test(new_individual_is_typed) :-
     kb_new_individual(kbs:'Scene', S),
     rdf(S, rdf:type, kbs:'Scene').
 
+test(individuals_are_numbered_in_the_order_made, true(N1 > N0)) :-
+    kb_new_individual(kbs:'ObservedFace', A),
+    kb_new_individual(kbs:'Scene', B),
+    kb_individual_number(A, N0),
+    kb_individual_number(B, N1).
+
+test(an_individual_not_made_numbered_has_no_number, fail) :-
+    kb_individual_number(kbi:'Search', _).
+
 test(instance_of_superclass) :-
     kb_new_individual(kbs:'InspectionPoint', P),
     kb_instance_of(P, kbs:'Waypoint').

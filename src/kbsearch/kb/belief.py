@@ -223,7 +223,7 @@ class Belief:
         if not self._wedged(weighing):
             return
         rows = self.kb.ask(
-            "is_observed_face(F), observed_face_complete(F), "
+            "is_observed_face(F), observed_face_complete(F), kb_individual_number(F, Q), "
             "( unexplained_face(F), face_rejection(F, passed) "
             "-> unexplained_face_weight(F, U) ; U = 0 ), " + _FACE_FORM + ", "
             "( face_used_by(F, O), object_shape(O, %p), belief_object(O) -> T = true "
@@ -237,8 +237,8 @@ class Belief:
         support = same.sum(axis=1)
         first = same[wedged].any(axis=0)
         target = np.array([r["T"] == "true" for r in rows])
-        order = sorted(
-            range(len(rows)), key=lambda i: (not first[i], not target[i], -support[i], i)
+        order = sorted(  # among equals, the face seen first
+            range(len(rows)), key=lambda i: (not first[i], not target[i], -support[i], rows[i]["Q"])
         )
         faces = [rows[i]["F"] for i in order]
         left = self.kb.tell("belief_replay(%p, U)", faces)["U"]
@@ -333,10 +333,10 @@ class Belief:
         """Where the target may be: the floor pose of each object of its shape in a scene,
         in the order the KB made them."""
         rows = self.kb.ask(
-            "belief_object(O), object_shape(O, %p), object_pose(O, P)",
+            "belief_object(O), object_shape(O, %p), kb_individual_number(O, N), object_pose(O, P)",
             self.target_iri,
         )
-        return [_floor_pose(r["P"]) for r in rows]
+        return [_floor_pose(r["P"]) for r in sorted(rows, key=lambda r: r["N"])]
 
     def face_targets(self, recent: int = 12, ranked: int = 3) -> list[tuple[np.ndarray, ...]]:
         """Faces worth seeing whole, each as world corners (4, 3) of its alternatives, the
@@ -388,9 +388,13 @@ class Belief:
                 if row:
                     faces.setdefault(obj, []).append(np.array(row["C"], dtype=float))
         out = [(obj, "", tuple(alternatives)) for obj, alternatives in faces.items()]
+        # The latest by when they were made: the store's own order is not that one, and
+        # not the same in two runs.
         rows = self.kb.ask(
-            "is_observed_face(F), \\+ observed_face_complete(F), observed_face_corners(F, C)"
+            "is_observed_face(F), \\+ observed_face_complete(F), kb_individual_number(F, N), "
+            "observed_face_corners(F, C)"
         )
+        rows.sort(key=lambda r: r["N"])
         out += [(None, r["F"], (np.array(r["C"], dtype=float),)) for r in rows[-recent:]]
         return out
 
