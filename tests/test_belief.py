@@ -408,3 +408,29 @@ def test_a_face_seen_in_part_may_be_the_target_by_the_share_of_shapes_of_its_col
     with_green = [s for s in library.values() if any(f.colour == "green" for f in s.faces)]
     assert by_colour["green"] == pytest.approx(0.8 / len(with_green))
     assert by_colour["orange"] == 0.0  # TargetBox has no orange face
+
+
+def test_the_latest_faces_seen_in_part_are_the_last_made_whatever_the_stores_order(belief, library):
+    """The store may give triples in another order than they were made (a large store
+    did, and not the same in two runs): the latest faces seen in part are still the last
+    made."""
+    parts = [
+        part_of(seen(library, "TargetBox", Pose2D(1.0 + 0.5 * k, 3.0, 0.0), "front"), 0.5)
+        for k in range(14)
+    ]
+    belief.add_view(parts, camera_looking_at([4.5, 3.0, 0.2], [4.5, 6.5]))
+    rows = belief.kb.ask(
+        "is_observed_face(F), \\+ observed_face_complete(F), kb_individual_number(F, N)"
+    )
+    assert len(rows) == 14
+    first = min(rows, key=lambda r: r["N"])["F"]
+    # The first face made goes to the end of the store's order; its number stays.
+    belief.kb.tell(
+        "kb_abox_graph(G), rdf_retractall(%p, rdf:type, kbs:'ObservedFace'), "
+        "rdf_assert(%p, rdf:type, kbs:'ObservedFace', G)",
+        first,
+        first,
+    )
+    assert belief.kb.ask("is_observed_face(F)")[-1]["F"] == first
+    xs = sorted(round(float(t[0][:, 0].min()), 2) for t in belief.face_targets(recent=12))
+    assert xs == [round(float(p.corners[:, 0].min()), 2) for p in parts[2:]]
