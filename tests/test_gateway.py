@@ -1,6 +1,7 @@
 """The Python gateway: typed asks and tells, callbacks, errors and the thread lock."""
 
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -114,3 +115,18 @@ def test_a_reset_numbers_new_individuals_as_a_fresh_kb_does(kb):
     first = [kb.tell("kb_new_individual(kbs:'Scene', S)")["S"] for _ in range(3)]
     kb.reset()
     assert [kb.tell("kb_new_individual(kbs:'Scene', S)")["S"] for _ in range(3)] == first
+
+
+def test_the_store_changes_only_as_goals_run(kb):
+    """semweb's collector thread, which reorganises the store on the clock, is stopped,
+    and the gateway collects the store's garbage before a goal, by the collector's rule."""
+    before = kb.tell("rdf_statistics(gc(N, _, _, _))")["N"]
+    kb.tell(
+        "forall(between(1, 20000, I), ( atom_concat('http://kbsearch.org/test#g', I, S), "
+        "rdf_assert(S, rdf:type, kbs:'Scene'), rdf_retractall(S, _, _) ))"
+    )
+    time.sleep(0.3)  # the collector, were it running, would wake up in 0.1 s
+    assert not kb.holds(
+        "thread_property(T, alias('__rdf_GC')), thread_property(T, status(running))"
+    )
+    assert kb.tell("rdf_statistics(gc(N, _, _, _))")["N"] > before

@@ -1,6 +1,7 @@
 :- module(kb_gateway,
           [ gateway_call/2,             % :Goal, -Error
-            gateway_stop_threads/0
+            gateway_stop_threads/0,
+            gateway_keep_store_still/0
           ]).
 
 /** <module> Calls from Python
@@ -10,15 +11,22 @@ arrives in Python as the text Prolog would print, not as a raw term.
 */
 
 :- use_module(ontology, [kb_message_text/2]).
+:- use_module(library(semweb/rdf_db)).
 
 :- meta_predicate gateway_call(0, -).
 
 :- dynamic stopping/0.
 :- multifile user:message_hook/3.
 
-%   The threads stopped as the process exits end without a word.
+:- dynamic collector_stopped/0.
+
+%   The threads stopped as the process exits end without a word, and so
+%   does the store's collector when gateway_keep_store_still/0 stops it.
 user:message_hook(abnormal_thread_completion(_, exception(_)), warning, _) :-
     stopping.
+user:message_hook(abnormal_thread_completion('__rdf_GC', exception('$aborted')),
+                  warning, _) :-
+    collector_stopped.
 
 %!  gateway_call(:Goal, -Error) is nondet.
 %
@@ -28,6 +36,7 @@ user:message_hook(abnormal_thread_completion(_, exception(_)), warning, _) :-
 %   on each solution.
 
 gateway_call(Goal, Error) :-
+    collect_garbage,
     catch(( expand_goal(Goal, Expanded),
             call(Expanded),
             Error = none
@@ -36,6 +45,46 @@ gateway_call(Goal, Error) :-
     (   var(Exception)
     ->  true
     ;   kb_message_text(Exception, Error)
+    ).
+
+%!  gateway_keep_store_still is det.
+%
+%   Stop semweb's collector thread (`__rdf_GC`). It reorganises the store
+%   on the clock, every 0.1 s of wall time, and the order in which the
+%   store gives triples changes with it: a mission would not be the same
+%   twice. Instead gateway_call/2 collects the garbage before each goal, by
+%   the collector's own rule, so the store changes only as the goals run.
+
+gateway_keep_store_still :-
+    (   collector_stopped
+    ->  true
+    ;   assertz(collector_stopped),
+        % semweb starts the collector when the store first holds garbage.
+        rdf_assert(kb_gateway, kb_gateway, garbage),
+        rdf_retractall(kb_gateway, kb_gateway, garbage),
+        stop_collector(50)
+    ).
+
+%   stop_collector(+Tries): stop the collector once it runs, looking for
+%   it up to Tries times, 20 ms apart; semweb does not start it again.
+stop_collector(Tries) :-
+    (   catch(thread_property(Collector, alias('__rdf_GC')), _, fail)
+    ->  catch(thread_signal(Collector, abort), _, true),
+        wait_for_threads([Collector], 50)
+    ;   Tries > 0
+    ->  sleep(0.02),
+        Left is Tries - 1,
+        stop_collector(Left)
+    ;   true
+    ).
+
+%   collect_garbage: what the collector thread does each time it wakes up
+%   (rdf_db's consider_gc/1 and one pass of rdf_gc/1, both its own).
+collect_garbage :-
+    (   collector_stopped,
+        rdf_db:consider_gc(0)
+    ->  rdf_db:rdf_gc(_)
+    ;   true
     ).
 
 %!  gateway_stop_threads is det.

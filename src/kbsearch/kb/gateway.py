@@ -63,6 +63,8 @@ class KnowledgeBase:
         with KnowledgeBase._lock:
             if not KnowledgeBase._loaded:
                 _consult(resources.kb_entry())
+                # The store changes only as goals run, so that missions are the same twice.
+                list(Prolog.query("kb_gateway:gateway_keep_store_still"))
                 # atexit runs this before pyswip's own cleanup, registered at its import.
                 atexit.register(_stop_prolog_threads)
                 current = KnowledgeBase._current_geometry
