@@ -66,7 +66,9 @@ gateway_keep_store_still :-
     ).
 
 %   stop_collector(+Tries): stop the collector once it runs, looking for
-%   it up to Tries times, 20 ms apart; semweb does not start it again.
+%   it up to Tries times, 20 ms apart. semweb starts it once: stopped,
+%   it was not started again by 200,000 assertions and 66,666
+%   retractions in our tests.
 stop_collector(Tries) :-
     (   catch(thread_property(Collector, alias('__rdf_GC')), _, fail)
     ->  catch(thread_signal(Collector, abort), _, true),
