@@ -13,6 +13,8 @@ from kbsearch.kb import KnowledgeBase, queries
 from kbsearch.kb.belief import Belief
 from kbsearch.kb.callbacks import GeometryContext
 from kbsearch.observations import ObservedFace
+from kbsearch.robot import DEFAULT_ROBOT
+from kbsearch.visibility import OccluderView, predicted_faces
 
 
 @pytest.fixture
@@ -168,6 +170,36 @@ def test_visibility_prunes_a_scene_whose_face_was_not_seen(belief, library):
     before = belief.scene_count()
     update = belief.add_view([], camera_looking_at([3.75, 3, 0.2], [1.8, 3.0]))
     assert update.pruned == 0 and belief.scene_count() == before
+
+
+def test_one_view_of_the_map_serves_every_scene_as_the_map_itself_would(library):
+    """The map's voxels as one camera sees them are made once and serve the scenes of a
+    view: each scene's own objects still do not hide their own faces, and the others'
+    voxels, and a wall, still do."""
+    box, k = library["TargetBox"], DEFAULT_ROBOT.intrinsics()
+    here, there = pose_from_2d(Pose2D(4.0, 3.0, 0.0)), pose_from_2d(Pose2D(4.0, 4.2, 0.0))
+
+    def skin(pose):
+        """The map's voxels on a box: a grid over each face, 8 cm outside it."""
+        points = []
+        for corners in box.face_corners:
+            c = pose.apply(corners)
+            out = np.cross(c[1] - c[0], c[3] - c[0])
+            out *= np.sign(out @ (c.mean(axis=0) - pose.position)) / np.linalg.norm(out)
+            for u, v in np.ndindex(5, 5):
+                a, b = 0.1 + 0.2 * u, 0.1 + 0.2 * v
+                points.append(c[0] + a * (c[1] - c[0]) + b * (c[3] - c[0]) + 0.08 * out)
+        return np.array(points)
+
+    wall = [[5.0, y, z] for y in np.arange(2.6, 3.45, 0.1) for z in np.arange(0.05, 0.6, 0.1)]
+    occupied = np.concatenate([skin(here), skin(there), wall])
+    camera = camera_looking_at([4.0, 3.6, 0.2], [6.5, 3.6])
+    view = OccluderView(camera, k, occupied)
+    scenes = [[(box, here)], [(box, there)], [(box, here), (box, there)], []]
+    shared = [predicted_faces(camera, k, objects, view) for objects in scenes]
+    assert shared == [predicted_faces(camera, k, objects, occupied) for objects in scenes]
+    # the wall hides the front of the box behind it, not that of the other
+    assert shared == [[], [(0, 1)], [(1, 1)], []]
 
 
 def three_boxes_apart(belief, library):

@@ -40,14 +40,58 @@ def _project(points: np.ndarray, world_to_cam: np.ndarray, k: Intrinsics):
     return uv, z
 
 
+class OccluderView:
+    """The map's occupied voxels as one camera sees them, shared by the predictions of
+    every scene from that camera: those within reach of a face it may predict, projected
+    once, and for each object those that are its own (they must not hide its faces)."""
+
+    def __init__(
+        self,
+        camera: Pose,
+        intrinsics: Intrinsics,
+        occupied: np.ndarray,
+        settings: VisibilitySettings = VisibilitySettings(),
+    ):
+        self.camera, self.settings = camera, settings
+        # Only what lies within reach of a face that may be predicted can hide it: a face
+        # is whole within max_range, and an occluder half a metre farther along the same
+        # pixel's ray has the greater depth.
+        self.reach = settings.max_range + 0.5
+        off = occupied - camera.position
+        self.points = occupied[np.einsum("ij,ij->i", off, off) <= self.reach**2]
+        self.uv, self.z = _project(self.points, np.linalg.inv(camera.matrix()), intrinsics)
+        self._own: dict[tuple, np.ndarray] = {}
+
+    def __len__(self) -> int:
+        return len(self.points)
+
+    def hiding(self, objects: list[tuple[Shape, Pose]]) -> np.ndarray:
+        """(N,) which of the points may hide a face of ``objects``: all but their own."""
+        own = np.zeros(len(self.points), bool)
+        for shape, pose in objects:
+            key = (shape.name, *pose.position, *pose.quaternion)
+            if key not in self._own:
+                # only a box within reach can hold one of the points
+                boxes = posed_boxes([(shape, pose)], self.settings.own_voxels)
+                near = boxes_near(boxes, self.camera.position, self.reach)
+                self._own[key] = inside_boxes(self.points, near)
+            own |= self._own[key]
+        return ~own
+
+
 def predicted_faces(
     camera: Pose,
     intrinsics: Intrinsics,
     objects: list[tuple[Shape, Pose]],
-    occluders: np.ndarray | None = None,
+    occluders: np.ndarray | OccluderView | None = None,
     settings: VisibilitySettings = VisibilitySettings(),
 ) -> list[tuple[int, int]]:
-    """Return (object index, face index) of every face the camera must see completely."""
+    """Return (object index, face index) of every face the camera must see completely.
+
+    Args:
+        occluders: the map's occupied voxel centres, or an :class:`OccluderView` of them
+            made for this camera and settings (to share among many calls).
+    """
     s, k = settings, intrinsics
     world_to_cam = np.linalg.inv(camera.matrix())
     w, h = k.width // s.scale, k.height // s.scale
@@ -72,18 +116,11 @@ def predicted_faces(
     else:
         sampled = []
     if occluders is not None and len(occluders):
-        # Only what lies within reach of a face that may be predicted can hide it: a face
-        # is whole within max_range, and an occluder half a metre farther along the same
-        # pixel's ray has the greater depth.
-        off = occluders - camera.position
-        reach = s.max_range + 0.5
-        occluders = occluders[np.einsum("ij,ij->i", off, off) <= reach**2]
-        # An object's own occupied voxels must not hide its faces (only a box within
-        # reach can hold one of these).
-        boxes = boxes_near(posed_boxes(objects, s.own_voxels), camera.position, reach)
-        occluders = occluders[~inside_boxes(occluders, boxes)]
-        uv, z = _project(occluders, world_to_cam, k)
-        _splat(zbuffer, uv / s.scale, z)
+        view = occluders
+        if not isinstance(view, OccluderView):
+            view = OccluderView(camera, intrinsics, occluders, settings)
+        hiding = view.hiding(objects)
+        _splat(zbuffer, view.uv[hiding] / s.scale, view.z[hiding])
     # Faces plainly out of range or out of the image (by a pixel's slack, as the
     # projections are batched) are not in sight; the rest are tested one by one.
     if sampled:

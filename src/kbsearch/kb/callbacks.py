@@ -22,7 +22,7 @@ from kbsearch.geometry import Pose, quaternion_to_matrix, rigid_fit
 from kbsearch.robot import DEFAULT_ROBOT, Intrinsics
 from kbsearch.shapes import Shape
 from kbsearch.tolerances import KB
-from kbsearch.visibility import in_view_cone, predicted_faces
+from kbsearch.visibility import OccluderView, in_view_cone, predicted_faces
 
 
 @dataclass(frozen=True)
@@ -64,6 +64,23 @@ def make_callbacks(current: Callable[[], GeometryContext]) -> dict:
     """Return name -> (function, arity) of every callback; each reads the geometry of the
     query it serves from ``current()``."""
 
+    #: the last camera's view of the map: a view asks for the faces of many scenes
+    last_view: list = []  # [camera pose, the map's occupied voxels, the camera model, view]
+
+    def occluders_from(context: GeometryContext, camera: Pose) -> OccluderView:
+        """The map's occupied voxels as ``camera`` sees them, made once per view."""
+        occupied = context.voxels.occupied_centres()
+        key = (*camera.position, *camera.quaternion)
+        if not (
+            last_view
+            and last_view[0] == key
+            and last_view[1] is occupied
+            and last_view[2] is context.intrinsics
+        ):
+            view = OccluderView(camera, context.intrinsics, occupied)
+            last_view[:] = [key, occupied, context.intrinsics, view]
+        return last_view[3]
+
     def py_collide(shape_a, position_a, quaternion_a, shape_b, position_b, quaternion_b):
         """Succeed when the two posed shapes overlap (FCL)."""
         return current().collider.collide(
@@ -102,7 +119,7 @@ def make_callbacks(current: Callable[[], GeometryContext]) -> dict:
             names.append((_text(obj), s))
         occluders = None
         if context.voxels is not None:
-            occluders = context.voxels.occupied_centres()
+            occluders = occluders_from(context, camera)
         seen = predicted_faces(camera, context.intrinsics, posed, occluders)
         faces_out.unify([[Atom(names[i][0]), Atom(names[i][1].faces[j].iri)] for i, j in seen])
         return True

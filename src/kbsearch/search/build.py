@@ -20,7 +20,7 @@ from kbsearch.robot import DEFAULT_ROBOT, Intrinsics, RobotSpec
 from kbsearch.search.problem import Edge, Scene, SearchProblem, Token
 from kbsearch.shapes import Shape, ShapeLibrary
 from kbsearch.tolerances import SAME_TOKEN_FACE_M
-from kbsearch.visibility import in_sight, in_view_cone, predicted_faces
+from kbsearch.visibility import OccluderView, in_sight, in_view_cone, predicted_faces
 
 _log = logging.getLogger(__name__)
 
@@ -323,6 +323,8 @@ def _tokens(
             if not in_sight(camera, intrinsics, corners):
                 continue  # no scene can show it from here
             near = _occluders_near(occluders, camera.position, spec.max_range)
+            if near is not None and len(near):  # shared by the groups below
+                near = OccluderView(camera, intrinsics, near)
             in_cone = [
                 in_view_cone(camera, intrinsics, o.shape, o.pose, spec.max_range) for o in objects
             ]
