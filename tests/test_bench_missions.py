@@ -209,12 +209,18 @@ def test_a_pool_worker_leaves_its_signals_to_the_pool():
     assert ctrl_c == signal.SIG_IGN and term == signal.SIG_DFL
 
 
+def _ctrl_c_as_at_a_terminal() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 @pytest.mark.slow
 def test_ctrl_c_ends_a_sweep_at_once_and_records_no_trial_cut_short(tmp_path):
     process, _ = _s1_sweep(
         tmp_path,
         *("--strategies", "reactive,planned", "--trials", "2"),
         start_new_session=True,  # its own process group, as at a terminal
+        # and Ctrl-C not ignored, as it is in a job a script put in the background
+        preexec_fn=_ctrl_c_as_at_a_terminal,
     )
     os.killpg(process.pid, signal.SIGINT)
     _, err = process.communicate(timeout=60)
