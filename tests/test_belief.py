@@ -200,6 +200,10 @@ def test_one_view_of_the_map_serves_every_scene_as_the_map_itself_would(library)
     assert shared == [predicted_faces(camera, k, objects, occupied) for objects in scenes]
     # the wall hides the front of the box behind it, not that of the other
     assert shared == [[], [(0, 1)], [(1, 1)], []]
+    # the KB's callback keeps a view for the same camera and the same map only
+    assert view.made_for(camera, k, occupied)
+    assert not view.made_for(camera, k, occupied.copy())
+    assert not view.made_for(camera_looking_at([4.0, 3.6, 0.2], [6.5, 3.5]), k, occupied)
 
 
 def three_boxes_apart(belief, library):

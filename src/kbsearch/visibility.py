@@ -52,7 +52,8 @@ class OccluderView:
         occupied: np.ndarray,
         settings: VisibilitySettings = VisibilitySettings(),
     ):
-        self.camera, self.settings = camera, settings
+        self.camera, self.intrinsics, self.occupied = camera, intrinsics, occupied
+        self.settings = settings
         # Only what lies within reach of a face that may be predicted can hide it: a face
         # is whole within max_range, and an occluder half a metre farther along the same
         # pixel's ray has the greater depth.
@@ -64,6 +65,15 @@ class OccluderView:
 
     def __len__(self) -> int:
         return len(self.points)
+
+    def made_for(self, camera: Pose, intrinsics: Intrinsics, occupied: np.ndarray) -> bool:
+        """Whether this is the view of these very voxels by this camera."""
+        return (
+            occupied is self.occupied
+            and intrinsics is self.intrinsics
+            and np.array_equal(camera.position, self.camera.position)
+            and np.array_equal(camera.quaternion, self.camera.quaternion)
+        )
 
     def hiding(self, objects: list[tuple[Shape, Pose]]) -> np.ndarray:
         """(N,) which of the points may hide a face of ``objects``: all but their own."""

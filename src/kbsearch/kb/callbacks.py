@@ -64,22 +64,14 @@ def make_callbacks(current: Callable[[], GeometryContext]) -> dict:
     """Return name -> (function, arity) of every callback; each reads the geometry of the
     query it serves from ``current()``."""
 
-    #: the last camera's view of the map: a view asks for the faces of many scenes
-    last_view: list = []  # [camera pose, the map's occupied voxels, the camera model, view]
+    last_view: list[OccluderView] = []  # the last camera's: a view asks for many scenes'
 
     def occluders_from(context: GeometryContext, camera: Pose) -> OccluderView:
         """The map's occupied voxels as ``camera`` sees them, made once per view."""
         occupied = context.voxels.occupied_centres()
-        key = (*camera.position, *camera.quaternion)
-        if not (
-            last_view
-            and last_view[0] == key
-            and last_view[1] is occupied
-            and last_view[2] is context.intrinsics
-        ):
-            view = OccluderView(camera, context.intrinsics, occupied)
-            last_view[:] = [key, occupied, context.intrinsics, view]
-        return last_view[3]
+        if not (last_view and last_view[0].made_for(camera, context.intrinsics, occupied)):
+            last_view[:] = [OccluderView(camera, context.intrinsics, occupied)]
+        return last_view[0]
 
     def py_collide(shape_a, position_a, quaternion_a, shape_b, position_b, quaternion_b):
         """Succeed when the two posed shapes overlap (FCL)."""

@@ -229,7 +229,8 @@ class KnowledgeBase:
 
 
 def _stop_prolog_threads() -> None:
-    """Stop Prolog's other threads (semweb's collector) before pyswip cleans Prolog up."""
+    """Stop Prolog's other threads before pyswip cleans Prolog up (a collector still at
+    work then made that cleanup crash; gateway_keep_store_still/0 stops it at start)."""
     with KnowledgeBase._lock:
         try:
             list(Prolog.query("kb_gateway:gateway_stop_threads"))
