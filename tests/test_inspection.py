@@ -325,6 +325,44 @@ def test_by_the_belief_a_look_weighs_what_it_settles_of_the_targets_place():
     assert all(p.weight <= 0.1 for p in telling[1:])  # the face counts once
 
 
+def test_the_floor_a_chosen_point_sees_counts_for_no_other():
+    """Two views that see the same floor settle it once: after the first, the second
+    point is the one that sees floor no point chosen sees, and each point's weight is
+    the chance that it locates the target where the points before it did not."""
+    from kbsearch.search.inspection import FloorSeen, InspectionSettings, _choose
+
+    a, b, c = Pose2D(1.0, 1.0, 0.0), Pose2D(3.0, 1.0, 0.0), Pose2D(5.0, 5.0, 0.0)
+    # a and b both see cells 0 and 1 (0.3 each); c sees cell 2 alone (0.2).
+    floor = FloorSeen(
+        3, np.array([0, 0, 1, 1, 2]), np.array([0, 1, 0, 1, 2]), np.array([0.3] * 4 + [0.2])
+    )
+    weights = floor.gains()
+    assert np.allclose(weights, [0.6, 0.6, 0.2])
+    settings = InspectionSettings(count=2)
+    tells = [frozenset()] * 3
+    apart = _choose([a, b, c], weights, tells, [], settings)
+    assert [p.pose for p in apart] == [a, b]  # without the floor, b's 0.6 counts again
+    chosen = _choose([a, b, c], weights, tells, [], settings, floor=floor)
+    assert [p.pose for p in chosen] == [a, c]
+    assert np.allclose([p.weight for p in chosen], [0.6, 0.2])
+
+
+def test_a_rounds_chances_hold_no_more_than_the_belief():
+    """Five points that all see the one place the target may be share its probability:
+    their chances add up to what the belief holds there, not five times it."""
+    from kbsearch.search.inspection import TargetPlaces
+
+    voxels = VoxelMap((9.0, 7.0))
+    density = np.zeros(voxels.shape[:2])
+    density[44:46, 34:36] = 0.5 / 4  # 0.5 on a 0.2 m square at (4.5, 3.5)
+    places = TargetPlaces(density, top=0.4)
+    points = inspection_points(
+        np.random.default_rng(0), voxels, Pose2D(1.0, 1.0, 0.0), places=places
+    )
+    assert len(points) == 5 and points[0].weight > 0.4
+    assert sum(p.weight for p in points) <= 0.5 + 1e-9
+
+
 def test_a_robot_walled_in_by_what_the_bumper_felt_has_no_point_away_until_it_forgets():
     voxels = VoxelMap((9.0, 7.0))
     here = Pose2D(4.5, 3.5, 0.0)

@@ -17,7 +17,11 @@ weighs instead what it would settle: the probability on the unseen floor
 it sees below the target's top, and, for each target face it sees whole,
 the weight of the candidate the face tells apart (for a face seen in part,
 the chance that its object is the target). Exploring and telling apart are then
-weighed in one unit, the probability that the look locates the target.
+weighed in one unit, the probability that the look locates the target. As with
+a face, a floor cell counts only for the first point chosen that sees it: each
+point's weight is the chance that it locates the target where the points
+before it did not, so a round's chances add up to no more than the belief
+holds, and the tours order points by chances that are probabilities.
 """
 
 from dataclasses import dataclass
@@ -103,6 +107,60 @@ def object_boxes(objects: list[tuple[Shape, Pose]]) -> tuple:
     return posed_boxes(objects, grow=0.05)
 
 
+def _cone_samples(poses, voxels: VoxelMap, rays, ranges, spec: RobotSpec, settings):
+    """The view cones' sample points (N, R, D, 3) ``settings.range_step`` apart, their
+    voxels' states, which are occupied, and which each cone sees.
+
+    A ray ends at its first occupied voxel, and nothing outside the mapped AoI is seen.
+    Visibility is tested at every voxel a ray crosses (``ranges`` are no more than a
+    voxel apart); the samples returned are the cone's own, ``range_step`` apart.
+    """
+    points = np.stack([cone_points(p, rays, ranges, spec.camera_height) for p in poses])
+    flat = points.reshape(-1, 3)
+    states = voxels.state_at(flat).reshape(points.shape[:3])
+    occupied = states == OCCUPIED
+    blocked = np.cumsum(occupied, axis=2)
+    visible = (blocked == 0) | ((blocked == 1) & occupied)
+    visible &= voxels.contains(flat).reshape(points.shape[:3])
+    every = max(1, round(settings.range_step / (ranges[1] - ranges[0]))) if len(ranges) > 1 else 1
+    return tuple(a[:, :, ::every] for a in (points, states, occupied, visible))
+
+
+@dataclass(frozen=True)
+class FloorSeen:
+    """The floor cells each view cone sees below the target's top, each once: the
+    pairs (view, cell), with the probability of the target's place in the cell."""
+
+    views: int
+    view: np.ndarray  # (M,) the cone of each pair
+    cell: np.ndarray  # (M,) its cell, flat
+    mass: np.ndarray  # (M,) the probability in the cell
+
+    def gains(self, covered: np.ndarray | None = None) -> np.ndarray:
+        """(views,) the probability each cone sees, less the cells ``covered`` (a flat
+        bool over the map's cells) that a view chosen already sees."""
+        mass = self.mass if covered is None else np.where(covered[self.cell], 0.0, self.mass)
+        return np.bincount(self.view, weights=mass, minlength=self.views)
+
+    def cells_of(self, view: int) -> np.ndarray:
+        return self.cell[self.view == view]
+
+
+def floor_seen(
+    poses: list[Pose2D], voxels: VoxelMap, rays, ranges, spec: RobotSpec, settings, places
+) -> FloorSeen:
+    """The floor below the target's top that each view cone sees (:class:`FloorSeen`)."""
+    points, _, _, visible = _cone_samples(poses, voxels, rays, ranges, spec, settings)
+    low = visible & (points[..., 2] < places.top)
+    nx, ny = places.density.shape
+    cells = np.floor(points[..., :2] / voxels.resolution).astype(np.int64)
+    key = cells[..., 0] * ny + cells[..., 1]
+    view = np.broadcast_to(np.arange(len(poses))[:, None, None], key.shape)
+    pairs = np.unique(view[low] * (nx * ny) + key[low])
+    view, cell = pairs // (nx * ny), pairs % (nx * ny)
+    return FloorSeen(len(poses), view, cell, places.density.ravel()[cell])
+
+
 def weigh_all(
     poses: list[Pose2D],
     voxels: VoxelMap,
@@ -120,33 +178,12 @@ def weigh_all(
         boxes: the :func:`object_boxes` of the objects the KB holds.
         structure: (nx, ny) columns of walls and containers, whose voxels weigh nothing.
         places: weigh the probability of the target's place on the floor the cone sees
-            instead of its voxels.
+            instead of its voxels (:func:`floor_seen`).
     """
-    points = np.stack([cone_points(p, rays, ranges, spec.camera_height) for p in poses])
-    flat = points.reshape(-1, 3)
-    states = voxels.state_at(flat).reshape(points.shape[:3])
-    occupied = states == OCCUPIED
-    # A ray ends at its first occupied voxel.
-    blocked = np.cumsum(occupied, axis=2)
-    visible = (blocked == 0) | ((blocked == 1) & occupied)
-    # Nothing outside the mapped AoI is worth looking at: beyond its walls is no search area.
-    visible &= voxels.contains(flat).reshape(points.shape[:3])
-    # Visibility is tested at every voxel a ray crosses (the ranges are no more than a
-    # voxel apart); what the cone sees is weighed at its own spacing, settings.range_step.
-    every = max(1, round(settings.range_step / (ranges[1] - ranges[0]))) if len(ranges) > 1 else 1
-    points, states, occupied, visible = (
-        a[:, :, ::every] for a in (points, states, occupied, visible)
-    )
-    flat = points.reshape(-1, 3)
     if places is not None:
-        # Each cone's floor cells seen below the target's top, each once, in order.
-        low = visible & (points[..., 2] < places.top)
-        cells = np.floor(points[..., :2] / voxels.resolution).astype(np.int64)
-        key = cells[..., 0] * places.density.shape[1] + cells[..., 1]
-        density = places.density.ravel()
-        return np.array(
-            [density[np.unique(k[seen])].sum() for k, seen in zip(key, low, strict=True)]
-        )
+        return floor_seen(poses, voxels, rays, ranges, spec, settings, places).gains()
+    points, states, occupied, visible = _cone_samples(poses, voxels, rays, ranges, spec, settings)
+    flat = points.reshape(-1, 3)
 
     def count(seen):
         return seen.sum(axis=(1, 2)).astype(float)
@@ -263,17 +300,20 @@ def inspection_points(
         centres = np.array([f.mean(axis=0) for f in faces])[which]
         yaws = np.where(aim, np.arctan2(centres[:, 1] - xy[:, 1], centres[:, 0] - xy[:, 0]), yaws)
     candidates = [Pose2D(float(x), float(y), float(t)) for (x, y), t in zip(xy, yaws, strict=True)]
+    floor = None
     if first:
         weights = rng.random(len(candidates))
         tells = [frozenset()] * len(candidates)
     else:
         rays, ranges = cone_rays(spec, settings, voxels.resolution)
-        top = int(np.ceil(settings.structure_height / voxels.resolution))
-        structure = occupied[:, :, top:].any(axis=2)
-        boxes = object_boxes(objects)
-        weights = weigh_all(
-            candidates, voxels, boxes, rays, ranges, spec, settings, structure, places
-        )
+        if places is not None:
+            floor = floor_seen(candidates, voxels, rays, ranges, spec, settings, places)
+            weights = floor.gains()
+        else:
+            top = int(np.ceil(settings.structure_height / voxels.resolution))
+            structure = occupied[:, :, top:].any(axis=2)
+            boxes = object_boxes(objects)
+            weights = weigh_all(candidates, voxels, boxes, rays, ranges, spec, settings, structure)
         telling: list[set[int]] = [set() for _ in candidates]
         for k, corners in enumerate(faces):
             for i in _seen_whole(xy, yaws, corners, spec, occupied, voxels.resolution):
@@ -289,7 +329,7 @@ def inspection_points(
         cells_of = np.array([to_cell(p.x, p.y, voxels.resolution) for p in candidates])
         cells_of = np.clip(cells_of, 0, np.array(reach.shape) - 1)
         travel = distances(reach, start)[tuple(cells_of.T)]
-    return _choose(candidates, weights, tells, bonus, settings, travel)
+    return _choose(candidates, weights, tells, bonus, settings, travel, floor)
 
 
 def walled_in(points: list[InspectionPoint], here: Pose2D, near: float = 0.5) -> bool:
@@ -324,16 +364,22 @@ def _reach(grid: np.ndarray, here: Pose2D, resolution: float) -> np.ndarray:
     return np.zeros_like(grid) if joined is None else reachable_cells(joined, start)
 
 
-def _choose(candidates, weights, tells, bonus, settings: InspectionSettings, travel=None):
+def _choose(
+    candidates, weights, tells, bonus, settings: InspectionSettings, travel=None, floor=None
+):
     """The ``settings.count`` best candidates, kept apart, chosen one at a time.
 
     A target face counts (its ``bonus``) only for the first point chosen that sees it
     whole: a second look at a face adds nothing a first did not, so the bonus goes to the
     faces no point chosen yet tells. Its bonus is the same from every view that tells it,
     so where ``travel`` gives each candidate's path length from the robot, a point chosen
-    for the faces it tells is the nearest of the candidates that tell them all.
+    for the faces it tells is the nearest of the candidates that tell them all. So with
+    the floor: where ``floor`` (:class:`FloorSeen`) gives the candidates' weights, a cell
+    counts only for the first point chosen that sees it, and each point's weight is the
+    chance that it locates the target where the points before it did not.
     """
     told: set[int] = set()
+    covered = None if floor is None else np.zeros(floor.cell.max(initial=0) + 1, bool)
     chosen: list[InspectionPoint] = []
 
     def apart(p: Pose2D) -> bool:
@@ -356,4 +402,7 @@ def _choose(candidates, weights, tells, bonus, settings: InspectionSettings, tra
             )
         chosen.append(InspectionPoint(candidates[best], float(gain[best]), bool(tells[best])))
         told |= tells[best]
+        if floor is not None:
+            covered[floor.cells_of(best)] = True
+            weights = floor.gains(covered)
     return chosen
