@@ -245,7 +245,7 @@ def test_the_problem_file_reads_back_as_the_problem_the_planner_was_given(tmp_pa
 def test_a_cone_does_not_see_through_a_wall_one_voxel_thick():
     """The floor behind a wall seen as one layer of occupied voxels weighs nothing in a
     cone that faces the wall: its rays are sampled no more than a voxel apart."""
-    from kbsearch.search.inspection import InspectionSettings, TargetPlaces, cone_rays, weigh_all
+    from kbsearch.search.inspection import InspectionSettings, TargetPlaces, cone_rays, floor_seen
 
     voxels = VoxelMap((9.0, 7.0))
     voxels.hits[30, :, :] = 1  # x in [3.0, 3.1): a wall, seen, everything else unknown
@@ -254,18 +254,19 @@ def test_a_cone_does_not_see_through_a_wall_one_voxel_thick():
     places = TargetPlaces(density, top=0.4)
     settings = InspectionSettings()
     facing = [Pose2D(1.0, 3.5, yaw) for yaw in np.linspace(-0.6, 0.6, 7)]
-    rays, ranges = cone_rays(DEFAULT_ROBOT, settings, voxels.resolution)
-    seen = weigh_all(facing, voxels, (), rays, ranges, DEFAULT_ROBOT, settings, places=places)
-    assert (seen == 0).all()
+    fine = cone_rays(DEFAULT_ROBOT, settings, voxels.resolution)
     coarse = cone_rays(DEFAULT_ROBOT, settings)  # 0.2 m apart: some rays step over it
-    leaked = weigh_all(facing, voxels, (), *coarse, DEFAULT_ROBOT, settings, places=places)
-    assert (leaked > 0).any()
+
+    def weights(voxels, rays_ranges):
+        seen = floor_seen(facing, voxels, *rays_ranges, DEFAULT_ROBOT, settings, places)
+        return seen.gains()
+
+    assert (weights(voxels, fine) == 0).all()
+    assert (weights(voxels, coarse) > 0).any()
     # Where nothing stops the rays, the finer test weighs just what the cone's own samples
     # see: the weights are those of the samples range_step apart.
     open_floor = VoxelMap((9.0, 7.0))
-    args = (DEFAULT_ROBOT, settings)
-    fine = weigh_all(facing, open_floor, (), rays, ranges, *args, places=places)
-    assert np.allclose(fine, weigh_all(facing, open_floor, (), *coarse, *args, places=places))
+    assert np.allclose(weights(open_floor, fine), weights(open_floor, coarse))
 
 
 def test_the_cheap_tests_first_never_drop_what_the_exact_ones_keep():

@@ -170,18 +170,14 @@ def weigh_all(
     spec: RobotSpec,
     settings: InspectionSettings,
     structure: np.ndarray | None = None,
-    places: TargetPlaces | None = None,
 ) -> np.ndarray:
-    """(N,) the weight of each candidate's view cone, without the target faces it sees.
+    """(N,) the weight of each candidate's view cone by the voxels it sees, without the
+    target faces it sees (by the belief over the target's place: :func:`floor_seen`).
 
     Args:
         boxes: the :func:`object_boxes` of the objects the KB holds.
         structure: (nx, ny) columns of walls and containers, whose voxels weigh nothing.
-        places: weigh the probability of the target's place on the floor the cone sees
-            instead of its voxels (:func:`floor_seen`).
     """
-    if places is not None:
-        return floor_seen(poses, voxels, rays, ranges, spec, settings, places).gains()
     points, states, occupied, visible = _cone_samples(poses, voxels, rays, ranges, spec, settings)
     flat = points.reshape(-1, 3)
 
