@@ -341,8 +341,8 @@ def test_the_floor_a_chosen_point_sees_counts_for_no_other():
     assert np.allclose(weights, [0.6, 0.6, 0.2])
     settings = InspectionSettings(count=2)
     tells = [frozenset()] * 3
-    apart = _choose([a, b, c], weights, tells, [], settings)
-    assert [p.pose for p in apart] == [a, b]  # without the floor, b's 0.6 counts again
+    counted_twice = _choose([a, b, c], weights, tells, [], settings)
+    assert [p.pose for p in counted_twice] == [a, b]  # without the floor, b's 0.6 again
     chosen = _choose([a, b, c], weights, tells, [], settings, floor=floor)
     assert [p.pose for p in chosen] == [a, c]
     assert np.allclose([p.weight for p in chosen], [0.6, 0.2])

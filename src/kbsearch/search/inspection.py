@@ -143,6 +143,7 @@ class FloorSeen:
         return np.bincount(self.view, weights=mass, minlength=self.views)
 
     def cells_of(self, view: int) -> np.ndarray:
+        """The cells cone ``view`` sees."""
         return self.cell[self.view == view]
 
 
