@@ -1,6 +1,7 @@
 """The voxel map: free space up to a wall, unknown behind it, and the navigation grid."""
 
 import dataclasses
+import itertools
 
 import numpy as np
 import pytest
@@ -140,6 +141,22 @@ def test_the_way_out_of_a_margin_skips_the_centre_of_the_cell_beside_the_robot()
     path = plan_path(grid, start, goal, 0.1)
     assert path[-1] == goal and len(path) >= 2
     assert np.hypot(path[0].x - start.x, path[0].y - start.y) > 0.1
+
+
+def test_a_path_turns_once_at_each_corner():
+    """Round a wall, each waypoint before the goal faces the next leg, and the last the
+    goal's yaw. Waypoints had yaw 0: the robot turned to face +x at every corner and then
+    to its next leg, up to 2 pi / turn rate (7.9 s) lost a corner, which no travel time
+    the planner priced held."""
+    from kbsearch.grid import plan_path
+
+    walls = np.zeros((40, 40), bool)
+    walls[20, :30] = True  # a wall at x = 2 m, open above y = 3 m
+    start, goal = Pose2D(0.5, 0.5, 0.0), Pose2D(3.5, 0.5, -1.0)
+    path = plan_path(~dilate(walls, 2.0), start, goal, 0.1)
+    assert len(path) >= 3 and path[-1] == goal
+    for a, b in itertools.pairwise(path):
+        assert a.yaw == pytest.approx(np.arctan2(b.y - a.y, b.x - a.x))
 
 
 def test_a_robot_on_an_island_of_the_margins_leaves_the_way_it_fits():

@@ -181,12 +181,12 @@ def test_a_signalled_mission_still_writes_its_result_and_log(tmp_path, signum, r
 def test_a_mission_stops_at_its_time_limit_within_a_step(tmp_path):
     result = run_mission(
         MissionConfig(
-            ROOT / "sim/scenarios/paper/s5.yaml", "frontier", 0, None, 60.0, False, pictures=False
+            ROOT / "sim/scenarios/paper/s5.yaml", "frontier", 0, None, 30.0, False, pictures=False
         )
     )
     assert result.outcome == "timeout"
     # A step is a 0.5 m piece of a move (1.7 s at 0.3 m/s) and its turn, or a capture.
-    assert 60.0 <= result.mission_time_s < 60.0 + 0.5 / 0.3 + np.pi / 0.8 + 1.5
+    assert 30.0 <= result.mission_time_s < 30.0 + 0.5 / 0.3 + np.pi / 0.8 + 1.5
 
 
 def test_a_reused_out_folder_is_refused_unless_forced(tmp_path):

@@ -8,6 +8,7 @@ generator all use these.
 """
 
 import heapq
+import itertools
 
 import numpy as np
 from scipy import ndimage, sparse
@@ -145,7 +146,8 @@ def plan_path(
     resolution: float = 0.1,
     passable: np.ndarray | None = None,
 ) -> list[Pose2D] | None:
-    """Return waypoints from ``start`` to ``goal`` (ending at its yaw), or None.
+    """Return waypoints from ``start`` to ``goal``, each facing the next and the last at
+    ``goal``'s yaw, or None.
 
     The start cell may be blocked (the robot stands near an obstacle): the way out
     goes through ``passable`` cells when given (see :func:`with_way_out`). The goal is
@@ -180,7 +182,11 @@ def plan_path(
         path[-1] = Pose2D(path[-1].x, path[-1].y, goal.yaw)
     else:
         path = [Pose2D(start.x, start.y, goal.yaw)]
-    return path
+    # each waypoint before the goal faces the way on: the robot turns there once
+    return [
+        Pose2D(a.x, a.y, float(np.arctan2(b.y - a.y, b.x - a.x)))
+        for a, b in itertools.pairwise(path)
+    ] + path[-1:]
 
 
 def path_length(start: Pose2D, path: list[Pose2D]) -> float:
