@@ -288,6 +288,7 @@ def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
     from types import SimpleNamespace
 
     from kbsearch.mapping import OCCUPIED
+    from kbsearch.mission.context import BACK_OUT_M
     from kbsearch.mission.environment import RobotEnvironment
     from kbsearch.mission.strategies import look_around
     from kbsearch.search.problem import SearchProblem
@@ -315,10 +316,28 @@ def test_a_blocked_move_is_reported_marks_the_map_and_forces_a_replan(tmp_path):
         ahead = [[world.pose().x + 0.3, 0.5, 0.2]]
         assert voxels.state_at(np.array(ahead))[0] == OCCUPIED
         assert any("blocked" in e for e in ctx.record.events)
-        # Walled in by what it felt, the robot forgets it when it looks around.
+        # Walled in by what it felt, the robot looks around: first it backs out the way it
+        # came, where its body fitted, and faces what it felt ...
+        bumped, driven = world.pose(), ctx.record.path_length_m
+        look_around(ctx)
+        assert world.pose().x == pytest.approx(bumped.x - BACK_OUT_M, abs=0.01)
+        assert abs(world.pose().yaw) < 0.05 and ctx.record.path_length_m > driven + 0.9
+        assert voxels.felt.any() and "backing out" in ctx.record.events[-2]
+        # ... and, shut in still with no bump since, it forgets what it felt.
         look_around(ctx)
         assert not voxels.felt.any()
         assert "forgot" in " ".join(ctx.record.events)
+
+
+def test_the_way_back_follows_the_track_back_from_its_end_for_so_many_metres():
+    from kbsearch.mission.context import way_back
+
+    track = [Pose2D(0.0, 0.0, 0.0), Pose2D(1.0, 0.0, 0.0), Pose2D(1.0, 0.5, 1.0)]
+    track.append(Pose2D(1.0, 0.5, 2.0))  # a turn where it stands: no way back of its own
+    way = way_back(track, 0.8)
+    assert [(p.x, p.y) for p in way] == [(1.0, 0.0), pytest.approx((0.7, 0.0))]
+    assert way_back(track, 5.0)[-1] == Pose2D(0.0, 0.0, 0.0)
+    assert way_back(track[:1], 1.0) == []
 
 
 def test_a_wall_the_camera_maps_on_the_way_is_gone_round_without_a_bump(tmp_path):

@@ -182,7 +182,12 @@ def plan_path(
         path[-1] = Pose2D(path[-1].x, path[-1].y, goal.yaw)
     else:
         path = [Pose2D(start.x, start.y, goal.yaw)]
-    # each waypoint before the goal faces the way on: the robot turns there once
+    return facing_on(path)
+
+
+def facing_on(path: list[Pose2D]) -> list[Pose2D]:
+    """``path`` with each waypoint before the last facing the next: the robot turns there
+    once, to its next leg."""
     return [
         Pose2D(a.x, a.y, float(np.arctan2(b.y - a.y, b.x - a.x)))
         for a, b in itertools.pairwise(path)

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from kbsearch.geometry import Pose2D
-from kbsearch.grid import line_free, plan_path, to_cell
+from kbsearch.grid import facing_on, line_free, path_length, plan_path, to_cell
 from kbsearch.kb.belief import Belief, TargetHypothesis
 from kbsearch.mapping import VoxelMap
 from kbsearch.mapping.unexplored import REGION_M
@@ -34,6 +34,24 @@ class MissionStopped(Exception):
 
 WEDGED_AFTER = 50  # moves in a row blocked before the robot moved: it cannot get free
 REROUTES = 4  # new paths in one move, each time the map closes the way ahead
+BACK_OUT_M = 1.0  # how far back along its track a robot shut in by its bumper drives
+
+
+def way_back(track: list[Pose2D], metres: float) -> list[Pose2D]:
+    """The positions along ``track`` back from its end, for ``metres`` at most (the last
+    piece cut short there); yaws are left 0."""
+    way, left, last = [], metres, track[-1]
+    for pose in reversed(track[:-1]):
+        step = float(np.hypot(pose.x - last.x, pose.y - last.y))
+        if step < 1e-3:
+            continue
+        t = min(1.0, left / step)
+        last = Pose2D(last.x + (pose.x - last.x) * t, last.y + (pose.y - last.y) * t, 0.0)
+        way.append(last)
+        left -= step * t
+        if left <= 1e-9:
+            break
+    return way
 
 
 class StopRequest:
@@ -121,6 +139,7 @@ class MissionContext:
         self.outcome: str | None = None
         self.found_at: Pose2D | None = None
         self._stuck = 0  # moves in a row blocked before the robot moved
+        self._backed_out_at = -1  # the blocked moves counted when the robot last backed out
 
     # ---- time ------------------------------------------------------------------------
 
@@ -299,6 +318,32 @@ class MissionContext:
                 f"({p.x:.2f}, {p.y:.2f}); the bumper marks the map"
             )
         return result.completed
+
+    def back_out(self) -> bool:
+        """Drive back the way the robot came, along its own track, where its body fitted,
+        for up to ``BACK_OUT_M``; then face where it was and look. Once after each bump:
+        False when the robot has backed out since, or has no track behind it."""
+        r = self.record
+        if self._backed_out_at == r.blocked_moves:
+            return False
+        self._backed_out_at = r.blocked_moves
+        here = self.robot.pose()
+        way = way_back(r.track, BACK_OUT_M)
+        if not way:
+            return False
+        end = way[-1]
+        way[-1] = Pose2D(end.x, end.y, np.arctan2(here.y - end.y, here.x - end.x))
+        self.log(f"backing out {path_length(here, way):.2f} m the way the robot came")
+        self.check_time()
+        before = self.robot.clock()
+        try:
+            result = self.follow_mapping(facing_on(way))
+        finally:
+            r.motion_s += self.robot.clock() - before
+        r.path_length_m += result.distance
+        self._moved(here, way[-1], result)
+        self.sense()
+        return True
 
     def follow_mapping(self, path: list[Pose2D], every: float = 0.5, open_then=None):
         """Follow ``path`` in pieces of at most ``every`` metres, mapping from the stream.

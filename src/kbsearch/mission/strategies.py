@@ -92,8 +92,11 @@ def _nothing_known(ctx: MissionContext) -> bool:
 
 def look_around(ctx: MissionContext) -> None:
     """Turn a quarter and look: what to do when nothing can be reached (time goes on).
-    What the bumper felt may be what walls the robot in: it is forgotten (a real obstacle
-    is felt again)."""
+    What the bumper felt may be what walls the robot in. After a bump the robot first
+    backs out the way it came, and looks at what it felt; next time, what the bumper felt
+    is forgotten (a real obstacle is felt again)."""
+    if ctx.voxels.felt.any() and ctx.back_out():
+        return
     freed = ctx.voxels.forget_felt()
     if freed:
         ctx.log(f"forgot {freed} voxels the bumper felt, which may wall the robot in")
