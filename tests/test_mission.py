@@ -340,6 +340,34 @@ def test_the_way_back_follows_the_track_back_from_its_end_for_so_many_metres():
     assert way_back(track[:1], 1.0) == []
 
 
+def test_a_move_with_no_way_ends_the_round_without_a_second_try(tmp_path):
+    """A planned round's move is tried once more only after a bump, whose mark may open
+    another way. Where the map holds no way at all (or closed it as often as a move
+    re-routes), a second try drives the same search again (search07 seed 1 spent 23 s so,
+    ending 4 m from where it began)."""
+    from types import SimpleNamespace
+
+    from kbsearch.mission.environment import RobotEnvironment
+    from kbsearch.search.problem import SearchProblem
+
+    walled = {
+        **ONE_OBJECT,
+        "aoi": [9.0, 2.0],
+        "robot": [1.0, 1.0, 0.0],
+        "objects": [{"shape": "TargetBox", "pose": [8.0, 1.0, 0.0]}],
+        "obstacles": [],
+    }
+    with _mission_context(tmp_path / "walled.yaml", walled) as ctx:
+        ctx.voxels.hits[40:42, :, 1:8] = 1  # a wall the map holds, across the whole AoI
+        goal = Pose2D(6.0, 1.0, 0.0)
+        problem = SearchProblem("walled", (ctx.robot.pose(), goal), (), (), 1, ())
+        move = SimpleNamespace(name="navigate e0 w0 w1", schema="navigate", args=("e0", "w0", "w1"))
+        environment = RobotEnvironment(ctx, problem)
+        assert not environment.act(move) and environment.finished()
+        assert sum("no path to" in e for e in ctx.record.events) == 1
+        assert ctx.record.blocked_moves == 0
+
+
 def test_a_wall_the_camera_maps_on_the_way_is_gone_round_without_a_bump(tmp_path):
     """The straight way to the goal crosses a wall the map does not hold yet. The camera
     maps it as the robot drives, the way ahead closes, and the robot plans anew from

@@ -39,8 +39,12 @@ class RobotEnvironment:
     def go_to(self, waypoint: int) -> bool:
         """Drive to a waypoint of the problem; a move that fails ends the round."""
         goal = self.problem.waypoints[waypoint]
+        bumps = self.ctx.record.blocked_moves
         # A blocked move has marked the map; one new path around it may still get there.
-        if not (self.ctx.go_to(goal) or self.ctx.go_to(goal)):
+        # A way that the map closed, as often as a move re-routes, or no way, ends the round.
+        if not self.ctx.go_to(goal) and not (
+            self.ctx.record.blocked_moves > bumps and self.ctx.go_to(goal)
+        ):
             self.ctx.record.replans += 1
             self.rebuild = True
             return False
