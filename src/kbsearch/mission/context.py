@@ -286,12 +286,7 @@ class MissionContext:
             if path is None:
                 self.log(f"no path to ({goal.x:.2f}, {goal.y:.2f})")
                 return False
-            before = self.robot.clock()
-            try:
-                result = self.follow_mapping(path, open_then=grid)
-            finally:
-                self.record.motion_s += self.robot.clock() - before
-            self.record.path_length_m += result.distance
+            result = self._drive(path, open_then=grid)
             if not result.closed_ahead:
                 return self._moved(here, goal, result)
         self.log(f"the way to ({goal.x:.2f}, {goal.y:.2f}) closed ahead {REROUTES + 1} times")
@@ -335,15 +330,19 @@ class MissionContext:
         way[-1] = Pose2D(end.x, end.y, np.arctan2(here.y - end.y, here.x - end.x))
         self.log(f"backing out {path_length(here, way):.2f} m the way the robot came")
         self.check_time()
-        before = self.robot.clock()
-        try:
-            result = self.follow_mapping(facing_on(way))
-        finally:
-            r.motion_s += self.robot.clock() - before
-        r.path_length_m += result.distance
-        self._moved(here, way[-1], result)
+        self._moved(here, way[-1], self._drive(facing_on(way)))
         self.sense()
         return True
+
+    def _drive(self, path: list[Pose2D], open_then=None):
+        """:meth:`follow_mapping`, with the time and the distance it drove recorded."""
+        before = self.robot.clock()
+        try:
+            result = self.follow_mapping(path, open_then=open_then)
+        finally:
+            self.record.motion_s += self.robot.clock() - before
+        self.record.path_length_m += result.distance
+        return result
 
     def follow_mapping(self, path: list[Pose2D], every: float = 0.5, open_then=None):
         """Follow ``path`` in pieces of at most ``every`` metres, mapping from the stream.
