@@ -104,8 +104,32 @@ def test_queries_from_threads_are_serialised(kb):
 
 
 def test_syntax_error_in_goal(kb):
-    with pytest.raises(KbError, match="syntax_error"):
+    """A goal that does not parse is one error, in the words Prolog would print."""
+    with pytest.raises(KbError, match="Syntax error: Operator expected"):
         kb.ask("foo(")
+
+
+def test_solutions_come_back_as_the_terms_prolog_holds(kb):
+    """The solutions travel as JSON: atoms, strings, quotes, lists, compounds, unbound
+    variables and floats (every digit, the infinite and NaN) come back as they are."""
+    floats = [0.1, 1 / 3, -2.5e-300, 5e-324, 1.7976931348623157e308, 12345.678901234567]
+    row = kb.ask_one(
+        'X = f(%p, "a \\"string\\"", [], [a-1, g(_)], %p), I is inf, N is nan',
+        'it\'s a\\n"quote"',
+        floats,
+    )
+    assert row["X"] == Compound(
+        "f",
+        (
+            'it\'s a\\n"quote"',
+            'a "string"',
+            [],
+            [Compound("-", ("a", 1)), Compound("g", (None,))],
+            floats,
+        ),
+    )
+    assert row["I"] == float("inf") and row["N"] != row["N"]
+    assert kb.ask("member(X, [1, 2])") == [{"X": 1}, {"X": 2}]
 
 
 def test_a_reset_numbers_new_individuals_as_a_fresh_kb_does(kb):

@@ -1,5 +1,6 @@
 :- module(kb_gateway,
           [ gateway_call/2,             % :Goal, -Error
+            gateway_json/2,             % +GoalText, -Json
             gateway_stop_threads/0,
             gateway_keep_store_still/0
           ]).
@@ -7,11 +8,15 @@
 /** <module> Calls from Python
 
 Python runs every goal through gateway_call/2, so that a Prolog error
-arrives in Python as the text Prolog would print, not as a raw term.
+arrives in Python as the text Prolog would print, not as a raw term. It
+gets the solutions from gateway_json/2, as one string of JSON: pyswip
+converts a term to Python a node at a time, some 300 times slower than
+Prolog writes it.
 */
 
 :- use_module(ontology, [kb_message_text/2]).
 :- use_module(library(semweb/rdf_db)).
+:- use_module(library(http/json), []).
 
 :- meta_predicate gateway_call(0, -).
 
@@ -45,6 +50,80 @@ gateway_call(Goal, Error) :-
     (   var(Exception)
     ->  true
     ;   kb_message_text(Exception, Error)
+    ).
+
+%!  gateway_json(+GoalText, -Json) is det.
+%
+%   Json is a string holding a JSON array: the names of GoalText's
+%   variables, then for each solution of GoalText as gateway_call/2
+%   runs it their values and the error. A syntax error in GoalText is
+%   an error of the one solution. In JSON, a number is itself (inf and
+%   nan are Infinity and NaN), an atom or a string is a string, a list
+%   is an array, a variable is null, and any other compound is an
+%   object of one member, its name to the array of its arguments.
+
+gateway_json(GoalText, Json) :-
+    catch(term_string(Goal, GoalText, [variable_names(Bindings)]), Exception, true),
+    (   var(Exception)
+    ->  maplist(binding, Bindings, Names, Vars),
+        findall([Error|Vars], gateway_call(Goal, Error), Rows)
+    ;   Names = [],
+        kb_message_text(Exception, Error),
+        Rows = [[Error]]
+    ),
+    with_output_to(string(Json), json_value([Names|Rows])).
+
+binding(Name=Var, Name, Var).
+
+json_value(Term) :-
+    var(Term),
+    !,
+    write(null).
+json_value(Term) :-
+    float(Term),
+    !,
+    (   float_class(Term, nan)
+    ->  write('NaN')
+    ;   float_class(Term, infinite)
+    ->  (   Term > 0 -> write('Infinity') ; write('-Infinity') )
+    ;   write(Term)
+    ).
+json_value(Term) :-
+    number(Term),
+    !,
+    write(Term).
+json_value(Term) :-
+    is_list(Term),
+    !,
+    write('['),
+    json_values(Term),
+    write(']').
+json_value(Term) :-
+    (   atom(Term)
+    ;   string(Term)
+    ),
+    !,
+    json:json_write_string(current_output, Term).
+json_value(Term) :-
+    compound(Term),
+    !,
+    compound_name_arguments(Term, Name, Arguments),
+    write('{'),
+    json:json_write_string(current_output, Name),
+    write(':['),
+    json_values(Arguments),
+    write(']}').
+json_value(Term) :-
+    term_string(String, Term),
+    json:json_write_string(current_output, String).
+
+json_values([]).
+json_values([H|T]) :-
+    json_value(H),
+    (   T == []
+    ->  true
+    ;   write(','),
+        json_values(T)
     ).
 
 %!  gateway_keep_store_still is det.

@@ -11,7 +11,9 @@ pyswip's sharp edges, and what this module does about each:
   callback is wrapped, the exception recorded, and raised after the query
   as :class:`CallbackError`.
 - A callback cannot query Prolog: such a call raises :class:`KbError`.
-- Strings come back as bytes: results are converted by ``to_python``.
+- It converts a term a node at a time, some 300 times slower than Prolog
+  writes the same term as JSON (0.3 ms a region of the target's belief): the
+  solutions come back as one string, read by ``from_json``.
 - Queries from two threads corrupt each other: one lock serialises them.
 - pyswip cleans Prolog up at exit while Prolog's own threads (semweb's
   garbage collector) may still run, which can crash the process: they are
@@ -32,9 +34,7 @@ from kbsearch import resources
 from kbsearch.errors import CallbackError, KbError, ShapeLibraryError, SnapshotError
 from kbsearch.files import write_atomically
 from kbsearch.kb import callbacks
-from kbsearch.kb.terms import fill, to_python
-
-_ERROR_VAR = "KbsearchError__"
+from kbsearch.kb.terms import fill, from_json, to_prolog
 
 
 class KnowledgeBase:
@@ -102,11 +102,8 @@ class KnowledgeBase:
             KnowledgeBase.query_count += 1
             KnowledgeBase._callback_errors = []
             try:
-                raw = list(
-                    Prolog.query(
-                        f"kb_gateway:gateway_call(user:({goal}), {_ERROR_VAR})", normalize=False
-                    )
-                )
+                text = to_prolog(f"user:({goal})")
+                raw = list(Prolog.query(f"kb_gateway:gateway_json({text}, Json)"))
             except PrologError as error:
                 raise KbError(goal, _pyswip_message(error)) from None
             finally:
@@ -117,13 +114,13 @@ class KnowledgeBase:
                 if isinstance(error, KeyboardInterrupt):
                     raise error  # Ctrl-C during a callback: the user's, not a KB error
                 raise CallbackError(name, goal, error)
+        json = raw[0]["Json"]
+        names, *rows = from_json(json.decode() if isinstance(json, bytes) else json)
         solutions = []
-        for bindings in raw:
-            solution = {str(b.args[0].value): to_python(b.args[1]) for b in bindings}
-            error = solution.pop(_ERROR_VAR)
+        for error, *values in rows:
             if error != "none":
                 raise KbError(goal, error)
-            solutions.append(solution)
+            solutions.append(dict(zip(names, values, strict=True)))
         return solutions
 
     def ask_one(self, template: str, *args: Any) -> dict[str, Any] | None:

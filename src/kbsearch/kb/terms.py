@@ -3,15 +3,15 @@
 pyswip's own ``%p`` formatting does not escape quotes in atoms or strings,
 so the gateway writes arguments with :func:`to_prolog`, which does. Atoms
 (including IRIs) are Python ``str``; Prolog strings, when wanted, are
-:class:`PlString`.
+:class:`PlString`. Solutions come back as JSON (:func:`from_json`).
 """
 
+import json
 import math
 import re
 from typing import Any, NamedTuple
 
 import numpy as np
-from pyswip.easy import Atom, Functor, Variable
 
 _PLACEHOLDER = re.compile(r"%p")
 
@@ -77,20 +77,15 @@ def fill(template: str, args: tuple) -> str:
     return "".join(out)
 
 
-def to_python(term: Any) -> Any:
-    """Convert a term from pyswip into plain Python values.
+def from_json(text: str) -> Any:
+    """Read a term as ``kb_gateway:gateway_json/2`` writes it in JSON.
 
-    Atoms become ``str``, strings ``str``, lists ``list``, compounds
-    :class:`Compound` and unbound variables ``None``.
+    Atoms and strings become ``str``, lists ``list``, compounds :class:`Compound` and
+    unbound variables ``None``.
     """
-    if isinstance(term, Atom):
-        return term.value
-    if isinstance(term, bytes):
-        return term.decode("utf-8")
-    if isinstance(term, list):
-        return [to_python(t) for t in term]
-    if isinstance(term, Functor):
-        return Compound(term.name.value, tuple(to_python(a) for a in term.args))
-    if isinstance(term, Variable):
-        return None
-    return term
+    return json.loads(text, object_hook=_compound)
+
+
+def _compound(member: dict) -> Compound:
+    ((name, args),) = member.items()
+    return Compound(name, tuple(args))
