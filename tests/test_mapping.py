@@ -288,3 +288,21 @@ def test_what_the_bumper_felt_closes_the_floor_crossed_near_it():
     voxels.mark_obstacle(2.0, 2.0, radius=0.06)
     grid = voxels.navigation_grid(0.22)
     assert not grid[20, 20] and grid[10, 20] and grid[30, 20]
+
+
+def test_a_path_needs_no_search_where_the_line_is_free_or_no_way_goes():
+    """plan_path answers without A* what A* would: the straight line where it is free
+    (whatever cells A* went by, the shortcuts keep only the ends), and None where the
+    goal lies in another part of the grid. A* cuts no corner, so a line of blocked cells
+    on the diagonal parts the grid, though a straight line may slip through it."""
+    from kbsearch.grid import line_free, plan_path
+
+    room = np.ones((40, 40), bool)
+    start, goal = Pose2D(0.55, 0.55, 0.0), Pose2D(3.05, 2.05, 1.0)
+    assert plan_path(room, start, goal, 0.1) == [goal]
+    shut = room.copy()
+    shut[np.add.outer(np.arange(40), np.arange(40)) == 35] = False
+    assert line_free(shut, (5, 5), (30, 20))  # the line slips through the diagonal
+    assert plan_path(shut, start, goal, 0.1) is None
+    near = Pose2D(1.55, 1.05, 0.5)  # on the start's side, round nothing
+    assert plan_path(shut, start, near, 0.1) == [near]

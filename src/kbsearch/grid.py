@@ -160,9 +160,13 @@ def plan_path(
     free = with_way_out(grid, s, passable)
     if free is None:
         return None
-    cells = _astar(free, s, g)
-    if cells is None:
+    # What A* would give, where no search is needed: no path out of the start's part of
+    # the grid (A* cuts no corner, so its parts are 4-connected), and the straight line
+    # whenever it is free (whatever cells A* went by, the shortcuts keep only the ends).
+    labels, _ = ndimage.label(free)
+    if labels[s] != labels[g]:
         return None
+    cells = [s] if s == g else [s, g] if line_free(free, s, g) else _astar(free, s, g)
     kept = [cells[0]]
     i = 0
     while i < len(cells) - 1:
