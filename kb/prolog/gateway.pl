@@ -10,8 +10,8 @@
 Python runs every goal through gateway_call/2, so that a Prolog error
 arrives in Python as the text Prolog would print, not as a raw term. It
 gets the solutions from gateway_json/2, as one string of JSON: pyswip
-converts a term to Python a node at a time, some 300 times slower than
-Prolog writes it.
+converts a term to Python a node at a time, five times slower than this
+module writes it (281 ms against 52 ms for a list of 1,000 regions).
 */
 
 :- use_module(ontology, [kb_message_text/2]).

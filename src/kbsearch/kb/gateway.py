@@ -11,9 +11,10 @@ pyswip's sharp edges, and what this module does about each:
   callback is wrapped, the exception recorded, and raised after the query
   as :class:`CallbackError`.
 - A callback cannot query Prolog: such a call raises :class:`KbError`.
-- It converts a term a node at a time, some 300 times slower than Prolog
-  writes the same term as JSON (0.3 ms a region of the target's belief): the
-  solutions come back as one string, read by ``from_json``.
+- It converts a term a node at a time, five times slower than Prolog writes
+  the same term as JSON (281 ms against 52 ms for a list of 1,000 regions of
+  the target's belief): the solutions come back as one string, read by
+  ``from_json``.
 - Queries from two threads corrupt each other: one lock serialises them.
 - pyswip cleans Prolog up at exit while Prolog's own threads (semweb's
   garbage collector) may still run, which can crash the process: they are
