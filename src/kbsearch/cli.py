@@ -187,9 +187,11 @@ def cmd_scenario_generate(args: argparse.Namespace) -> int:
     import yaml
 
     from kbsearch.experiment.generate import generate_scenario
-    from kbsearch.files import write_text_atomically
+    from kbsearch.files import check_writable, write_text_atomically
     from kbsearch.kb import KnowledgeBase, queries
 
+    if args.out is not None:
+        check_writable(args.out)  # before the seconds that making the scenario takes
     kb = KnowledgeBase()
     kb.reset()
     beside = (args.out.parent if args.out else Path.cwd()).resolve()

@@ -14,11 +14,7 @@ def write_atomically(path: Path, write: Callable[[Path], object]) -> None:
             file is left behind.
     """
     path = Path(path)
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    except OSError as error:
-        raise OSError(error.errno, error.strerror, str(path)) from None
-    os.close(fd)
+    tmp = _temporary_beside(path)
     try:
         write(Path(tmp))
         os.chmod(tmp, 0o666 & ~_umask())
@@ -28,6 +24,22 @@ def write_atomically(path: Path, write: Callable[[Path], object]) -> None:
     finally:
         if os.path.exists(tmp):
             os.unlink(tmp)
+
+
+def check_writable(path: Path) -> None:
+    """Raise the OSError that :func:`write_atomically` would for a folder that takes no
+    file, before the work that makes the file's contents."""
+    os.unlink(_temporary_beside(Path(path)))
+
+
+def _temporary_beside(path: Path) -> str:
+    """A new empty temporary file in ``path``'s folder; OSError naming ``path``."""
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    except OSError as error:
+        raise OSError(error.errno, error.strerror, str(path)) from None
+    os.close(fd)
+    return tmp
 
 
 def write_text_atomically(path: Path, text: str) -> None:
