@@ -3,7 +3,8 @@
 There is one Prolog per process, so every :class:`KnowledgeBase` in a process
 talks to the same store. Goals are written as templates with ``%p``
 placeholders, filled by :func:`kbsearch.kb.terms.fill`, and run through
-``kb_gateway:gateway_call/2`` so that Prolog errors arrive as text.
+``kb_gateway:gateway_json/2``: Prolog errors arrive as text, and the solutions
+as one string of JSON.
 
 pyswip's sharp edges, and what this module does about each:
 
@@ -103,8 +104,8 @@ class KnowledgeBase:
             KnowledgeBase.query_count += 1
             KnowledgeBase._callback_errors = []
             try:
-                text = to_prolog(f"user:({goal})")
-                raw = list(Prolog.query(f"kb_gateway:gateway_json({text}, Json)"))
+                quoted = to_prolog(f"user:({goal})")
+                raw = list(Prolog.query(f"kb_gateway:gateway_json({quoted}, Json)"))
             except PrologError as error:
                 raise KbError(goal, _pyswip_message(error)) from None
             finally:
@@ -115,8 +116,8 @@ class KnowledgeBase:
                 if isinstance(error, KeyboardInterrupt):
                     raise error  # Ctrl-C during a callback: the user's, not a KB error
                 raise CallbackError(name, goal, error)
-        json = raw[0]["Json"]
-        names, *rows = from_json(json.decode() if isinstance(json, bytes) else json)
+        text = raw[0]["Json"]
+        names, *rows = from_json(text.decode() if isinstance(text, bytes) else text)
         solutions = []
         for error, *values in rows:
             if error != "none":
