@@ -12,7 +12,7 @@ pyswip's sharp edges, and what this module does about each:
   callback is wrapped, the exception recorded, and raised after the query
   as :class:`CallbackError`.
 - A callback cannot query Prolog: such a call raises :class:`KbError`.
-- It converts a term a node at a time, five times slower than Prolog writes
+- pyswip converts a term a node at a time, five times slower than Prolog writes
   the same term as JSON (281 ms against 52 ms for a list of 1,000 regions of
   the target's belief): the solutions come back as one string, read by
   ``from_json``.
@@ -116,8 +116,7 @@ class KnowledgeBase:
                 if isinstance(error, KeyboardInterrupt):
                     raise error  # Ctrl-C during a callback: the user's, not a KB error
                 raise CallbackError(name, goal, error)
-        text = raw[0]["Json"]
-        names, *rows = from_json(text.decode() if isinstance(text, bytes) else text)
+        names, *rows = from_json(raw[0]["Json"].decode())  # pyswip gives strings as bytes
         solutions = []
         for error, *values in rows:
             if error != "none":
