@@ -106,6 +106,34 @@ def test_an_unreachable_point_is_dropped_with_a_log_line(caplog):
     assert "(sensed w1)" in text and "(sensed w2)" not in text
 
 
+def test_a_ways_time_counts_the_turns_from_the_yaw_set_off_with_and_to_the_points():
+    """The robot faces -y; the point, 2 m out along +x, is looked from facing +y. There
+    it turns a quarter from -y to +x, drives 2 m at 0.3 m/s, and turns a quarter to +y:
+    6.67 + 2 * 1.96 s. Back, it turns a quarter from +y to -x and drives, with no turn at
+    the robot's place, where it does not look: 6.67 + 1.96 s."""
+    kb = KnowledgeBase()
+    library = queries.shape_library(kb)
+    problem = build_search_problem(
+        "t",
+        Pose2D(1.0, 1.0, -np.pi / 2),
+        [Pose2D(3.0, 1.0, np.pi / 2)],
+        [],
+        library,
+        ShapeCollider({s.iri: s for s in library.values()}),
+        np.ones((50, 30), bool),
+        0.1,
+        K,
+    )
+    (edge,) = problem.edges
+    quarter = np.pi / 2 / DEFAULT_ROBOT.turn_rate
+    drive = 2.0 / DEFAULT_ROBOT.speed
+    assert edge.seconds_from(0) == round(drive + 2 * quarter, 2)
+    assert edge.seconds_from(1) == round(drive + quarter, 2)
+    text = write_problem(problem)
+    assert f"(= (travel-time e0 w0 w1) {drive + 2 * quarter:.2f})" in text
+    assert f"(= (travel-time e0 w1 w0) {drive + quarter:.2f})" in text
+
+
 def test_waypoints_beside_an_object_that_closes_the_way_keep_the_point():
     """In scene 0 a LongCrate stands across the straight way from the robot to the point;
     in scene 1 nothing does. Waypoints added beside the crate open a way round it, so the

@@ -16,7 +16,9 @@
 ; The goal is every inspection point sensed (the paper's), or that or the target
 ; located (the knowledge goal: a branch ends as soon as its observations have
 ; told the target's place).
-; Costs are travel times in seconds (a capture costs its 1 s dwell).
+; Costs are travel times in seconds (a capture costs its 1 s dwell). A way's time
+; depends on its direction: it counts the turns from the yaw the robot sets off
+; with and to the yaw of the inspection point it comes to.
 (define (domain object-search)
   (:requirements :strips :typing :negative-preconditions :disjunctive-preconditions
                  :action-costs)
@@ -32,12 +34,13 @@
     (scene ?s - scene)
     (target-at ?c - candidate)
     (located))
-  (:functions (travel-time ?e - edge) - number (total-cost) - number)
+  (:functions (travel-time ?e - edge ?from - waypoint ?to - waypoint) - number
+               (total-cost) - number)
 
   (:action navigate
     :parameters (?e - edge ?from - waypoint ?to - waypoint)
     :precondition (and (at ?from) (connects ?e ?from ?to) (open ?e))
-    :effect (and (not (at ?from)) (at ?to) (increase (total-cost) (travel-time ?e))))
+    :effect (and (not (at ?from)) (at ?to) (increase (total-cost) (travel-time ?e ?from ?to))))
 
   (:action sense-view-cone
     :parameters (?w - waypoint)

@@ -35,14 +35,25 @@ def _camera_facing(at: Pose2D, point: np.ndarray, height: float) -> Pose:
     return Pose(eye, matrix_to_quaternion(np.column_stack([right, down, forward])))
 
 
-def _travel_seconds(start: Pose2D, path: list[Pose2D], spec: RobotSpec) -> float:
-    turns, heading, here = 0.0, start.yaw, start
+def _turn(start: float, end: float) -> float:
+    return float(abs(np.arctan2(np.sin(end - start), np.cos(end - start))))
+
+
+def _travel_seconds(
+    start: Pose2D, path: list[Pose2D], spec: RobotSpec, facing: bool, arriving: bool
+) -> float:
+    """The time to drive ``path`` from ``start``: its length and its turns, from ``start``'s
+    yaw where the robot ``facing`` it sets off (the robot's pose, or a point it looked
+    from), and to the last pose's yaw where it is ``arriving`` at a point to look from."""
+    turns, heading, here = 0.0, start.yaw if facing else None, start
     for p in path:
         if np.hypot(p.x - here.x, p.y - here.y) > 1e-6:
-            new = np.arctan2(p.y - here.y, p.x - here.x)
-            turns += abs(np.arctan2(np.sin(new - heading), np.cos(new - heading)))
+            new = float(np.arctan2(p.y - here.y, p.x - here.x))
+            turns += 0.0 if heading is None else _turn(heading, new)
             heading = new
         here = p
+    if arriving and heading is not None:
+        turns += _turn(heading, path[-1].yaw)
     return path_length(start, path) / spec.speed + turns / spec.turn_rate
 
 
@@ -110,12 +121,28 @@ def build_search_problem(
         old = len(waypoints)
         waypoints += connecting
         found |= {(i, j): edge(i, j) for j in range(old, len(waypoints)) for i in range(j)}
+    looks = range(1, len(points) + 1)  # the inspection points: the robot turns to their yaws
+
+    def seconds(i: int, path: list[Pose2D], j: int) -> float:
+        """From i to j, as in the PDDL: the robot sets off from its own yaw or a point's
+        (a connecting waypoint's is none), and turns to j's if j is a point."""
+        return round(_travel_seconds(waypoints[i], path, spec, i == 0 or i in looks, j in looks), 2)
+
     edges = []
     for (i, j), e in sorted(found.items()):
         if e is not None and e[1]:
             path, open_in, _ = e
-            seconds = round(_travel_seconds(waypoints[i], list(path), spec), 2)  # as in the PDDL
-            edges.append(Edge(f"e{len(edges)}", (i, j), path, seconds, open_in))
+            back = [*path[-2::-1], waypoints[i]]
+            edges.append(
+                Edge(
+                    f"e{len(edges)}",
+                    (i, j),
+                    path,
+                    seconds(i, list(path), j),
+                    open_in,
+                    seconds_back=seconds(j, back, i),
+                )
+            )
     goals = range(1, len(points) + 1)
     keep = [k for k in goals if all(_reachable(edges, k, s) for s in range(n_scenes))]
     dropped = tuple(k for k in goals if k not in keep)

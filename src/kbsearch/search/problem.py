@@ -27,8 +27,14 @@ class Edge:
     name: str
     ends: tuple[int, int]  # waypoint indices
     path: tuple[Pose2D, ...]  # from the first end to the second
-    seconds: float
+    seconds: float  # from the first end to the second
     open_in: frozenset[int]  # scene indices
+    seconds_back: float | None = None  # from the second end to the first; None: seconds
+
+    def seconds_from(self, start: int) -> float:
+        """The travel time from the end ``start`` to the other."""
+        back = start == self.ends[1] and self.seconds_back is not None
+        return self.seconds_back if back else self.seconds
 
 
 @dataclass(frozen=True)
@@ -94,6 +100,7 @@ class SearchProblem:
                     "ends": list(e.ends),
                     "path": [[float(p.x), float(p.y)] for p in e.path],
                     "seconds": e.seconds,
+                    "seconds_back": e.seconds_from(e.ends[1]),
                     "open_in": sorted(e.open_in),
                 }
                 for e in self.edges
@@ -139,10 +146,10 @@ def to_pddl(problem: SearchProblem) -> pddl.Problem:
     init += [_atom("inspection-point", x) for x in goal]
     for e in problem.edges:
         a, b = (f"w{k}" for k in e.ends)
+        init += [_atom("connects", e.name, a, b), _atom("connects", e.name, b, a)]
         init += [
-            _atom("connects", e.name, a, b),
-            _atom("connects", e.name, b, a),
-            pddl.Assign(_atom("travel-time", e.name), float(f"{e.seconds:.2f}")),
+            pddl.Assign(_atom("travel-time", e.name, x, y), float(f"{e.seconds_from(k):.2f}"))
+            for (x, y), k in (((a, b), e.ends[0]), ((b, a), e.ends[1]))
         ]
         if len(e.open_in) == problem.scenes:
             init.append(_atom("open", e.name))

@@ -149,7 +149,7 @@ def plan_term(problem: SearchProblem, plan: RoundPlan) -> Compound:
         Compound("waypoint", (f"w{k}", float(p.x), float(p.y), float(p.yaw), kind(k)))
         for k, p in enumerate(problem.waypoints)
     ]
-    seconds = {e.name: e.seconds for e in problem.edges}
+    edges = {e.name: e for e in problem.edges}
     faces = {t.name: t.face for t in problem.tokens}
     steps = []
     for node in plan.tree.nodes.values():
@@ -165,7 +165,8 @@ def plan_term(problem: SearchProblem, plan: RoundPlan) -> Compound:
             steps.append(Compound("goal", (n,)))
         elif isinstance(action, Navigate):
             at = (f"w{action.start}", f"w{action.end}")
-            steps.append(Compound("navigate", (n, *at, seconds[action.edge], f"n{node.next}")))
+            seconds = edges[action.edge].seconds_from(action.start)
+            steps.append(Compound("navigate", (n, *at, seconds, f"n{node.next}")))
         elif isinstance(action, SenseViewCone):
             steps.append(Compound("sense", (n, f"w{action.waypoint}", f"n{node.next}")))
         elif isinstance(action, ObserveFace):

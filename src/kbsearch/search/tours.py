@@ -51,10 +51,9 @@ def shortest_tour(
         dist[i][i] = 0.0
     for e in problem.edges:
         if scenes <= e.open_in:
-            a, b = e.ends
-            if e.seconds < dist[a][b]:
-                dist[a][b] = dist[b][a] = e.seconds
-                hop[a][b], hop[b][a] = (e.name, b), (e.name, a)
+            for a, b in (e.ends, e.ends[::-1]):
+                if e.seconds_from(a) < dist[a][b]:
+                    dist[a][b], hop[a][b] = e.seconds_from(a), (e.name, b)
     for k in range(n):  # Floyd-Warshall, keeping the first move of each shortest path
         for i in range(n):
             for j in range(n):
