@@ -26,11 +26,12 @@ from kbsearch.geometry import Pose2D, pose_from_2d
 from kbsearch.grid import cell_centre, dilate, distances, to_cell
 from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
 from kbsearch.shapes import ShapeLibrary
-from kbsearch.visibility import clear_view, sees_whole
+from kbsearch.visibility import clear_view, sees_whole_from
 from kbsearch.world.scenario import Scenario, object_footprint, obstacle_footprint
 
 CLEARANCE = 0.05  # m kept between the robot and anything, as the mission's navigation does
 SIGHT_MARGIN = 0.1  # m kept between a line of sight and anything it passes
+VIEWS_AT_ONCE = 64  # cells whose views are tested together (the nearest are often enough)
 
 
 @dataclass(frozen=True)
@@ -111,17 +112,23 @@ def _views(scenario: Scenario, library: ShapeLibrary, spec: RobotSpec, resolutio
     faces = library[target.shape].faces
     corners = [pose_from_2d(target.pose).apply(f.corners()) for f in faces]
     aims = [np.array([target.pose.x, target.pose.y])] + [c.mean(axis=0)[:2] for c in corners]
-    for cell, m in zip(cells, metres, strict=True):
-        x, y = cell_centre(cell, resolution)
-        for aim in aims:
-            pose = Pose2D(x, y, float(np.arctan2(aim[1] - y, aim[0] - x)))
+    for first in range(0, len(cells), VIEWS_AT_ONCE):
+        poses = [
+            Pose2D(x, y, float(np.arctan2(aim[1] - y, aim[0] - x)))
+            for x, y in (cell_centre(c, resolution) for c in cells[first : first + VIEWS_AT_ONCE])
+            for aim in aims
+        ]
+        xy = np.array([[p.x, p.y] for p in poses])
+        yaws = np.array([p.yaw for p in poses])
+        whole = np.column_stack([sees_whole_from(xy, yaws, c, spec) for c in corners])
+        for k, pose in enumerate(poses):
             seen = tuple(
                 f
-                for f, c in zip(faces, corners, strict=True)
-                if sees_whole(pose, c, spec) and clear_view(pose, c, spec, occupied, resolution)
+                for f, c, w in zip(faces, corners, whole[k], strict=True)
+                if w and clear_view(pose, c, spec, occupied, resolution)
             )
             if seen:
-                yield float(m), pose, seen
+                yield float(metres[first + k // len(aims)]), pose, seen
 
 
 def oracle_view(
