@@ -121,12 +121,12 @@ def build_search_problem(
         old = len(waypoints)
         waypoints += connecting
         found |= {(i, j): edge(i, j) for j in range(old, len(waypoints)) for i in range(j)}
-    looks = range(1, len(points) + 1)  # the inspection points: the robot turns to their yaws
+    goals = range(1, len(points) + 1)  # the inspection points: the robot turns to their yaws
 
     def seconds(i: int, path: list[Pose2D], j: int) -> float:
         """From i to j, as in the PDDL: the robot sets off from its own yaw or a point's
         (a connecting waypoint's is none), and turns to j's if j is a point."""
-        return round(_travel_seconds(waypoints[i], path, spec, i == 0 or i in looks, j in looks), 2)
+        return round(_travel_seconds(waypoints[i], path, spec, i == 0 or i in goals, j in goals), 2)
 
     edges = []
     for (i, j), e in sorted(found.items()):
@@ -143,7 +143,6 @@ def build_search_problem(
                     seconds_back=seconds(j, back, i),
                 )
             )
-    goals = range(1, len(points) + 1)
     keep = [k for k in goals if all(_reachable(edges, k, s) for s in range(n_scenes))]
     dropped = tuple(k for k in goals if k not in keep)
     for k in dropped:

@@ -145,11 +145,13 @@ def to_pddl(problem: SearchProblem) -> pddl.Problem:
     init: list[pddl.Formula] = [_atom("at", "w0")]
     init += [_atom("inspection-point", x) for x in goal]
     for e in problem.edges:
-        a, b = (f"w{k}" for k in e.ends)
-        init += [_atom("connects", e.name, a, b), _atom("connects", e.name, b, a)]
+        i, j = e.ends
+        a, b = f"w{i}", f"w{j}"
         init += [
-            pddl.Assign(_atom("travel-time", e.name, x, y), float(f"{e.seconds_from(k):.2f}"))
-            for (x, y), k in (((a, b), e.ends[0]), ((b, a), e.ends[1]))
+            _atom("connects", e.name, a, b),
+            _atom("connects", e.name, b, a),
+            pddl.Assign(_atom("travel-time", e.name, a, b), float(f"{e.seconds_from(i):.2f}")),
+            pddl.Assign(_atom("travel-time", e.name, b, a), float(f"{e.seconds_from(j):.2f}")),
         ]
         if len(e.open_in) == problem.scenes:
             init.append(_atom("open", e.name))
