@@ -212,10 +212,10 @@ def _fig4_problem():
     )
     both, left, right = frozenset({0, 1}), frozenset({0}), frozenset({1})
     edges = (
-        Edge("e0", (0, 1), (waypoints[1],), 13.0, both),
-        Edge("e1", (1, 3), (waypoints[3],), 13.0, left),
-        Edge("e2", (0, 2), (waypoints[2],), 12.0, both),
-        Edge("e3", (2, 3), (waypoints[3],), 12.0, right),
+        Edge("e0", (0, 1), (waypoints[1],), 13.0, 13.0, both),
+        Edge("e1", (1, 3), (waypoints[3],), 13.0, 13.0, left),
+        Edge("e2", (0, 2), (waypoints[2],), 12.0, 12.0, both),
+        Edge("e3", (2, 3), (waypoints[3],), 12.0, 12.0, right),
     )
     red_face = Token("t0", 0, "red", np.array([5.5, 3.0, 0.2]), left, "red-wall-face")
     return SearchProblem("fig4", waypoints, edges, (red_face,), 2, (), connecting=(1, 2))

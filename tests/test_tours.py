@@ -21,7 +21,9 @@ def _line_problem(scenes: int = 1, tokens=()) -> SearchProblem:
     edges, n = [], 0
     for i in range(4):
         for j in range(i + 1, 4):
-            edges.append(Edge(f"e{n}", (i, j), (waypoints[j],), float(j - i), everywhere))
+            edges.append(
+                Edge(f"e{n}", (i, j), (waypoints[j],), float(j - i), float(j - i), everywhere)
+            )
             n += 1
     return SearchProblem("line", waypoints, tuple(edges), tuple(tokens), scenes, ())
 
@@ -100,7 +102,7 @@ def test_each_branch_after_an_observation_tours_the_edges_of_its_own_scenes(tmp_
     line = _line_problem(scenes=2, tokens=[token])
     direct = _edge(line, 0, 3)
     edges = tuple(
-        Edge(e.name, e.ends, e.path, 0.5, frozenset({1})) if e.name == direct else e
+        Edge(e.name, e.ends, e.path, 0.5, 0.5, frozenset({1})) if e.name == direct else e
         for e in line.edges
     )
     problem = SearchProblem("branch", line.waypoints, edges, (token,), 2, ())

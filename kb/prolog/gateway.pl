@@ -57,10 +57,11 @@ gateway_call(Goal, Error) :-
 %   Json is a string holding a JSON array: the names of GoalText's
 %   variables, then for each solution of GoalText as gateway_call/2
 %   runs it the error (`none`) and their values. A syntax error in
-%   GoalText is the error of the one solution, with no names. In JSON, a number is itself (inf and
-%   nan are Infinity and NaN), an atom or a string is a string, a list
-%   is an array, a variable is null, and any other compound is an
-%   object of one member, its name to the array of its arguments.
+%   GoalText is the error of the one solution, with no names. In
+%   JSON, a number is itself (inf and nan are Infinity and NaN), an
+%   atom or a string is a string, a list is an array, a variable is
+%   null, and any other compound is an object of one member, its name
+%   to the array of its arguments.
 
 gateway_json(GoalText, Json) :-
     catch(term_string(Goal, GoalText, [variable_names(Bindings)]), Exception, true),

@@ -139,8 +139,8 @@ def build_search_problem(
                     (i, j),
                     path,
                     seconds(i, list(path), j),
+                    seconds(j, back, i),
                     open_in,
-                    seconds_back=seconds(j, back, i),
                 )
             )
     keep = [k for k in goals if all(_reachable(edges, k, s) for s in range(n_scenes))]

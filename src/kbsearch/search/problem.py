@@ -28,13 +28,12 @@ class Edge:
     ends: tuple[int, int]  # waypoint indices
     path: tuple[Pose2D, ...]  # from the first end to the second
     seconds: float  # from the first end to the second
+    seconds_back: float  # from the second end to the first
     open_in: frozenset[int]  # scene indices
-    seconds_back: float | None = None  # from the second end to the first; None: seconds
 
     def seconds_from(self, start: int) -> float:
         """The travel time from the end ``start`` to the other."""
-        back = start == self.ends[1] and self.seconds_back is not None
-        return self.seconds_back if back else self.seconds
+        return self.seconds if start == self.ends[0] else self.seconds_back
 
 
 @dataclass(frozen=True)
@@ -100,7 +99,7 @@ class SearchProblem:
                     "ends": list(e.ends),
                     "path": [[float(p.x), float(p.y)] for p in e.path],
                     "seconds": e.seconds,
-                    "seconds_back": e.seconds_from(e.ends[1]),
+                    "seconds_back": e.seconds_back,
                     "open_in": sorted(e.open_in),
                 }
                 for e in self.edges
