@@ -404,6 +404,57 @@ def test_a_target_candidate_the_plan_did_not_know_ends_the_round(tmp_path):
         assert not RobotEnvironment(ctx, problem).finished()  # a new round knows it
 
 
+def test_a_look_that_was_to_see_a_face_whole_and_did_not_ends_the_round(tmp_path):
+    """A point chosen to see a target face whole may not see it (search02 seed 3: a
+    container the map did not hold yet hid it, and the robot drove 85 s more of its tour
+    with half the belief on the candidate). A look from such a point that leaves the
+    target's candidates as they were, and saw none of its faces whole, is kept: later
+    rounds do not count views beside it as seeing the face. It ends the round unless the
+    points left hold a greater chance. A look that sees the face whole, and a look from
+    another point, go on."""
+    from dataclasses import replace
+    from types import SimpleNamespace
+
+    from kbsearch.mission.environment import RobotEnvironment
+    from kbsearch.search.inspection import inspection_points
+    from kbsearch.search.problem import SearchProblem
+
+    with _mission_context(tmp_path / "twins.yaml", TWINS) as ctx:
+        whole = tuple(f.corners for f in ctx.sense() if f.complete)  # the twins' blue back
+        assert whole and ctx.outcome is None and ctx.belief.target_candidates()
+        here = ctx.robot.pose()
+        problem = SearchProblem("looks", (here, here), (), (), 1, ())
+        look = SimpleNamespace(name="sense-view-cone w1", schema="sense-view-cone", args=("w1",))
+        seeing = RobotEnvironment(ctx, problem, telling={1: whole})  # it sees them whole
+        assert seeing.act(look) and not seeing.finished() and not ctx.failed_looks
+        ctx.turn_to(np.pi)  # now it looks away from them
+        here = ctx.robot.pose()
+        other = RobotEnvironment(ctx, problem, telling={2: whole})  # not this point's faces
+        assert other.act(look) and not other.finished() and not ctx.failed_looks
+        environment = RobotEnvironment(ctx, problem, telling={1: whole})
+        assert environment.act(look) and environment.finished()
+        assert "left the target's candidates as they were: replan" in ctx.record.events[-1]
+        assert ctx.failed_looks == [(here, whole)]
+        # Where the points left hold more than the look did, the round goes on with them.
+        more_left = replace(problem, waypoints=(here, here, here), chances=(0.0, 0.2, 0.3))
+        environment = RobotEnvironment(ctx, more_left, telling={1: whole})
+        assert environment.act(look) and not environment.finished()
+        assert len(ctx.failed_looks) == 2
+
+        def telling_near_here(failed):
+            points = inspection_points(
+                np.random.default_rng(1), ctx.voxels, here, targets=whole, failed=failed
+            )
+            return [
+                p
+                for p in points
+                if p.telling and np.hypot(p.pose.x - here.x, p.pose.y - here.y) < 1
+            ]
+
+        assert telling_near_here(())
+        assert not telling_near_here(ctx.failed_looks)
+
+
 @pytest.mark.slow
 def test_the_planned_run_sees_the_telling_faces_before_it_settles(tmp_path):
     """From the start the robot sees only the target's blue back, which the twins share.

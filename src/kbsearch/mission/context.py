@@ -138,6 +138,9 @@ class MissionContext:
         self.record.track.append(robot.pose())
         self.outcome: str | None = None
         self.found_at: Pose2D | None = None
+        #: looks that were to see target faces whole and left the candidates as they were:
+        #: where the robot stood, and the faces' (4, 3) corners
+        self.failed_looks: list[tuple[Pose2D, tuple[np.ndarray, ...]]] = []
         self._stuck = 0  # moves in a row blocked before the robot moved
         self._backed_out_at = -1  # the blocked moves counted when the robot last backed out
 

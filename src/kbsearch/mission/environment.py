@@ -14,12 +14,25 @@ from kbsearch.tolerances import NEW_CANDIDATE_M, SEEN_AS_TOKEN_M
 class RobotEnvironment:
     """Carries out the search plan's actions on the robot (an Environment).
 
-    The round ends when a move fails, and when the target may be somewhere the round's
-    plan did not know of: the plan no longer matches the scenes.
+    The round ends when a move fails, when the target may be somewhere the round's
+    plan did not know of (the plan no longer matches the scenes), and after a look that
+    was to see a target face whole and did not (:meth:`_after_telling_look`).
+
+    Args:
+        telling: for waypoints (indices into the problem's), the (4, 3) corners of the
+            target faces each sees whole in the map as it was when the round was planned.
     """
 
-    def __init__(self, ctx: MissionContext, problem, apart: float = NEW_CANDIDATE_M):
+    def __init__(
+        self,
+        ctx: MissionContext,
+        problem,
+        apart: float = NEW_CANDIDATE_M,
+        telling: dict[int, tuple[np.ndarray, ...]] | None = None,
+    ):
         self.ctx, self.problem, self.apart = ctx, problem, apart
+        self.telling = telling or {}
+        self.sensed: set[int] = set()  # the waypoints looked from
         self.tokens = {t.name: t for t in problem.tokens}
         self.rebuild = False  # the round ends and the problem is built anew
         self.candidates = self._target_candidates()
@@ -29,7 +42,7 @@ class RobotEnvironment:
         if isinstance(step, Navigate):
             return self.go_to(step.end)
         if isinstance(step, SenseViewCone):
-            self.ctx.sense()
+            self._after_telling_look(step.waypoint, self.ctx.sense())
             return True
         if isinstance(step, Locate):  # what the plan knows; the KB says when it is so
             self.ctx.log(f"the plan takes the target to be at candidate c{step.candidate}")
@@ -67,6 +80,43 @@ class RobotEnvironment:
         self.ctx.record.kb_s += time.perf_counter() - start
         return candidates
 
+    def _after_telling_look(self, waypoint: int, seen) -> None:
+        """After a look that was to see a target face whole, saw none of its faces whole
+        (``seen``: the capture's faces) and left the target's candidates as they were
+        (there were some): it failed, for a reason the map of the round did not show.
+        The look is kept as failed, so that later rounds do not count views beside it as
+        seeing the face; and the rest of the plan does not look for the face again, so
+        the round ends if the look's chance was at least that of the points left."""
+        self.sensed.add(waypoint)
+        faces = self.telling.get(waypoint, ())
+        if not faces or not self.candidates or _any_seen_whole(faces, seen):
+            return
+        if self._candidates_moved():
+            return
+        self.ctx.failed_looks.append((self.ctx.robot.pose(), faces))
+        if self._chance(waypoint) < sum(map(self._chance, self._unsensed())):
+            return  # the points left hold more than the look did: go on with them
+        self.ctx.log(
+            f"the look from w{waypoint} was to see a target face whole and left the target's "
+            "candidates as they were: replan"
+        )
+        self.rebuild = True
+
+    def _chance(self, waypoint: int) -> float:
+        """The chance the round gave a look from this waypoint of locating the target."""
+        chances = self.problem.chances
+        return chances[waypoint] if waypoint < len(chances) else 0.0
+
+    def _unsensed(self) -> list[int]:
+        return [w for w in self.problem.goal_points() if w not in self.sensed]
+
+    def _candidates_moved(self) -> bool:
+        """Whether the target's candidates are not the ones the round began with."""
+        now = self._target_candidates()
+        return len(now) != len(self.candidates) or not all(
+            any(np.hypot(p.x - q.x, p.y - q.y) <= self.apart for q in self.candidates) for p in now
+        )
+
     def finished(self) -> bool:
         if self.ctx.outcome is not None or self.rebuild:
             return True
@@ -82,3 +132,13 @@ class RobotEnvironment:
             )
             self.rebuild = True
         return self.rebuild
+
+
+def _any_seen_whole(faces, seen) -> bool:
+    """Whether a complete face of ``seen`` has its centre where one of ``faces`` (each
+    (4, 3) corners) has."""
+    return any(
+        f.complete and np.linalg.norm(f.corners.mean(axis=0) - c.mean(axis=0)) < SEEN_AS_TOKEN_M
+        for f in seen
+        for c in faces
+    )

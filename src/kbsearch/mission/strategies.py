@@ -10,9 +10,11 @@
   paper's, every inspection point sensed, and the tours (the fixed order,
   and each branch's tail after its last observation) take the order whose
   expected time to locate the target is least. Replan when a move fails, a
-  branch ends in a replan leaf, every point has been visited, or the target
-  may be somewhere the round's plan did not know of. A planner error falls
-  back to the reactive choice for that round, and says so.
+  branch ends in a replan leaf, every point has been visited, the target
+  may be somewhere the round's plan did not know of, or a look that was to
+  see a target face whole left the candidates as they were (kept, so that
+  later rounds look from elsewhere). A planner error falls back to the
+  reactive choice for that round, and says so.
 - ``planned-paper``: the paper's system: ``planned`` with inspection points
   weighted by the voxels their cones see (unknown and occupied count, the
   KB's objects count against) and a large bonus for each target face seen
@@ -229,6 +231,7 @@ def planned(
             first=first,
             spec=ctx.spec,
             places=places,
+            failed=ctx.failed_looks,
         )
         first = False
         if walled_in(points, ctx.robot.pose()) or shut_out_by_felt(
@@ -298,7 +301,8 @@ def planned(
         tree = plan.tree
         ctx.record.round_planning_s.append(ctx.record.planning_s - planning_before)
         _keep_plan(ctx, rounds, problem, path, plan)
-        environment = RobotEnvironment(ctx, problem)
+        telling = {k + 1: p.faces for k, p in enumerate(points)} if by_belief else None
+        environment = RobotEnvironment(ctx, problem, telling=telling)
         try:
             run = run_tree(tree, translation, environment)
         finally:  # the round's time as it turned out, beside the plan's expectation

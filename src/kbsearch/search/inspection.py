@@ -22,9 +22,13 @@ a face, a floor cell counts only for the first point chosen that sees it: each
 point's weight is the chance that it locates the target where the points
 before it did not, so a round's chances add up to no more than the belief
 holds, and the tours order points by chances that are probabilities.
+
+A look that was to see a target face whole and did not (the mission keeps such
+looks) no longer counts: views within the minimum separation of it do not tell
+that face.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -33,6 +37,7 @@ from kbsearch.grid import cell_centre, distances, reachable_cells, to_cell, with
 from kbsearch.mapping import OCCUPIED, UNKNOWN, VoxelMap
 from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
 from kbsearch.shapes import Shape, boxes_near, inside_boxes, posed_boxes
+from kbsearch.tolerances import SEEN_AS_TOKEN_M
 from kbsearch.visibility import clear_views, sees_whole_from
 
 #: m the robot's centre keeps from what the map holds, beyond its radius, where views are
@@ -71,7 +76,13 @@ class TargetPlaces:
 class InspectionPoint:
     pose: Pose2D
     weight: float
-    telling: bool = False  # it sees a target face whole: look there first
+    #: the (4, 3) corners of each target face it sees whole, in the map as it was
+    faces: tuple[np.ndarray, ...] = ()
+
+    @property
+    def telling(self) -> bool:
+        """Whether it sees a target face whole: look there first."""
+        return bool(self.faces)
 
 
 def cone_rays(
@@ -209,6 +220,21 @@ def _seen_whole(xy: np.ndarray, yaws, corners, spec: RobotSpec, occupied, resolu
     return whole[clear_views(xy[whole], corners, spec, occupied, resolution)]
 
 
+def _beside_failed(xy: np.ndarray, corners: np.ndarray, failed, near: float) -> np.ndarray:
+    """(N,) whether each floor point lies within ``near`` of a failed look at this face
+    (one whose faces have a centre within ``SEEN_AS_TOKEN_M`` of its centre)."""
+    centre = corners.mean(axis=0)
+    spots = [
+        (pose.x, pose.y)
+        for pose, faces in failed
+        if any(np.linalg.norm(f.mean(axis=0) - centre) <= SEEN_AS_TOKEN_M for f in faces)
+    ]
+    if not spots or not len(xy):
+        return np.zeros(len(xy), bool)
+    gaps = np.linalg.norm(xy[:, None, :] - np.array(spots)[None], axis=2)
+    return (gaps < near).any(axis=1)
+
+
 def _viewpoints(
     rng, corners: np.ndarray, reach, voxels: VoxelMap, spec: RobotSpec, occupied, draws: int = 300
 ) -> np.ndarray:
@@ -262,6 +288,7 @@ def inspection_points(
     spec: RobotSpec = DEFAULT_ROBOT,
     settings: InspectionSettings = InspectionSettings(),
     places: TargetPlaces | None = None,
+    failed=(),
 ) -> list[InspectionPoint]:
     """Choose the next inspection points.
 
@@ -273,6 +300,9 @@ def inspection_points(
             and faces seen in part.
         first: draw the points at random over the AoI, as before anything is known.
         places: weigh views by the belief over the target's place (module docstring).
+        failed: looks that were to see target faces whole and did not, each the pose
+            and the faces' corners: a view within ``settings.min_separation`` of one
+            does not count as seeing its faces.
     """
     reach = _reach(voxels.navigation_grid(spec.radius + VIEW_MARGIN_M), robot, voxels.resolution)
     # Views of the open AoI keep clear of what is occupied: faces are seen whole only
@@ -313,7 +343,8 @@ def inspection_points(
             weights = weigh_all(candidates, voxels, boxes, rays, ranges, spec, settings, structure)
         telling: list[set[int]] = [set() for _ in candidates]
         for k, corners in enumerate(faces):
-            for i in _seen_whole(xy, yaws, corners, spec, occupied, voxels.resolution):
+            seen = _seen_whole(xy, yaws, corners, spec, occupied, voxels.resolution)
+            for i in seen[~_beside_failed(xy[seen], corners, failed, settings.min_separation)]:
                 telling[i].add(k)
         tells = [frozenset(t) for t in telling]
     if places is None:
@@ -326,7 +357,8 @@ def inspection_points(
         cells_of = np.array([to_cell(p.x, p.y, voxels.resolution) for p in candidates])
         cells_of = np.clip(cells_of, 0, np.array(reach.shape) - 1)
         travel = distances(reach, start)[tuple(cells_of.T)]
-    return _choose(candidates, weights, tells, bonus, settings, travel, floor)
+    chosen = _choose(candidates, weights, tells, bonus, settings, travel, floor)
+    return [replace(p, faces=tuple(faces[k] for k in p.faces)) for p in chosen]
 
 
 def walled_in(points: list[InspectionPoint], here: Pose2D, near: float = 0.5) -> bool:
@@ -397,7 +429,10 @@ def _choose(
                 (i for i, t in enumerate(tells) if new <= t and apart(candidates[i])),
                 key=lambda i: (travel[i], -gain[i]),
             )
-        chosen.append(InspectionPoint(candidates[best], float(gain[best]), bool(tells[best])))
+        # its faces by their indices, which inspection_points turns into their corners
+        chosen.append(
+            InspectionPoint(candidates[best], float(gain[best]), tuple(sorted(tells[best])))
+        )
         told |= tells[best]
         if floor is not None:
             covered[floor.cells_of(best)] = True
