@@ -58,7 +58,8 @@ def test_a_face_is_told_from_the_nearest_view_that_tells_it():
     far, near, other = Pose2D(8.0, 1.0, 0.0), Pose2D(2.0, 3.0, 0.0), Pose2D(5.0, 6.0, 0.0)
     tells = [frozenset({0}), frozenset({0}), frozenset()]
     settings = InspectionSettings(count=2)
-    args = ([far, near, other], [0.2, 0.1, 0.05], tells, [1.0], settings)
+    face = np.zeros((4, 3))
+    args = ([far, near, other], [0.2, 0.1, 0.05], tells, [face], [1.0], settings)
     assert [p.pose for p in _choose(*args)] == [far, near]
     assert [p.pose for p in _choose(*args, travel=[60.0, 20.0, 30.0])] == [near, far]
 
@@ -369,9 +370,9 @@ def test_the_floor_a_chosen_point_sees_counts_for_no_other():
     assert np.allclose(weights, [0.6, 0.6, 0.2])
     settings = InspectionSettings(count=2)
     tells = [frozenset()] * 3
-    counted_twice = _choose([a, b, c], weights, tells, [], settings)
+    counted_twice = _choose([a, b, c], weights, tells, [], [], settings)
     assert [p.pose for p in counted_twice] == [a, b]  # without the floor, b's 0.6 again
-    chosen = _choose([a, b, c], weights, tells, [], settings, floor=floor)
+    chosen = _choose([a, b, c], weights, tells, [], [], settings, floor=floor)
     assert [p.pose for p in chosen] == [a, c]
     assert np.allclose([p.weight for p in chosen], [0.6, 0.2])
 

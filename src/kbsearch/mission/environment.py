@@ -91,7 +91,7 @@ class RobotEnvironment:
         faces = self.telling.get(waypoint, ())
         if not faces or not self.candidates or _any_seen_whole(faces, seen):
             return
-        if self._candidates_moved():
+        if self._candidates_moved():  # the look told something: the plan goes on
             return
         self.ctx.failed_looks.append((self.ctx.robot.pose(), faces))
         if self._chance(waypoint) < sum(map(self._chance, self._unsensed())):

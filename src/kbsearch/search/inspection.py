@@ -28,7 +28,7 @@ looks) no longer counts: views within the minimum separation of it do not tell
 that face.
 """
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -357,8 +357,7 @@ def inspection_points(
         cells_of = np.array([to_cell(p.x, p.y, voxels.resolution) for p in candidates])
         cells_of = np.clip(cells_of, 0, np.array(reach.shape) - 1)
         travel = distances(reach, start)[tuple(cells_of.T)]
-    chosen = _choose(candidates, weights, tells, bonus, settings, travel, floor)
-    return [replace(p, faces=tuple(faces[k] for k in p.faces)) for p in chosen]
+    return _choose(candidates, weights, tells, faces, bonus, settings, travel, floor)
 
 
 def walled_in(points: list[InspectionPoint], here: Pose2D, near: float = 0.5) -> bool:
@@ -394,9 +393,10 @@ def _reach(grid: np.ndarray, here: Pose2D, resolution: float) -> np.ndarray:
 
 
 def _choose(
-    candidates, weights, tells, bonus, settings: InspectionSettings, travel=None, floor=None
+    candidates, weights, tells, faces, bonus, settings: InspectionSettings, travel=None, floor=None
 ):
-    """The ``settings.count`` best candidates, kept apart, chosen one at a time.
+    """The ``settings.count`` best candidates, kept apart, chosen one at a time; each
+    holds the corners of the ``faces`` it tells (``tells`` and ``bonus`` index them).
 
     A target face counts (its ``bonus``) only for the first point chosen that sees it
     whole: a second look at a face adds nothing a first did not, so the bonus goes to the
@@ -429,10 +429,8 @@ def _choose(
                 (i for i, t in enumerate(tells) if new <= t and apart(candidates[i])),
                 key=lambda i: (travel[i], -gain[i]),
             )
-        # its faces by their indices, which inspection_points turns into their corners
-        chosen.append(
-            InspectionPoint(candidates[best], float(gain[best]), tuple(sorted(tells[best])))
-        )
+        seen = tuple(faces[k] for k in sorted(tells[best]))
+        chosen.append(InspectionPoint(candidates[best], float(gain[best]), seen))
         told |= tells[best]
         if floor is not None:
             covered[floor.cells_of(best)] = True
