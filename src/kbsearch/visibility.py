@@ -175,6 +175,14 @@ def in_sight(
     return bool(_in_sight(corners[None], world_to_cam, camera.position, intrinsics, settings)[0])
 
 
+def in_range(
+    eye: np.ndarray, corners: np.ndarray, settings: VisibilitySettings = VisibilitySettings()
+) -> np.ndarray:
+    """(F,) whether each face of (F, 4, 3) world ``corners`` may be in range of a camera at
+    ``eye``, whatever its heading: the faces :func:`in_sight` may see, and a hair more."""
+    return np.linalg.norm(corners - eye, axis=2).max(axis=1) <= settings.max_range + 1e-6
+
+
 def _in_sight(corners, world_to_cam, eye, k: Intrinsics, s: VisibilitySettings) -> np.ndarray:
     """(F,) :func:`in_sight` of each face of (F, 4, 3) world ``corners``."""
     cuv, cz = _project(corners.reshape(-1, 3), world_to_cam, k)
@@ -282,6 +290,8 @@ def clear_views(
     # Layer 0 is the floor, which rays to a face's lower corners graze.
     kept = ((index >= 0) & (index < occupied.shape)).all(axis=1) & (index[:, 2] > 0)
     index, owner = index[kept], owner[kept]
+    hit = occupied[tuple(index.T)]  # of these, the face's own voxels hide nothing
+    index, owner = index[hit], owner[hit]
     offset = (index + 0.5) * resolution - origin
     a = offset @ u / np.dot(u, u)
     b = offset @ v / np.dot(v, v)
@@ -293,8 +303,7 @@ def clear_views(
         & (b >= -grow_v)
         & (b <= 1 + grow_v)
     )
-    blocked = occupied[tuple(index[~own].T)]
-    clear[owner[~own][blocked]] = False
+    clear[owner[~own]] = False
     return clear
 
 

@@ -79,7 +79,7 @@ class VoxelMap:
         down = directions[:, 2] < -1e-9
         floor = np.where(down, -origin[2] / np.where(down, directions[:, 2], -1.0), np.inf)
         near = ~hit & (floor > self.min_range + 0.05) & (floor < self.max_range - 0.15)
-        self._add(self.hits, origin + directions[near] * self.min_range)
+        self._add(self.hits, (origin + directions[near] * self.min_range).T)
         # A ray with no depth saw nothing up to the range only where nothing was too near
         # to measure: in an image column whose floor-bound rays were blocked so, the rays
         # above are blocked too (a wall the robot faces), and see nothing beyond it.
@@ -92,19 +92,24 @@ class VoxelMap:
         if n:
             t = ((np.arange(n) + 0.5) / n).astype(np.float32)
             start = origin.astype(np.float32)
-            span = (directions * length[:, None]).astype(np.float32)
-            before = (travel[:, None] * t[None, :]) < (travel[:, None] - self.resolution)
+            span = (directions * length[:, None]).astype(np.float32).T.copy()  # by coordinate
+            steps = _steps_before(travel, t, self.resolution)
             # only the samples counted, each (ray, step) the point it would be of all of them
             for counts, counted in ((self.passes, hit), (self.blind, ~(hit | near | near_column))):
-                ray, step = np.nonzero(before & counted[:, None])
-                self._add(counts, start + span[ray] * t[step][:, None])
-        self._add(self.hits, ends[hit])
+                rays_counted = np.flatnonzero(counted)
+                ray = np.repeat(rays_counted, steps[rays_counted])
+                step = _ranges(steps[rays_counted])
+                at = t[step]
+                self._add(counts, [span[c][ray] * at + start[c] for c in range(3)])
+        self._add(self.hits, ends[hit].T)
         self._read.clear()
 
-    def _add(self, counts: np.ndarray, points: np.ndarray) -> None:
-        """Count each voxel that ``points`` fall in once (one count per voxel per frame)."""
-        x, y, z = (points * (1.0 / self.resolution)).astype(np.int32).T.copy()
-        p = points.T  # by coordinate: a test along the short axis of (N, 3) is slow
+    def _add(self, counts: np.ndarray, points) -> None:
+        """Count each voxel that ``points`` (their x, y and z rows) fall in once (one count
+        per voxel per frame)."""
+        scale = 1.0 / self.resolution
+        x, y, z = ((p * scale).astype(np.int32) for p in points)
+        p = points  # by coordinate: a test along the short axis of (N, 3) is slow
         nx, ny, nz = self.shape
         inside = (p[0] >= 0) & (p[1] >= 0) & (p[2] >= 0) & (x < nx) & (y < ny) & (z < nz)
         flat = ((x * ny + y) * nz + z)[inside]
@@ -257,6 +262,14 @@ class VoxelMap:
         """The state of the voxel of each (N, 3) point; UNKNOWN outside the map."""
         return self._at(self.states(), points, np.uint8(UNKNOWN))
 
+    def state_and_inside(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`state_at` and :meth:`contains` of the (N, 3) points at once."""
+        index = self._index(points)
+        inside = self._inside(index)
+        nx, ny, nz = self.shape
+        flat = np.where(inside, (index[:, 0] * ny + index[:, 1]) * nz + index[:, 2], 0)
+        return np.where(inside, self.states().ravel()[flat], np.uint8(UNKNOWN)), inside
+
     def passes_at(self, points: np.ndarray) -> np.ndarray:
         """How many frames' rays that returned a depth passed through the voxel of each
         (N, 3) point, occupied or not; 0 outside the map."""
@@ -322,3 +335,25 @@ class VoxelMap:
     def known_floor(self) -> np.ndarray:
         """(nx, ny) bool: columns whose lowest voxel layer above the floor has been seen."""
         return (self.passes[:, :, 1] > 0) | (self.blind[:, :, 1] > 0)
+
+
+def _steps_before(travel: np.ndarray, t: np.ndarray, resolution: float) -> np.ndarray:
+    """(R,) for each ray, how many of the sample fractions ``t`` (increasing) lie a voxel
+    or more before its end: the count of ``travel * t < travel - resolution``, found by a
+    search and checked at its edge in the same arithmetic (the products grow with t)."""
+    wide = t.astype(np.float64)
+    limit = travel - resolution
+    with np.errstate(divide="ignore", invalid="ignore"):
+        guess = np.searchsorted(wide, limit / travel).clip(0, len(t))
+    while True:  # the quotient's rounding may put the guess a step off
+        back = (guess > 0) & ~(travel * wide[np.maximum(guess - 1, 0)] < limit)
+        on = (guess < len(t)) & (travel * wide[np.minimum(guess, len(t) - 1)] < limit)
+        if not (back.any() or on.any()):
+            return guess
+        guess = guess - back + (on & ~back)
+
+
+def _ranges(counts: np.ndarray) -> np.ndarray:
+    """0, 1, ..., counts[0] - 1, 0, 1, ..., counts[1] - 1, ...: the steps of each ray."""
+    total = int(counts.sum())
+    return np.arange(total) - np.repeat(np.cumsum(counts) - counts, counts)

@@ -20,7 +20,7 @@ from kbsearch.robot import DEFAULT_ROBOT, Intrinsics, RobotSpec
 from kbsearch.search.problem import Edge, Scene, SearchProblem, Token
 from kbsearch.shapes import Shape, ShapeLibrary
 from kbsearch.tolerances import SAME_TOKEN_FACE_M
-from kbsearch.visibility import OccluderView, in_sight, in_view_cone, predicted_faces
+from kbsearch.visibility import OccluderView, in_range, in_sight, in_view_cone, predicted_faces
 
 _log = logging.getLogger(__name__)
 
@@ -337,13 +337,31 @@ def _tokens(
                 key = (face.colour, tuple(np.round(corners.mean(axis=0), 1)))
                 uncertain[key] = (face.colour, corners, face.iri)
     # Which objects have a face of that colour there (the others cannot show it).
-    showing = {
-        key: {o for o, obj in enumerate(objects) if _has_face(obj, colour, corners.mean(axis=0))}
-        for key, (colour, corners, _) in uncertain.items()
-    }
+    placed = [
+        [(face.colour, o.pose.apply(face.corners()).mean(axis=0)) for face in o.shape.faces]
+        for o in objects
+    ]
+    showing: dict[tuple, set] = {}
+
+    def shows(key) -> set:
+        if key not in showing:
+            colour, corners, _ = uncertain[key]
+            centre = corners.mean(axis=0)
+            showing[key] = {
+                o
+                for o, faces in enumerate(placed)
+                if any(_same_face(c, at, colour, centre) for c, at in faces)
+            }
+        return showing[key]
+
+    listed = list(uncertain)
+    posed = np.stack([uncertain[key][1] for key in listed]) if listed else np.empty((0, 4, 3))
     found: dict[tuple, set] = {}
     for w, at in enumerate(waypoints):
-        for key, (colour, corners, _) in uncertain.items():
+        eye = np.array([at.x, at.y, spec.camera_height])
+        for i in np.flatnonzero(in_range(eye, posed)):
+            key = listed[i]
+            colour, corners, _ = uncertain[key]
             centre = corners.mean(axis=0)
             camera = _camera_facing(at, centre, spec.camera_height)
             if not in_sight(camera, intrinsics, corners):
@@ -362,7 +380,7 @@ def _tokens(
                 group = tuple(sorted(o for o in held if in_cone[o]))
                 if group not in predicted:
                     shapes = [(objects[o].shape, objects[o].pose) for o in group]
-                    predicted[group] = bool(showing[key] & set(group)) and _predicts(
+                    predicted[group] = bool(shows(key) & set(group)) and _predicts(
                         camera, intrinsics, shapes, near, colour, centre
                     )
                 if predicted[group]:
@@ -379,14 +397,12 @@ def _tokens(
 
 def _face_at(face, pose: Pose, colour: str, centre: np.ndarray) -> bool:
     """Whether ``face`` posed at ``pose`` is a face of ``colour`` centred at ``centre``."""
-    return (
-        face.colour == colour
-        and np.linalg.norm(pose.apply(face.corners()).mean(axis=0) - centre) < SAME_TOKEN_FACE_M
-    )
+    return _same_face(face.colour, pose.apply(face.corners()).mean(axis=0), colour, centre)
 
 
-def _has_face(o: _Object, colour: str, centre: np.ndarray) -> bool:
-    return any(_face_at(face, o.pose, colour, centre) for face in o.shape.faces)
+def _same_face(colour: str, at: np.ndarray, other: str, centre: np.ndarray) -> bool:
+    """Whether a face of ``colour`` centred ``at`` is the face of ``other`` at ``centre``."""
+    return colour == other and np.linalg.norm(at - centre) < SAME_TOKEN_FACE_M
 
 
 def _occluders_near(occluders, eye: np.ndarray, reach: float):

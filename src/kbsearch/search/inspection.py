@@ -106,11 +106,19 @@ def cone_rays(
 
 def cone_points(pose: Pose2D, rays, ranges, camera_height: float) -> np.ndarray:
     """(R, D, 3) world points of the view cone at ``pose``."""
-    c, s = np.cos(pose.yaw), np.sin(pose.yaw)
-    turn = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])
-    directions = rays @ turn.T
-    eye = np.array([pose.x, pose.y, camera_height])
-    return eye + directions[:, None, :] * ranges[None, :, None]
+    return _cones_points([pose], rays, ranges, camera_height)[0]
+
+
+def _cones_points(poses, rays, ranges, camera_height: float) -> np.ndarray:
+    """(N, R, D, 3) world points of the view cones at ``poses``."""
+
+    def turned(yaw: float) -> np.ndarray:
+        c, s = np.cos(yaw), np.sin(yaw)
+        return rays @ np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]]).T
+
+    directions = np.stack([turned(p.yaw) for p in poses])
+    eyes = np.array([[p.x, p.y, camera_height] for p in poses])
+    return eyes[:, None, None, :] + directions[:, :, None, :] * ranges[None, None, :, None]
 
 
 def object_boxes(objects: list[tuple[Shape, Pose]]) -> tuple:
@@ -126,13 +134,12 @@ def _cone_samples(poses, voxels: VoxelMap, rays, ranges, spec: RobotSpec, settin
     Visibility is tested at every voxel a ray crosses (``ranges`` are no more than a
     voxel apart); the samples returned are the cone's own, ``range_step`` apart.
     """
-    points = np.stack([cone_points(p, rays, ranges, spec.camera_height) for p in poses])
-    flat = points.reshape(-1, 3)
-    states = voxels.state_at(flat).reshape(points.shape[:3])
+    points = _cones_points(poses, rays, ranges, spec.camera_height)
+    states, inside = voxels.state_and_inside(points.reshape(-1, 3))
+    states, inside = states.reshape(points.shape[:3]), inside.reshape(points.shape[:3])
     occupied = states == OCCUPIED
     blocked = np.cumsum(occupied, axis=2)
-    visible = (blocked == 0) | ((blocked == 1) & occupied)
-    visible &= voxels.contains(flat).reshape(points.shape[:3])
+    visible = ((blocked == 0) | ((blocked == 1) & occupied)) & inside
     every = max(1, round(settings.range_step / (ranges[1] - ranges[0]))) if len(ranges) > 1 else 1
     return tuple(a[:, :, ::every] for a in (points, states, occupied, visible))
 
