@@ -9,10 +9,10 @@ from kbsearch.geometry import Pose2D, pose_from_2d
 from kbsearch.kb import KnowledgeBase, queries
 from kbsearch.mapping import VoxelMap
 from kbsearch.robot import DEFAULT_ROBOT, Intrinsics
-from kbsearch.search.build import build_search_problem
+from kbsearch.search.build import _camera_facing, build_search_problem
 from kbsearch.search.inspection import inspection_points, walled_in
 from kbsearch.search.problem import write_problem
-from kbsearch.visibility import sees_whole
+from kbsearch.visibility import in_range, in_sight, sees_whole
 
 K = Intrinsics(290.0, 290.0, 160.0, 120.0, 320, 240)
 # A 0.3 x 0.4 m face at x = 6, facing -x (towards the start).
@@ -422,3 +422,26 @@ def test_a_gap_closed_only_by_what_the_bumper_felt_shuts_the_robot_out_until_it_
     assert shut_out_by_felt(voxels, here)
     voxels.forget_felt()
     assert not shut_out_by_felt(voxels, here)
+
+
+def test_a_face_out_of_range_of_a_camera_is_out_of_its_sight_whatever_its_heading():
+    """``in_range`` passes every face ``in_sight`` sees, and stops those too far off."""
+    rng = np.random.default_rng(5)
+    square = np.array([[0, 0, 0], [0.4, 0, 0], [0.4, 0, 0.4], [0, 0, 0.4]]) - [0.2, 0, 0]
+    faces, eyes = [], []
+    for _ in range(150):
+        turn = rng.uniform(-np.pi, np.pi)
+        c, s = np.cos(turn), np.sin(turn)
+        turned = square @ np.array([[c, s, 0], [-s, c, 0], [0, 0, 1]])
+        faces.append(turned + [*rng.uniform(0, 9, 2), 0.1])
+        eyes.append(Pose2D(*rng.uniform(0, 9, 2), 0.0))
+    sights = ranges = 0
+    for at in eyes[:20]:
+        eye = np.array([at.x, at.y, DEFAULT_ROBOT.camera_height])
+        near = in_range(eye, np.stack(faces))
+        for corners, ok in zip(faces, near, strict=True):
+            camera = _camera_facing(at, corners.mean(axis=0), DEFAULT_ROBOT.camera_height)
+            seen = in_sight(camera, DEFAULT_ROBOT.intrinsics(), corners)
+            assert ok or not seen
+            sights, ranges = sights + seen, ranges + ok
+    assert 0 < sights < ranges < 20 * len(faces)

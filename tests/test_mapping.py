@@ -306,3 +306,42 @@ def test_a_path_needs_no_search_where_the_line_is_free_or_no_way_goes():
     assert plan_path(shut, start, goal, 0.1) is None
     near = Pose2D(1.55, 1.05, 0.5)  # on the start's side, round nothing
     assert plan_path(shut, start, near, 0.1) == [near]
+
+
+def test_a_frame_counts_the_samples_a_voxel_before_each_ray_end_as_the_matrix_did():
+    """The free samples of each ray are a prefix of its steps; their count, found by a
+    search, is what the (ray, step) comparison gives, even where the quotient rounds."""
+    from kbsearch.mapping.voxels import _steps_before
+
+    rng = np.random.default_rng(3)
+    for n in (1, 7, 61):
+        t = ((np.arange(n) + 0.5) / n).astype(np.float32)
+        # travels at random, within 40 ulps of the steps' edges (where the quotient's
+        # rounding puts a plain search a step off), and shorter than a voxel
+        edges = 0.1 / (1 - t.astype(np.float64))
+        near = edges[:, None] + np.arange(-40, 41)[None] * np.spacing(edges)[:, None]
+        travel = np.concatenate([rng.uniform(0.01, 4.6, 5000), near.ravel(), [0.05, 0.1]])
+        expected = ((travel[:, None] * t[None, :]) < (travel[:, None] - 0.1)).sum(axis=1)
+        assert (_steps_before(travel, t, 0.1) == expected).all()
+
+
+def test_the_map_read_at_points_gives_their_states_and_whether_they_lie_inside():
+    voxels = VoxelMap((3.0, 2.0))
+    voxels.hits[5, 5, 5] = voxels.passes[5, 5, 5] = 1
+    voxels.passes[6, 5, 5] = 1
+    points = np.array([[0.55, 0.55, 0.55], [0.65, 0.55, 0.55], [1.5, 1.5, 0.5], [-0.1, 0.5, 0.5]])
+    states, inside = voxels.state_and_inside(points)
+    assert states.tolist() == [OCCUPIED, FREE, UNKNOWN, UNKNOWN]
+    assert inside.tolist() == [True, True, True, False]
+    assert (states == voxels.state_at(points)).all() and (inside == voxels.contains(points)).all()
+
+
+def test_the_navigation_grid_is_kept_until_the_map_changes(world):
+    voxels = VoxelMap(world.scenario.aoi)
+    voxels.integrate(world.capture())
+    grid = voxels.navigation_grid(0.22)
+    assert voxels.navigation_grid(0.22) is grid and not grid.flags.writeable
+    assert voxels.navigation_grid(0.23) is not grid
+    voxels.mark_obstacle(3.0, 3.5)
+    assert voxels.navigation_grid(0.22) is not grid
+    assert not voxels.navigation_grid(0.22)[30, 35] and grid[30, 35]

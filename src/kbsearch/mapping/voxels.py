@@ -302,7 +302,14 @@ class VoxelMap:
         crossed: a gap it drove through, which the grown cells of its sides may close on
         a grid of 10 cm cells (search18 seed 0 shut the robot out of the target's room),
         except near what the bumper felt (a bump on a strip crossed would wedge it).
+        Read-only, kept until the map changes (a round asks for it several times).
         """
+        key = f"navigation {robot_radius!r} {robot_height!r} {floor!r} {travelled} {felt}"
+        return self._kept(
+            key, lambda: self._navigation(robot_radius, robot_height, floor, travelled, felt)
+        )
+
+    def _navigation(self, robot_radius, robot_height, floor, travelled, felt) -> np.ndarray:
         free = ~dilate(self.obstacles(robot_height, floor, felt), robot_radius / self.resolution)
         x = (np.arange(free.shape[0]) + 0.5) * self.resolution
         y = (np.arange(free.shape[1]) + 0.5) * self.resolution
