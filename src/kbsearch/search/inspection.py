@@ -132,16 +132,22 @@ def _cone_samples(poses, voxels: VoxelMap, rays, ranges, spec: RobotSpec, settin
 
     A ray ends at its first occupied voxel, and nothing outside the mapped AoI is seen.
     Visibility is tested at every voxel a ray crosses (``ranges`` are no more than a
-    voxel apart); the samples returned are the cone's own, ``range_step`` apart.
+    voxel apart); the samples returned are the cone's own, ``range_step`` apart. The
+    cones go a few dozen at a time, whose samples stay in the processor's cache.
     """
-    points = _cones_points(poses, rays, ranges, spec.camera_height)
-    states, inside = voxels.state_and_inside(points.reshape(-1, 3))
-    states, inside = states.reshape(points.shape[:3]), inside.reshape(points.shape[:3])
-    occupied = states == OCCUPIED
-    blocked = np.cumsum(occupied, axis=2)
-    visible = ((blocked == 0) | ((blocked == 1) & occupied)) & inside
     every = max(1, round(settings.range_step / (ranges[1] - ranges[0]))) if len(ranges) > 1 else 1
-    return tuple(a[:, :, ::every] for a in (points, states, occupied, visible))
+
+    def some(cones):
+        points = _cones_points(cones, rays, ranges, spec.camera_height)
+        states, inside = voxels.state_and_inside(points.reshape(-1, 3))
+        states, inside = states.reshape(points.shape[:3]), inside.reshape(points.shape[:3])
+        occupied = states == OCCUPIED
+        blocked = np.cumsum(occupied, axis=2)
+        visible = ((blocked == 0) | ((blocked == 1) & occupied)) & inside
+        return tuple(a[:, :, ::every] for a in (points, states, occupied, visible))
+
+    parts = [some(poses[i : i + 32]) for i in range(0, len(poses), 32)]
+    return tuple(np.concatenate(a) for a in zip(*parts, strict=True))
 
 
 @dataclass(frozen=True)
@@ -172,10 +178,12 @@ def floor_seen(
     points, _, _, visible = _cone_samples(poses, voxels, rays, ranges, spec, settings)
     low = visible & (points[..., 2] < places.top)
     nx, ny = places.density.shape
-    cells = np.floor(points[..., :2] / voxels.resolution).astype(np.int64)
-    key = cells[..., 0] * ny + cells[..., 1]
-    view = np.broadcast_to(np.arange(len(poses))[:, None, None], key.shape)
-    pairs = np.unique(view[low] * (nx * ny) + key[low])
+    view = np.nonzero(low)[0]
+    cells = np.floor(points[low][:, :2] / voxels.resolution).astype(np.int64)
+    pairs = np.sort(view * (nx * ny) + (cells[:, 0] * ny + cells[:, 1]))
+    first = np.ones(len(pairs), bool)  # np.unique's answer, several times faster here
+    first[1:] = pairs[1:] != pairs[:-1]
+    pairs = pairs[first]
     view, cell = pairs // (nx * ny), pairs % (nx * ny)
     return FloorSeen(len(poses), view, cell, places.density.ravel()[cell])
 
