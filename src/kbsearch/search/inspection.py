@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from kbsearch.geometry import Pose, Pose2D
-from kbsearch.grid import cell_centre, distances, reachable_cells, to_cell, with_way_out
+from kbsearch.grid import distances, reachable_cells, to_cell, with_way_out
 from kbsearch.mapping import OCCUPIED, UNKNOWN, VoxelMap
 from kbsearch.robot import DEFAULT_ROBOT, RobotSpec
 from kbsearch.shapes import Shape, boxes_near, inside_boxes, posed_boxes
@@ -330,7 +330,7 @@ def inspection_points(
     faces, views = _seeable(rng, targets, reach, voxels, spec, occupied)
     picks = cells[rng.integers(len(cells), size=settings.candidates)]
     jitter = rng.uniform(-0.5, 0.5, size=picks.shape) * voxels.resolution
-    xy = np.array([cell_centre(c, voxels.resolution) for c in picks]) + jitter
+    xy = (picks + 0.5) * voxels.resolution + jitter  # the cells' centres, jittered
     yaws = rng.uniform(-np.pi, np.pi, size=len(xy))
     if faces:  # half the candidates look at a target face from in front of it
         aim = rng.random(len(xy)) < 0.5
