@@ -108,10 +108,10 @@ class VoxelMap:
         """Count each voxel that ``points`` (their x, y and z rows) fall in once (one count
         per voxel per frame)."""
         scale = 1.0 / self.resolution
-        x, y, z = ((p * scale).astype(np.int32) for p in points)
-        p = points  # by coordinate: a test along the short axis of (N, 3) is slow
+        px, py, pz = points  # by coordinate: a test along the short axis of (N, 3) is slow
+        x, y, z = ((p * scale).astype(np.int32) for p in (px, py, pz))
         nx, ny, nz = self.shape
-        inside = (p[0] >= 0) & (p[1] >= 0) & (p[2] >= 0) & (x < nx) & (y < ny) & (z < nz)
+        inside = (px >= 0) & (py >= 0) & (pz >= 0) & (x < nx) & (y < ny) & (z < nz)
         flat = ((x * ny + y) * nz + z)[inside]
         # Each voxel once: of the points in one voxel, the one whose number is written
         # last (no pass over the whole map, as a mask of it would take).
