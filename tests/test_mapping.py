@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from kbsearch.geometry import Pose2D, pose_from_2d
-from kbsearch.grid import dilate, reachable_cells
+from kbsearch.grid import dilate, line_free, lines_free, reachable_cells
 from kbsearch.kb import KnowledgeBase, queries
 from kbsearch.kb.belief import Belief
 from kbsearch.kb.callbacks import GeometryContext
@@ -345,3 +345,17 @@ def test_the_navigation_grid_is_kept_until_the_map_changes(world):
     voxels.mark_obstacle(3.0, 3.5)
     assert voxels.navigation_grid(0.22) is not grid
     assert not voxels.navigation_grid(0.22)[30, 35] and grid[30, 35]
+
+
+def test_lines_to_many_cells_at_once_are_the_lines_one_at_a_time():
+    """``lines_free`` takes the cells ``np.linspace`` gives each line, across and along
+    the axes and to the cell itself, so paths keep their shortcuts."""
+    rng = np.random.default_rng(2)
+    for _ in range(60):
+        nx, ny = rng.integers(5, 200, size=2)
+        grid = rng.random((nx, ny)) > rng.uniform(0.0, 0.3)
+        a = (int(rng.integers(nx)), int(rng.integers(ny)))
+        ends = np.column_stack([rng.integers(0, nx, 30), rng.integers(0, ny, 30)])
+        ends[:4, 0], ends[4:8, 1], ends[8] = a[0], a[1], a
+        expected = [line_free(grid, a, tuple(end)) for end in ends]
+        assert lines_free(grid, a, ends).tolist() == expected

@@ -63,6 +63,28 @@ def line_free(grid: np.ndarray, a, b) -> bool:
     return bool(grid[xs, ys].all())
 
 
+def lines_free(grid: np.ndarray, a, ends: np.ndarray) -> np.ndarray:
+    """(K,) :func:`line_free` from cell ``a`` to each of the (K, 2) cells ``ends``, at once:
+    the same cells on each line, as ``np.linspace`` places them (its arithmetic for one
+    coordinate: k times the step, plus the start, the last point the end itself)."""
+    a = np.asarray(a, np.int64)
+    ends = np.asarray(ends, np.int64).reshape(-1, 2)
+    n = np.abs(ends - a).max(axis=1) * 2 + 1
+    line = np.repeat(np.arange(len(ends)), n)
+    k = (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)).astype(np.float64)
+    last = np.cumsum(n) - 1
+    cells = []
+    for c in (0, 1):
+        delta = (ends[:, c] - a[c]).astype(np.float64)
+        div = np.maximum(n - 1, 1)
+        step = delta / div
+        at = np.where(step[line] == 0, float(a[c]), k * step[line] + float(a[c]))
+        at[last] = ends[:, c]
+        cells.append(np.rint(at).astype(int))
+    blocked = ~grid[cells[0], cells[1]]
+    return np.add.reduceat(blocked, np.cumsum(n) - n) == 0
+
+
 def with_way_out(grid: np.ndarray, start, passable: np.ndarray | None = None):
     """A copy of ``grid`` where the robot's cell ``start`` is free and, when it stands
     inside an obstacle's margin (it got there, so it fits), joined to the nearest free
@@ -169,10 +191,15 @@ def plan_path(
     cells = [s] if s == g else [s, g] if line_free(free, s, g) else _astar(free, s, g)
     kept = [cells[0]]
     i = 0
-    while i < len(cells) - 1:
-        j = len(cells) - 1
-        while j > i + 1 and not line_free(free, cells[i], cells[j]):
-            j -= 1
+    while i < len(cells) - 1:  # to the farthest cell the line reaches, else the next
+        j, top = i + 1, len(cells) - 1
+        while top > i + 1:
+            low = max(i + 2, top - 31)  # lines to 32 cells at a time, the farthest first
+            free_to = np.flatnonzero(lines_free(free, cells[i], cells[low : top + 1]))
+            if len(free_to):
+                j = low + int(free_to[-1])
+                break
+            top = low - 1
         kept.append(cells[j])
         i = j
     path = [Pose2D(*cell_centre(c, resolution), 0.0) for c in kept[1:]]
