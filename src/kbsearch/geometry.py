@@ -43,6 +43,13 @@ class RigidFit(NamedTuple):
     residual: float  # root-mean-square distance (m) after the fit
 
 
+def ramps(counts: np.ndarray) -> np.ndarray:
+    """0, 1, ..., counts[0] - 1, 0, 1, ..., counts[1] - 1, ...: the step of each sample
+    along its run, for runs of ``counts`` samples laid end to end."""
+    counts = np.asarray(counts)
+    return np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
+
+
 def pose_from_2d(pose: Pose2D, z: float = 0.0) -> Pose:
     """Return the 6D pose of a frame at ``pose`` on the floor, rotated by yaw about z."""
     half = pose.yaw / 2.0

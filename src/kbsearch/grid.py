@@ -14,7 +14,7 @@ import numpy as np
 from scipy import ndimage, sparse
 from scipy.sparse import csgraph
 
-from kbsearch.geometry import Pose2D
+from kbsearch.geometry import Pose2D, ramps
 
 GRID_STEPS = [
     (1, 0, 1.0),
@@ -71,18 +71,16 @@ def lines_free(grid: np.ndarray, a, ends: np.ndarray) -> np.ndarray:
     ends = np.asarray(ends, np.int64).reshape(-1, 2)
     n = np.abs(ends - a).max(axis=1) * 2 + 1
     line = np.repeat(np.arange(len(ends)), n)
-    k = (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)).astype(np.float64)
-    last = np.cumsum(n) - 1
+    k = ramps(n).astype(np.float64)
+    first = np.cumsum(n) - n
     cells = []
     for c in (0, 1):
-        delta = (ends[:, c] - a[c]).astype(np.float64)
-        div = np.maximum(n - 1, 1)
-        step = delta / div
+        step = (ends[:, c] - a[c]).astype(np.float64) / np.maximum(n - 1, 1)
         at = np.where(step[line] == 0, float(a[c]), k * step[line] + float(a[c]))
-        at[last] = ends[:, c]
+        at[first + n - 1] = ends[:, c]
         cells.append(np.rint(at).astype(int))
     blocked = ~grid[cells[0], cells[1]]
-    return np.add.reduceat(blocked, np.cumsum(n) - n) == 0
+    return np.add.reduceat(blocked, first) == 0
 
 
 def with_way_out(grid: np.ndarray, start, passable: np.ndarray | None = None):

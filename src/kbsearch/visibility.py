@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kbsearch.geometry import Pose, Pose2D, quaternion_to_matrix
+from kbsearch.geometry import Pose, Pose2D, quaternion_to_matrix, ramps
 from kbsearch.robot import Intrinsics, RobotSpec
 from kbsearch.shapes import Shape, boxes_near, inside_boxes, posed_boxes
 
@@ -281,7 +281,7 @@ def clear_views(
     if not counts.any():
         return clear
     pair = np.repeat(np.arange(len(span)), counts)
-    step = np.arange(len(pair)) - np.repeat(np.cumsum(counts) - counts, counts)
+    step = ramps(counts)
     t = step * (1.0 / np.maximum(counts[pair] - 1, 1))  # np.linspace(0, 1, n) of each ray
     t[np.cumsum(counts)[counts > 0] - 1] = 1.0
     samples = eyes[pair // len(targets)] + t[:, None] * span[pair]

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kbsearch.geometry import Pose2D
+from kbsearch.geometry import Pose2D, ramps
 from kbsearch.grid import dilate
 from kbsearch.robot import RGBDFrame
 
@@ -98,7 +98,7 @@ class VoxelMap:
             for counts, counted in ((self.passes, hit), (self.blind, ~(hit | near | near_column))):
                 rays_counted = np.flatnonzero(counted)
                 ray = np.repeat(rays_counted, steps[rays_counted])
-                step = _ranges(steps[rays_counted])
+                step = ramps(steps[rays_counted])
                 at = t[step]
                 self._add(counts, [span[c][ray] * at + start[c] for c in range(3)])
         self._add(self.hits, ends[hit].T)
@@ -358,9 +358,3 @@ def _steps_before(travel: np.ndarray, t: np.ndarray, resolution: float) -> np.nd
         if not (back.any() or on.any()):
             return guess
         guess = guess - back + (on & ~back)
-
-
-def _ranges(counts: np.ndarray) -> np.ndarray:
-    """0, 1, ..., counts[0] - 1, 0, 1, ..., counts[1] - 1, ...: the steps of each ray."""
-    total = int(counts.sum())
-    return np.arange(total) - np.repeat(np.cumsum(counts) - counts, counts)
