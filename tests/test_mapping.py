@@ -359,3 +359,76 @@ def test_lines_to_many_cells_at_once_are_the_lines_one_at_a_time():
         ends[:4, 0], ends[4:8, 1], ends[8] = a[0], a[1], a
         expected = [line_free(grid, a, tuple(end)) for end in ends]
         assert lines_free(grid, a, ends).tolist() == expected
+
+
+def test_a_mask_grown_row_by_row_is_the_dilation_by_the_whole_disc():
+    from scipy import ndimage
+
+    rng = np.random.default_rng(4)
+    for _ in range(400):
+        mask = rng.random(rng.integers(1, 40, size=2)) < rng.uniform(0.0, 0.2)
+        radius = float(rng.choice([0.0, 0.5, 1.0, 2.2, 2.5, 3.0, rng.uniform(0, 8)]))
+        r = int(np.ceil(radius))
+        dx, dy = np.mgrid[-r : r + 1, -r : r + 1]
+        disc = dx * dx + dy * dy <= radius * radius + 1e-9
+        assert (dilate(mask, radius) == ndimage.binary_dilation(mask, structure=disc)).all()
+
+
+def test_the_obstacles_are_the_columns_of_occupied_voxels_with_or_without_the_felt():
+    rng = np.random.default_rng(5)
+    voxels = VoxelMap((3.0, 2.0))
+    for counts in (voxels.hits, voxels.passes, voxels.blind):
+        counts[:] = rng.integers(0, 4, counts.shape) * (rng.random(counts.shape) < 0.3)
+    voxels.felt[:] = rng.random(voxels.shape) < 0.01
+    seen = (voxels.hits > 0) & (3 * voxels.hits >= voxels.passes + voxels.blind)
+    for height, floor in ((0.45, 0.05), (0.3, 0.0), (1.2, 0.2)):
+        layers = slice(max(1, int(np.ceil(floor / 0.1))), int(np.ceil(height / 0.1)))
+        felt = (voxels.states() == OCCUPIED)[:, :, layers].any(axis=2)
+        assert (voxels.obstacles(height, floor) == felt).all()
+        assert (voxels.obstacles(height, floor, felt=False) == seen[:, :, layers].any(axis=2)).all()
+
+
+def _plain_astar(grid, start, goal):
+    """A* as it was written before its moves were tabled: the reference for the paths."""
+    import heapq
+
+    from kbsearch.grid import GRID_STEPS
+
+    nx, ny = grid.shape
+    cost, came = {start: 0.0}, {}
+    frontier = [(0.0, 0.0, (start[0] + 1) * (ny + 2) + start[1] + 1, start)]
+    while frontier:
+        _, g, _, cell = heapq.heappop(frontier)
+        if cell == goal:
+            out = [cell]
+            while out[-1] != start:
+                out.append(came[out[-1]])
+            return out[::-1]
+        if g > cost[cell]:
+            continue
+        for dx, dy, step in GRID_STEPS:
+            nxt = (cell[0] + dx, cell[1] + dy)
+            if not (0 <= nxt[0] < nx and 0 <= nxt[1] < ny and grid[nxt]):
+                continue
+            if dx and dy and not (grid[nxt[0], cell[1]] and grid[cell[0], nxt[1]]):
+                continue
+            new = g + step
+            if new < cost.get(nxt, np.inf):
+                cost[nxt], came[nxt] = new, cell
+                h = float(np.hypot(goal[0] - nxt[0], goal[1] - nxt[1]))
+                heapq.heappush(frontier, (new + h, new, (nxt[0] + 1) * (ny + 2) + nxt[1] + 1, nxt))
+    return None
+
+
+def test_a_star_finds_the_cells_a_plain_a_star_finds_ties_and_all():
+    """The same cells, not only a path as short: a round's paths, and so the missions,
+    depend on which of the shortest ways A* takes."""
+    from kbsearch.grid import _astar
+
+    rng = np.random.default_rng(6)
+    for _ in range(150):
+        nx, ny = (int(n) for n in rng.integers(2, 50, size=2))
+        grid = rng.random((nx, ny)) > rng.uniform(0.0, 0.45)
+        start, goal = ((int(rng.integers(nx)), int(rng.integers(ny))) for _ in range(2))
+        grid[start] = grid[goal] = True
+        assert _astar(grid, start, goal) == _plain_astar(grid, start, goal)

@@ -7,6 +7,7 @@ searches: navigation, inspection points, the oracle and the scenario
 generator all use these.
 """
 
+import functools
 import heapq
 import itertools
 
@@ -231,19 +232,22 @@ def path_length(start: Pose2D, path: list[Pose2D]) -> float:
 def _astar(grid: np.ndarray, start, goal):
     """The cells of a shortest 8-connected path from ``start`` to ``goal`` (no corner cut),
     or None: A* with the straight-line distance, ties broken by the path length so far and
-    then by the cell. Cells are flat indices into the grid with a border of blocked
-    cells, whose order is the cells' own, so the search runs in plain Python lists."""
+    then by the cell.
+
+    Cells are flat indices into the grid with a border of blocked cells, whose order is
+    the cells' own, so the search runs in plain Python lists. Rows are
+    ``2 (ny + 2) - 1`` cells long, so that a cell's straight line to the goal is in the
+    table of :func:`_straight_lines` at the cell's index plus one shift for the goal.
+    """
     nx, ny = grid.shape
-    width = ny + 2
-    free = np.zeros((nx + 2, width), bool)
-    free[1:-1, 1:-1] = grid
-    passable = free.ravel().tolist()
-    xs, ys = np.divmod(np.arange(free.size), width)
-    h = np.hypot(goal[0] + 1 - xs, goal[1] + 1 - ys).tolist()
-    steps = [(dx * width + dy, dx * width, dy, step) for dx, dy, step in GRID_STEPS]
-    first, last = (start[0] + 1) * width + start[1] + 1, (goal[0] + 1) * width + goal[1] + 1
-    cost = [np.inf] * free.size
-    came = [-1] * free.size
+    width = 2 * (ny + 2) - 1
+    moves, open_moves = _moves(width), _open_moves(grid, width)
+    lines = _straight_lines(nx + 2, ny + 2)
+    gx, gy = goal[0] + 1, goal[1] + 1
+    shift = (nx + 1 - gx) * width + (ny + 1 - gy)  # from a cell to its line in ``lines``
+    first, last = (start[0] + 1) * width + start[1] + 1, gx * width + gy
+    cost = [np.inf] * len(open_moves)
+    came = [-1] * len(open_moves)
     cost[first] = 0.0
     frontier = [(0.0, 0.0, first)]
     push, pop = heapq.heappush, heapq.heappop
@@ -256,18 +260,57 @@ def _astar(grid: np.ndarray, start, goal):
             return [(k // width - 1, k % width - 1) for k in reversed(out)]
         if g > cost[cell]:
             continue
-        for offset, across, along, step in steps:
+        for offset, step in moves[open_moves[cell]]:
             nxt = cell + offset
-            if not passable[nxt]:
-                continue
-            if across and along and not (passable[cell + across] and passable[cell + along]):
-                continue
             new = g + step
             if new < cost[nxt]:
                 cost[nxt] = new
                 came[nxt] = cell
-                push(frontier, (new + h[nxt], new, nxt))
+                push(frontier, (new + lines[nxt + shift], new, nxt))
     return None
+
+
+@functools.cache
+def _moves(width: int) -> list[tuple[tuple[int, float], ...]]:
+    """For each set of open moves from a cell (a bit for each of ``GRID_STEPS``), its
+    moves (flat offset, length) in ``GRID_STEPS``' order, in rows ``width`` long."""
+    steps = [(dx * width + dy, step) for dx, dy, step in GRID_STEPS]
+    return [
+        tuple(s for bit, s in enumerate(steps) if bits >> bit & 1)
+        for bits in range(1 << len(steps))
+    ]
+
+
+_OPEN_MOVES: dict[tuple, list[int]] = {}  # of the last grids searched (a round's paths share one)
+
+
+def _open_moves(grid: np.ndarray, width: int) -> list[int]:
+    """Each cell's open moves (see :func:`_moves`), in rows ``width`` long with a border:
+    a diagonal move needs the two cells beside it open too."""
+    key = (grid.shape, np.asarray(grid, bool).tobytes())
+    if key not in _OPEN_MOVES:
+        free = np.zeros((grid.shape[0] + 2, width), bool)
+        free[1:-1, 1 : grid.shape[1] + 1] = grid
+        flat = free.ravel()
+        inner = slice(width + 1, flat.size - width - 1)  # the cells with eight neighbours
+        bits = np.zeros(flat.size, np.int32)
+        for bit, (dx, dy, _) in enumerate(GRID_STEPS):
+            to = np.roll(flat, -(dx * width + dy))[inner]
+            if dx and dy:
+                to = to & np.roll(flat, -dx * width)[inner] & np.roll(flat, -dy)[inner]
+            bits[inner] |= to.astype(np.int32) << bit
+        while len(_OPEN_MOVES) >= 4:
+            del _OPEN_MOVES[next(iter(_OPEN_MOVES))]
+        _OPEN_MOVES[key] = bits.tolist()
+    return _OPEN_MOVES[key]
+
+
+@functools.lru_cache(maxsize=4)
+def _straight_lines(nx: int, ny: int) -> list[float]:
+    """The length of every offset (dx, dy) between two cells of an nx by ny grid, flat in
+    rows ``2 ny - 1`` long: offset (dx, dy) at ``(dx + nx - 1) (2 ny - 1) + dy + ny - 1``."""
+    dx, dy = np.mgrid[1 - nx : nx, 1 - ny : ny]
+    return np.hypot(dx, dy).ravel().tolist()
 
 
 def distances(free: np.ndarray, start) -> np.ndarray:
@@ -318,8 +361,20 @@ def closed_in(walls: np.ndarray, seen: np.ndarray) -> np.ndarray:
 
 
 def dilate(mask: np.ndarray, radius_cells: float) -> np.ndarray:
-    """Grow a 2D mask by a disc of ``radius_cells``."""
+    """Grow a 2D mask by a disc of ``radius_cells``: row by row of the disc, the mask grown
+    along y by the row's half-width, shifted along x by the row's offset, or-ed (ndimage's
+    dilation by the whole disc takes two to three times as long)."""
+    mask = np.asarray(mask, bool)
+    nx = mask.shape[0]
     r = int(np.ceil(radius_cells))
-    dx, dy = np.mgrid[-r : r + 1, -r : r + 1]
-    disc = dx * dx + dy * dy <= radius_cells * radius_cells + 1e-9
-    return ndimage.binary_dilation(mask, structure=disc)
+    limit = radius_cells * radius_cells + 1e-9
+    grown = np.zeros_like(mask)
+    along = {0: mask}  # the mask grown along y, by half-width
+    for dx in range(-r, r + 1):
+        half = max((dy for dy in range(r + 1) if dx * dx + dy * dy <= limit), default=-1)
+        if half < 0 or abs(dx) >= nx:
+            continue
+        if half not in along:
+            along[half] = ndimage.maximum_filter1d(mask, 2 * half + 1, axis=1, mode="constant")
+        grown[max(0, -dx) : nx - max(0, dx)] |= along[half][max(0, dx) : nx + min(0, dx)]
+    return grown

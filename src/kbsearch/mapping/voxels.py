@@ -193,9 +193,7 @@ class VoxelMap:
 
     def _seen_occupied(self) -> np.ndarray:
         """What the camera's rays found occupied, without what the bumper felt."""
-        return self._kept(
-            "seen occupied", lambda: (self.hits > 0) & (3 * self.hits >= self.passes + self.blind)
-        )
+        return self._kept("seen occupied", lambda: _held(self.hits, self.passes, self.blind))
 
     def counts(self) -> MapCounts:
         s = self.states()
@@ -329,19 +327,34 @@ class VoxelMap:
         """(nx, ny) bool: columns with an occupied voxel between ``floor`` and
         ``robot_height``, where the robot's body cannot be (without ``felt``, as the
         camera found them)."""
-        occupied = self.states() == OCCUPIED if felt else self._seen_occupied()
-        return self._columns(occupied, robot_height, floor)
+        layers = self._layers(robot_height, floor)
+
+        def read():
+            occupied = _held(*(a[:, :, layers] for a in (self.hits, self.passes, self.blind)))
+            if felt:
+                occupied |= self.felt[:, :, layers]
+            return occupied.any(axis=2)
+
+        return self._kept(f"obstacles {robot_height!r} {floor!r} {felt}", read)
+
+    def _layers(self, robot_height: float, floor: float) -> slice:
+        """The voxel layers between ``floor`` and ``robot_height``."""
+        lo = max(1, int(np.ceil(floor / self.resolution)))  # the floor itself lands in layer 0
+        return slice(lo, int(np.ceil(robot_height / self.resolution)))
 
     def _columns(self, voxels: np.ndarray, robot_height: float, floor: float) -> np.ndarray:
         """(nx, ny) bool: columns with one of ``voxels`` between ``floor`` and
         ``robot_height``."""
-        lo = max(1, int(np.ceil(floor / self.resolution)))  # the floor itself lands in layer 0
-        hi = int(np.ceil(robot_height / self.resolution))
-        return voxels[:, :, lo:hi].any(axis=2)
+        return voxels[:, :, self._layers(robot_height, floor)].any(axis=2)
 
     def known_floor(self) -> np.ndarray:
         """(nx, ny) bool: columns whose lowest voxel layer above the floor has been seen."""
         return (self.passes[:, :, 1] > 0) | (self.blind[:, :, 1] > 0)
+
+
+def _held(hits: np.ndarray, passes: np.ndarray, blind: np.ndarray) -> np.ndarray:
+    """Where the rays' counts hold a voxel occupied (hit, and ``3 hits >= passes + blind``)."""
+    return (hits > 0) & (3 * hits >= passes + blind)
 
 
 def _steps_before(travel: np.ndarray, t: np.ndarray, resolution: float) -> np.ndarray:
