@@ -84,3 +84,29 @@ def test_only_the_green_cube_looks_the_same_turned_half_round(kb):
         for name in ("GreenCube", "TargetBox", "TwinBlueFront", "LongCrate")
     }
     assert turns == {"GreenCube": [3.142], "TargetBox": [], "TwinBlueFront": [], "LongCrate": []}
+
+
+def test_points_in_posed_boxes_are_those_every_box_tests_at_once():
+    """``inside_boxes`` tests each box on the points within its reach only; the answer
+    is that of testing every point in every box, on the boxes' sides too."""
+    from kbsearch.geometry import quaternion_to_matrix
+    from kbsearch.shapes import inside_boxes
+
+    rng = np.random.default_rng(7)
+    for _ in range(100):
+        k = int(rng.integers(1, 30))
+        lo, hi = -rng.uniform(0.05, 0.6, (k, 3)), rng.uniform(0.05, 0.6, (k, 3))
+        yaws = rng.uniform(-np.pi, np.pi, k)
+        rotation = np.array(
+            [quaternion_to_matrix([np.cos(a / 2), 0, 0, np.sin(a / 2)]) for a in yaws]
+        )
+        position = np.column_stack([rng.uniform(0, 5, (k, 2)), rng.uniform(0, 0.5, k)])
+        cells = np.argwhere(rng.random((50, 40)) < 0.5)
+        points = np.column_stack([(cells + 0.5) * 0.1, np.full(len(cells), 0.15)])
+        sides = position + np.einsum(
+            "kde,ke->kd", rotation, np.column_stack([lo[:, 0], hi[:, 1], lo[:, 2]])
+        )
+        points = np.vstack([points, sides])
+        local = np.einsum("knd,kde->kne", points[None] - position[:, None], rotation)
+        every = ((local >= lo[:, None]) & (local <= hi[:, None])).all(axis=2).any(axis=0)
+        assert (inside_boxes(points, (lo, hi, rotation, position)) == every).all()

@@ -104,15 +104,33 @@ def boxes_near(boxes, centre: np.ndarray, reach: float) -> tuple:
     if not boxes:
         return ()
     lo, hi, rotation, position = boxes
-    radius = np.linalg.norm(np.maximum(np.abs(lo), np.abs(hi)), axis=1)
-    near = np.linalg.norm(position - centre, axis=1) <= reach + radius + 1e-6
+    near = np.linalg.norm(position - centre, axis=1) <= reach + _radii(lo, hi) + 1e-6
     return (lo[near], hi[near], rotation[near], position[near]) if near.any() else ()
 
 
+def _radii(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """(K,) how far a point of each box can lie from its frame's origin."""
+    return np.linalg.norm(np.maximum(np.abs(lo), np.abs(hi)), axis=1)
+
+
 def inside_boxes(points: np.ndarray, boxes) -> np.ndarray:
-    """(N,) whether each (N, 3) point lies in one of the :func:`posed_boxes`."""
-    if not boxes:
-        return np.zeros(len(points), bool)
+    """(N,) whether each (N, 3) point lies in one of the :func:`posed_boxes`. Each box
+    tests only the points within its radius along x and y (found by a search over the
+    points sorted by x), in the same arithmetic as all of them at once."""
+    inside = np.zeros(len(points), bool)
+    if not boxes or not len(points):
+        return inside
     lo, hi, rotation, position = boxes
-    local = np.einsum("knd,kde->kne", points[None] - position[:, None], rotation)
-    return ((local >= lo[:, None]) & (local <= hi[:, None])).all(axis=2).any(axis=0)
+    reach = _radii(lo, hi) + 1e-6
+    order = np.argsort(points[:, 0], kind="stable")
+    xs = points[order, 0]
+    starts = np.searchsorted(xs, position[:, 0] - reach, side="left")
+    ends = np.searchsorted(xs, position[:, 0] + reach, side="right")
+    for k in range(len(lo)):
+        near = order[starts[k] : ends[k]]
+        near = near[np.abs(points[near, 1] - position[k, 1]) <= reach[k]]
+        if len(near):
+            offsets = (points[near] - position[k])[None]
+            local = np.einsum("knd,kde->kne", offsets, rotation[k : k + 1])[0]
+            inside[near] |= ((local >= lo[k]) & (local <= hi[k])).all(axis=1)
+    return inside

@@ -394,13 +394,18 @@ class MissionContext:
 
     def _closed_ahead(self, pieces: list[Pose2D], open_then: np.ndarray) -> bool:
         """Whether the map now closes a cell on the way through ``pieces`` (from the one
-        reached) that was open in ``open_then``."""
-        now = self.voxels.navigation_grid(self.spec.radius + NAVIGATION_MARGIN_M)
-        closed = open_then & ~now
-        if not closed.any():
-            return False
-        cells = [to_cell(p.x, p.y, self.voxels.resolution) for p in pieces]
-        return any(not line_free(~closed, a, b) for a, b in itertools.pairwise(cells))
+        reached) that was open in ``open_then``. Its time is planning's: the robot checks
+        its way as it drives."""
+        start = time.perf_counter()
+        try:
+            now = self.voxels.navigation_grid(self.spec.radius + NAVIGATION_MARGIN_M)
+            closed = open_then & ~now
+            if not closed.any():
+                return False
+            cells = [to_cell(p.x, p.y, self.voxels.resolution) for p in pieces]
+            return any(not line_free(~closed, a, b) for a, b in itertools.pairwise(cells))
+        finally:
+            self.record.planning_s += time.perf_counter() - start
 
     def glance(self) -> None:
         """Take a frame from the camera's stream while moving: map it and, when
