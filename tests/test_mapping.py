@@ -432,3 +432,24 @@ def test_a_star_finds_the_cells_a_plain_a_star_finds_ties_and_all():
         start, goal = ((int(rng.integers(nx)), int(rng.integers(ny))) for _ in range(2))
         grid[start] = grid[goal] = True
         assert _astar(grid, start, goal) == _plain_astar(grid, start, goal)
+
+
+def test_a_part_of_the_navigation_grid_is_that_part_of_the_whole_grid():
+    """Made from the map around it, the grown cells at its edges included, and at the
+    map's own edges, with what the robot crossed and what its bumper felt."""
+    rng = np.random.default_rng(8)
+    voxels = VoxelMap((4.0, 3.0))
+    for counts in (voxels.hits, voxels.passes, voxels.blind):
+        counts[:] = rng.integers(0, 4, counts.shape) * (rng.random(counts.shape) < 0.05)
+    voxels.felt[:] = rng.random(voxels.shape) < 0.002
+    voxels.travelled[:] = rng.random(voxels.shape[:2]) < 0.2
+    for radius in (0.18, 0.2, 0.22, 0.35):
+        whole = voxels.navigation_grid(radius)
+        for _ in range(40):
+            x0, y0 = (int(rng.integers(n)) for n in whole.shape)
+            x1, y1 = (
+                int(rng.integers(x0, whole.shape[0])) + 1,
+                int(rng.integers(y0, whole.shape[1])) + 1,
+            )
+            part = voxels.navigation_grid(radius, cells=((x0, x1), (y0, y1)))
+            assert (part == whole[x0:x1, y0:y1]).all()

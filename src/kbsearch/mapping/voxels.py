@@ -289,6 +289,7 @@ class VoxelMap:
         floor: float = 0.05,
         travelled: bool = True,
         felt: bool = True,
+        cells: tuple[tuple[int, int], tuple[int, int]] | None = None,
     ) -> np.ndarray:
         """(nx, ny) bool: True where the robot's centre may go (without ``felt``, as if
         the bumper had felt nothing).
@@ -301,23 +302,37 @@ class VoxelMap:
         a grid of 10 cm cells (search18 seed 0 shut the robot out of the target's room),
         except near what the bumper felt (a bump on a strip crossed would wedge it).
         Read-only, kept until the map changes (a round asks for it several times).
-        """
-        key = f"navigation {robot_radius!r} {robot_height!r} {floor!r} {travelled} {felt}"
-        return self._kept(
-            key, lambda: self._navigation(robot_radius, robot_height, floor, travelled, felt)
-        )
 
-    def _navigation(self, robot_radius, robot_height, floor, travelled, felt) -> np.ndarray:
-        free = ~dilate(self.obstacles(robot_height, floor, felt), robot_radius / self.resolution)
-        x = (np.arange(free.shape[0]) + 0.5) * self.resolution
-        y = (np.arange(free.shape[1]) + 0.5) * self.resolution
+        Given ``cells``, ``((x0, x1), (y0, y1))``, only the grid's ``[x0:x1, y0:y1]``,
+        made from the map around it and not kept: a check of a few cells need not make
+        the whole grid.
+        """
+        args = (robot_radius, robot_height, floor, travelled, felt)
+        if cells is not None:
+            return self._navigation(*args, cells)
+        key = f"navigation {robot_radius!r} {robot_height!r} {floor!r} {travelled} {felt}"
+        whole = ((0, self.shape[0]), (0, self.shape[1]))
+        return self._kept(key, lambda: self._navigation(*args, whole))
+
+    def _navigation(self, robot_radius, robot_height, floor, travelled, felt, cells):
+        (x0, x1), (y0, y1) = cells
+        grow = robot_radius / self.resolution
+        reach = int(np.ceil(grow))  # the columns the grown cells reach from those cells
+        ax, ay = max(0, x0 - reach), max(0, y0 - reach)
+        around = np.s_[ax : min(self.shape[0], x1 + reach), ay : min(self.shape[1], y1 + reach)]
+        own = np.s_[x0 - ax : x1 - ax, y0 - ay : y1 - ay]
+        layers = self._layers(robot_height, floor)
+        blocked = self._obstacles(around, layers, felt)
+        free = ~dilate(blocked, grow)[own]
+        x = (np.arange(x0, x1) + 0.5) * self.resolution
+        y = (np.arange(y0, y1) + 0.5) * self.resolution
         free[(x < robot_radius) | (x > self.aoi[0] - robot_radius), :] = False
         free[:, (y < robot_radius) | (y > self.aoi[1] - robot_radius)] = False
         if travelled:
-            crossed = self.travelled
+            crossed = self.travelled[x0:x1, y0:y1]
             if felt:  # unless the bumper has felt something there since
-                bumped = self._columns(self.felt, robot_height, floor)
-                crossed = crossed & ~dilate(bumped, robot_radius / self.resolution)
+                bumped = self.felt[around][:, :, layers].any(axis=2)
+                crossed = crossed & ~dilate(bumped, grow)[own]
             free |= crossed
         return free
 
@@ -328,24 +343,22 @@ class VoxelMap:
         ``robot_height``, where the robot's body cannot be (without ``felt``, as the
         camera found them)."""
         layers = self._layers(robot_height, floor)
+        return self._kept(
+            f"obstacles {robot_height!r} {floor!r} {felt}",
+            lambda: self._obstacles(np.s_[:, :], layers, felt),
+        )
 
-        def read():
-            occupied = _held(*(a[:, :, layers] for a in (self.hits, self.passes, self.blind)))
-            if felt:
-                occupied |= self.felt[:, :, layers]
-            return occupied.any(axis=2)
-
-        return self._kept(f"obstacles {robot_height!r} {floor!r} {felt}", read)
+    def _obstacles(self, columns, layers: slice, felt: bool) -> np.ndarray:
+        """The obstacles of :meth:`obstacles` in the map's ``columns`` (a 2D slice)."""
+        occupied = _held(*(a[columns][:, :, layers] for a in (self.hits, self.passes, self.blind)))
+        if felt:
+            occupied |= self.felt[columns][:, :, layers]
+        return occupied.any(axis=2)
 
     def _layers(self, robot_height: float, floor: float) -> slice:
         """The voxel layers between ``floor`` and ``robot_height``."""
         lo = max(1, int(np.ceil(floor / self.resolution)))  # the floor itself lands in layer 0
         return slice(lo, int(np.ceil(robot_height / self.resolution)))
-
-    def _columns(self, voxels: np.ndarray, robot_height: float, floor: float) -> np.ndarray:
-        """(nx, ny) bool: columns with one of ``voxels`` between ``floor`` and
-        ``robot_height``."""
-        return voxels[:, :, self._layers(robot_height, floor)].any(axis=2)
 
     def known_floor(self) -> np.ndarray:
         """(nx, ny) bool: columns whose lowest voxel layer above the floor has been seen."""

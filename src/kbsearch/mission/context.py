@@ -398,11 +398,15 @@ class MissionContext:
         its way as it drives."""
         start = time.perf_counter()
         try:
-            now = self.voxels.navigation_grid(self.spec.radius + NAVIGATION_MARGIN_M)
-            closed = open_then & ~now
+            cells = [to_cell(p.x, p.y, self.voxels.resolution) for p in pieces]
+            (x0, y0), (x1, y1) = np.min(cells, axis=0), np.max(cells, axis=0) + 1
+            # the grid only where the lines between the pieces go
+            box = ((int(x0), int(x1)), (int(y0), int(y1)))
+            now = self.voxels.navigation_grid(self.spec.radius + NAVIGATION_MARGIN_M, cells=box)
+            closed = np.zeros_like(open_then)
+            closed[x0:x1, y0:y1] = open_then[x0:x1, y0:y1] & ~now
             if not closed.any():
                 return False
-            cells = [to_cell(p.x, p.y, self.voxels.resolution) for p in pieces]
             return any(not line_free(~closed, a, b) for a, b in itertools.pairwise(cells))
         finally:
             self.record.planning_s += time.perf_counter() - start
