@@ -399,8 +399,9 @@ class MissionContext:
         start = time.perf_counter()
         try:
             cells = [to_cell(p.x, p.y, self.voxels.resolution) for p in pieces]
-            (x0, y0), (x1, y1) = np.min(cells, axis=0), np.max(cells, axis=0) + 1
             # the grid only where the lines between the pieces go
+            x0, y0 = np.maximum(np.min(cells, axis=0), 0)
+            x1, y1 = np.minimum(np.max(cells, axis=0) + 1, open_then.shape)
             box = ((int(x0), int(x1)), (int(y0), int(y1)))
             now = self.voxels.navigation_grid(self.spec.radius + NAVIGATION_MARGIN_M, cells=box)
             closed = np.zeros_like(open_then)
