@@ -383,13 +383,14 @@ def test_the_obstacles_are_the_columns_of_occupied_voxels_with_or_without_the_fe
     seen = (voxels.hits > 0) & (3 * voxels.hits >= voxels.passes + voxels.blind)
     for height, floor in ((0.45, 0.05), (0.3, 0.0), (1.2, 0.2)):
         layers = slice(max(1, int(np.ceil(floor / 0.1))), int(np.ceil(height / 0.1)))
-        felt = (voxels.states() == OCCUPIED)[:, :, layers].any(axis=2)
-        assert (voxels.obstacles(height, floor) == felt).all()
+        with_felt = (voxels.states() == OCCUPIED)[:, :, layers].any(axis=2)
+        assert (voxels.obstacles(height, floor) == with_felt).all()
         assert (voxels.obstacles(height, floor, felt=False) == seen[:, :, layers].any(axis=2)).all()
 
 
 def _plain_astar(grid, start, goal):
-    """A* as it was written before its moves were tabled: the reference for the paths."""
+    """A* written plainly (tuples of cells, a dict of costs), its ties broken in the same
+    order: the length so far, then the cell. The reference for the cells of a path."""
     import heapq
 
     from kbsearch.grid import GRID_STEPS
