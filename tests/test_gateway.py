@@ -154,3 +154,13 @@ def test_the_store_changes_only_as_goals_run(kb):
         "thread_property(T, alias('__rdf_GC')), thread_property(T, status(running))"
     )
     assert kb.tell("rdf_statistics(gc(N, _, _, _))")["N"] > before
+
+
+def test_the_stopped_collector_ends_without_a_word(kb):
+    """The collector, stopped at start, can detach itself as it ends, and Prolog then warns
+    that it died: a warning that broke the one-line error of a refused shape library. The
+    message names the thread's goal, so the hook must too."""
+    assert kb.holds(
+        "user:message_hook(abnormal_thread_completion(rdf_gc_loop, exception('$aborted')), "
+        "warning, [])"
+    )

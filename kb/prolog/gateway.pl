@@ -29,9 +29,10 @@ module writes it (281 ms against 52 ms for a list of 1,000 regions).
 %   does the store's collector when gateway_keep_store_still/0 stops it.
 user:message_hook(abnormal_thread_completion(_, exception(_)), warning, _) :-
     stopping.
-user:message_hook(abnormal_thread_completion('__rdf_GC', exception('$aborted')),
-                  warning, _) :-
-    collector_stopped.
+%   The message names the thread's goal (rdf_gc_loop), not its alias.
+user:message_hook(abnormal_thread_completion(Goal, exception('$aborted')), warning, _) :-
+    collector_stopped,
+    strip_module(Goal, _, rdf_gc_loop).
 
 %!  gateway_call(:Goal, -Error) is nondet.
 %
