@@ -1,5 +1,6 @@
 """The Python gateway: typed asks and tells, callbacks, errors and the thread lock."""
 
+import json
 import threading
 import time
 
@@ -164,3 +165,13 @@ def test_the_stopped_collector_ends_without_a_word(kb):
         "user:message_hook(abnormal_thread_completion(rdf_gc_loop, exception('$aborted')), "
         "warning, [])"
     )
+
+
+def test_json_text_gives_the_callbacks_every_float_back_exactly(kb):
+    """The callbacks read long lists as JSON text (``json_text/2``), not a node at a time:
+    each float must come back as the one Prolog held."""
+    rng = np.random.default_rng(3)
+    values = [*rng.normal(0, 10, 200), *rng.random(50) * 1e-9, 0.1, 1 / 3, 2.0, -0.0]
+    rows = [["http://kbsearch.org/test#o1", "it's", list(values), [1, 0]]]
+    text = kb.tell("kb_gateway:json_text(%p, J)", rows)["J"]
+    assert json.loads(text) == rows

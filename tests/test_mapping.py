@@ -336,6 +336,15 @@ def test_the_map_read_at_points_gives_their_states_and_whether_they_lie_inside()
     assert (states == voxels.state_at(points)).all() and (inside == voxels.contains(points)).all()
 
 
+def test_voxel_centres_are_the_centres_of_the_masks_voxels_in_the_maps_order():
+    voxels = VoxelMap((3.0, 2.0))
+    rng = np.random.default_rng(4)
+    for share in (0.0, 0.001, 0.3, 1.0):
+        mask = rng.random(voxels.shape) < share
+        expected = (np.argwhere(mask) + 0.5) * voxels.resolution
+        assert np.array_equal(voxels.voxel_centres(mask), expected)
+
+
 def test_the_navigation_grid_is_kept_until_the_map_changes(world):
     voxels = VoxelMap(world.scenario.aoi)
     voxels.integrate(world.capture())

@@ -23,6 +23,7 @@ after the query.
 
 :- use_module(library(error), [must_be/2]).
 :- use_module(library(apply), [maplist/3]).
+:- use_module(gateway, [json_text/2]).
 
 :- multifile prolog:message//1.
 
@@ -47,7 +48,9 @@ pose_fit(ModelCorners, ObservedCorners, pose([X,Y,Z], [W,QX,QY,QZ]), Residual) :
     must_be(list, ModelCorners),
     must_be(list, ObservedCorners),
     require_callback(py_pose_fit/4),
-    py_pose_fit(ModelCorners, ObservedCorners, Values, Residual),
+    json_text(ModelCorners, Model),
+    json_text(ObservedCorners, Observed),
+    py_pose_fit(Model, Observed, Values, Residual),
     Values = [X,Y,Z,W,QX,QY,QZ].
 
 %!  shapes_collide(+ShapeA, +PoseA, +ShapeB, +PoseB) is semidet.
@@ -86,7 +89,7 @@ free_space_overlap(Shape, pose(P, Q), Fraction) :-
 
 predicted_visible_faces(pose(P, Q), Objects, Faces) :-
     require_callback(py_visible_faces/4),
-    maplist(object_row, Objects, Rows),
+    object_rows(Objects, Rows),
     py_visible_faces(P, Q, Rows, Faces).
 
 %!  objects_in_view(+CameraPose, +Objects, -InView) is det.
@@ -96,8 +99,14 @@ predicted_visible_faces(pose(P, Q), Objects, Faces) :-
 
 objects_in_view(pose(P, Q), Objects, InView) :-
     require_callback(py_in_view/4),
-    maplist(object_row, Objects, Rows),
+    object_rows(Objects, Rows),
     py_in_view(P, Q, Rows, InView).
+
+%   object_rows(+Objects, -Json): the objects as [Object, Shape, P, Q]
+%   rows, in JSON (a view holds many objects; see json_text/2).
+object_rows(Objects, Json) :-
+    maplist(object_row, Objects, Rows),
+    json_text(Rows, Json).
 
 object_row(o(Object, Shape, pose(P, Q)), [Object, Shape, P, Q]).
 

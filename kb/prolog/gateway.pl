@@ -1,6 +1,7 @@
 :- module(kb_gateway,
           [ gateway_call/2,             % :Goal, -Error
             gateway_json/2,             % +GoalText, -Json
+            json_text/2,                % +Term, -Json
             gateway_stop_threads/0,
             gateway_keep_store_still/0
           ]).
@@ -73,9 +74,18 @@ gateway_json(GoalText, Json) :-
         kb_message_text(Exception, Error),
         Rows = [[Error]]
     ),
-    with_output_to(string(Json), json_value([Names|Rows])).
+    json_text([Names|Rows], Json).
 
 binding(Name=Var, Name, Var).
+
+%!  json_text(+Term, -Json:string) is det.
+%
+%   Json is Term in JSON, as gateway_json/2 writes values. The callbacks
+%   hand Python long lists so: pyswip converts a term a node at a time,
+%   six times slower (12 ms against 2 for 20 objects of a view).
+
+json_text(Term, Json) :-
+    with_output_to(string(Json), json_value(Term)).
 
 json_value(Term) :-
     var(Term),

@@ -11,6 +11,7 @@ one per process and so are its registered callbacks; each query sets the
 context of the KB handle that runs it, and the callbacks read that one.
 """
 
+import json
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -48,13 +49,19 @@ def _text(term) -> str:
     return term.value if isinstance(term, Atom) else str(term)
 
 
+def _rows(text) -> list:
+    """The rows of a JSON text that Prolog wrote (``json_text/2``)."""
+    return json.loads(text.decode() if isinstance(text, bytes) else str(text))
+
+
 def _pose(position, quaternion) -> Pose:
     return Pose(np.asarray(position, dtype=float), np.asarray(quaternion, dtype=float))
 
 
 def py_pose_fit(model, observed, pose_out, residual_out) -> bool:
-    """Fit a rigid pose by SVD; unify [X,Y,Z,QW,QX,QY,QZ] and the RMS residual (m)."""
-    fit = rigid_fit(np.asarray(model, dtype=float), np.asarray(observed, dtype=float))
+    """Fit a rigid pose by SVD; unify [X,Y,Z,QW,QX,QY,QZ] and the RMS residual (m)
+    (``model`` and ``observed``: lists of [X,Y,Z] points, in JSON)."""
+    fit = rigid_fit(np.asarray(_rows(model), dtype=float), np.asarray(_rows(observed), dtype=float))
     pose_out.unify([float(v) for v in (*fit.pose.position, *fit.pose.quaternion)])
     residual_out.unify(float(fit.residual))
     return True
@@ -102,13 +109,14 @@ def make_callbacks(current: Callable[[], GeometryContext]) -> dict:
         return True
 
     def py_visible_faces(position, quaternion, objects, faces_out):
-        """Unify [[Object, Face], ...]: the faces the camera at the pose must see whole."""
+        """Unify [[Object, Face], ...]: the faces the camera at the pose must see whole
+        (``objects``: [Object, Shape, P, Q] rows, in JSON)."""
         context, camera = current(), _pose(position, quaternion)
         posed, names = [], []
-        for obj, shape, obj_position, obj_quaternion in objects:
-            s = context.shapes[_text(shape)]
+        for obj, shape, obj_position, obj_quaternion in _rows(objects):
+            s = context.shapes[shape]
             posed.append((s, _pose(obj_position, obj_quaternion)))
-            names.append((_text(obj), s))
+            names.append((obj, s))
         occluders = None
         if context.voxels is not None:
             occluders = occluders_from(context, camera)
@@ -117,14 +125,15 @@ def make_callbacks(current: Callable[[], GeometryContext]) -> dict:
         return True
 
     def py_in_view(position, quaternion, objects, out):
-        """Unify the list of those objects that may be in the camera's view."""
+        """Unify the list of those objects that may be in the camera's view (``objects``:
+        [Object, Shape, P, Q] rows, in JSON)."""
         context, camera = current(), _pose(position, quaternion)
         inside = []
-        for obj, shape, obj_position, obj_quaternion in objects:
-            s = context.shapes[_text(shape)]
+        for obj, shape, obj_position, obj_quaternion in _rows(objects):
+            s = context.shapes[shape]
             pose = _pose(obj_position, obj_quaternion)
             if in_view_cone(camera, context.intrinsics, s, pose, KB["view_range"]):
-                inside.append(Atom(_text(obj)))
+                inside.append(Atom(obj))
         out.unify(inside)
         return True
 

@@ -104,7 +104,10 @@ class FaceDetector:
             for region in range(1, count):
                 if stats[region, cv2.CC_STAT_AREA] < self.settings.min_pixels:
                     continue
-                faces += self.region_faces(frame, depth, regions == region, name)
+                left, top, width, height = stats[region, :4]
+                box = regions[top : top + height, left : left + width]
+                vs, us = np.nonzero(box == region)  # in the image's order, as from the whole
+                faces += self.region_faces(frame, depth, (vs + top, us + left), name)
         return faces
 
     def colour_labels(self, rgb: np.ndarray) -> np.ndarray:
@@ -133,10 +136,11 @@ class FaceDetector:
         return jump
 
     def region_faces(
-        self, frame: RGBDFrame, depth: np.ndarray, mask: np.ndarray, colour: str
+        self, frame: RGBDFrame, depth: np.ndarray, pixels, colour: str
     ) -> list[ObservedFace]:
-        """Fit up to two planar rectangles to one colour region."""
-        vs, us = np.nonzero(mask)
+        """Fit up to two planar rectangles to one colour region, its ``pixels`` (rows,
+        columns) in the image's order."""
+        vs, us = pixels
         z = depth[vs, us]
         valid = np.isfinite(z)
         invalid_share = 1.0 - valid.mean()
@@ -155,8 +159,7 @@ class FaceDetector:
             normal, offset, inliers = plane
             if inliers.mean() < self.settings.min_inlier_share and out:
                 break
-            own = np.zeros_like(mask)
-            own[vs[inliers], us[inliers]] = True
+            own = (vs[inliers], us[inliers])
             face = self.rectangle(frame, depth, points[inliers], normal, colour, invalid_share, own)
             if face is not None:
                 out.append(face)
@@ -210,7 +213,7 @@ class FaceDetector:
         return normal, offset, inliers
 
     def rectangle(
-        self, frame: RGBDFrame, depth, points, normal, colour, invalid_share, mask
+        self, frame: RGBDFrame, depth, points, normal, colour, invalid_share, pixels
     ) -> ObservedFace | None:
         eye = frame.camera.position
         centre = points.mean(axis=0)
@@ -256,7 +259,7 @@ class FaceDetector:
             and min(a, b) * 2 >= self.settings.min_complete_side
             and facing >= np.cos(np.radians(self.settings.max_view_angle_deg))
             and footprint.max() <= self.settings.max_pixel_footprint
-            and self.edges_seen(frame, depth, corners, normal, mask)
+            and self.edges_seen(frame, depth, corners, normal, pixels)
         )
         return ObservedFace(
             colour,
@@ -269,8 +272,9 @@ class FaceDetector:
             frame.time,
         )
 
-    def edges_seen(self, frame: RGBDFrame, depth, corners: np.ndarray, normal, mask) -> bool:
-        """Whether all four edges lie in the image and against nothing nearer.
+    def edges_seen(self, frame: RGBDFrame, depth, corners: np.ndarray, normal, pixels) -> bool:
+        """Whether all four edges lie in the image, as do the face's ``pixels`` (rows,
+        columns), and against nothing nearer.
 
         Nearer means in front of the face's plane: a surface in that plane (a
         neighbouring face of another colour, seen at a grazing angle) hides
@@ -287,7 +291,7 @@ class FaceDetector:
         b = self.settings.border
         if (uv < b).any() or (uv[:, 0] > k.width - b).any() or (uv[:, 1] > k.height - b).any():
             return False
-        ys, xs = np.nonzero(mask)
+        ys, xs = pixels
         if xs.min() < b or ys.min() < b or xs.max() >= k.width - b or ys.max() >= k.height - b:
             return False
         centre_uv = uv.mean(axis=0)
