@@ -455,6 +455,54 @@ def test_a_look_that_was_to_see_a_face_whole_and_did_not_ends_the_round(tmp_path
         assert not telling_near_here(ctx.failed_looks)
 
 
+def test_a_look_that_makes_a_candidate_likelier_ends_the_round(tmp_path):
+    """A round's points are weighed by the chances of the target's candidates as the
+    round began (search06 seed 2: a look told two of three shapes apart, and the robot
+    drove 90 s more of a tour chosen for the three). A look that makes a candidate
+    likelier ends the round; one that leaves the chances as they were, or only rules a
+    candidate out (its chance goes to the unseen floor the points look at), goes on."""
+    from types import SimpleNamespace
+
+    from kbsearch.mission.environment import RobotEnvironment
+    from kbsearch.search.problem import SearchProblem
+
+    look = SimpleNamespace(name="sense-view-cone w1", schema="sense-view-cone", args=("w1",))
+
+    def first_look(ctx) -> tuple[RobotEnvironment, float]:
+        """The blue back seen, the round's environment and the candidate's chance."""
+        ctx.sense()
+        hypotheses, _ = ctx.weigh_target_places()  # the unseen floor holds the rest
+        (candidate,) = [h for h in hypotheses if h.where == "candidate"]
+        assert 0 < candidate.weight < 1
+        problem = SearchProblem("looks", (ctx.robot.pose(), ctx.robot.pose()), (), (), 1, ())
+        again = RobotEnvironment(ctx, problem)
+        assert again.act(look) and not again.finished()  # the same view: the same chances
+        return RobotEnvironment(ctx, problem), candidate.weight
+
+    with _mission_context(tmp_path / "twins.yaml", TWINS) as ctx:
+        environment, before = first_look(ctx)
+        assert ctx.go_to(Pose2D(4.5, 5.6, -np.pi / 2))  # to see the left face they share
+        assert environment.act(look) and environment.finished() and ctx.outcome is None
+        (after,) = [h for h in ctx.belief.target_hypotheses() if h.where == "candidate"]
+        assert after.weight > before
+        assert ctx.record.events[-1].endswith(
+            f"made a target candidate likelier ({before:.2f} at (4.50, 3.50) to "
+            f"{after.weight:.2f} at (4.50, 3.50)): replan"
+        )
+    twin_first = {  # the twin shows its blue back first; the target is behind the robot
+        **TWINS,
+        "objects": [
+            {"shape": "TargetBox", "pose": [0.6, 0.6, 0.0]},
+            {"shape": "TwinOrange", "pose": [4.5, 3.5, 0.0]},
+        ],
+    }
+    with _mission_context(tmp_path / "twin-first.yaml", twin_first) as ctx:
+        environment, _ = first_look(ctx)
+        assert ctx.go_to(Pose2D(4.5, 2.0, np.pi / 2))  # to see the twin's orange right face
+        assert environment.act(look) and not environment.finished()
+        assert ctx.belief.target_candidates() == []
+
+
 @pytest.mark.slow
 def test_the_planned_run_sees_the_telling_faces_before_it_settles(tmp_path):
     """From the start the robot sees only the target's blue back, which the twins share.

@@ -15,8 +15,9 @@ class RobotEnvironment:
     """Carries out the search plan's actions on the robot (an Environment).
 
     The round ends when a move fails, when the target may be somewhere the round's
-    plan did not know of (the plan no longer matches the scenes), and after a look that
-    was to see a target face whole and did not (:meth:`_after_telling_look`).
+    plan did not know of (the plan no longer matches the scenes), after a look that
+    made a target candidate likelier (:meth:`_after_look`), and after a look that was
+    to see a target face whole and did not (:meth:`_after_telling_look`).
 
     Args:
         telling: for waypoints (indices into the problem's), the (4, 3) corners of the
@@ -36,6 +37,7 @@ class RobotEnvironment:
         self.tokens = {t.name: t for t in problem.tokens}
         self.rebuild = False  # the round ends and the problem is built anew
         self.candidates = self._target_candidates()
+        self.weights = self._candidate_weights()
 
     def act(self, action) -> bool:
         step = search_action(action.schema, action.args)
@@ -43,6 +45,7 @@ class RobotEnvironment:
             return self.go_to(step.end)
         if isinstance(step, SenseViewCone):
             self._after_telling_look(step.waypoint, self.ctx.sense())
+            self._after_look(step.waypoint)
             return True
         if isinstance(step, Locate):  # what the plan knows; the KB says when it is so
             self.ctx.log(f"the plan takes the target to be at candidate c{step.candidate}")
@@ -102,6 +105,35 @@ class RobotEnvironment:
         )
         self.rebuild = True
 
+    def _after_look(self, waypoint: int) -> None:
+        """After a look that made a target candidate likelier (it told it apart from
+        some of the shapes it could be, or ruled out a rival), the round ends: its points
+        were weighed, and its tours ordered, by the chances it began with, and the view
+        that tells the candidate apart now may be none of them. A look that only rules
+        candidates out goes on: their chance goes to the unseen floor, which the
+        round's points look at as they were chosen to."""
+        if self.rebuild or not self.weights:
+            return
+        now = self._candidate_weights()
+        if not any(
+            w > w0 + 1e-6 and np.hypot(x - x0, y - y0) <= self.apart
+            for x, y, w in now
+            for x0, y0, w0 in self.weights
+        ):
+            return
+        self.ctx.log(
+            f"the look from w{waypoint} made a target candidate likelier "
+            f"({_chances(self.weights)} to {_chances(now)}): replan"
+        )
+        self.rebuild = True
+
+    def _candidate_weights(self) -> list[tuple[float, float, float]]:
+        """(x, y, weight) of each target candidate."""
+        start = time.perf_counter()
+        hypotheses = self.ctx.belief.target_hypotheses()
+        self.ctx.record.kb_s += time.perf_counter() - start
+        return [(h.x, h.y, h.weight) for h in hypotheses if h.where == "candidate"]
+
     def _chance(self, waypoint: int) -> float:
         """The chance the round gave a look from this waypoint of locating the target."""
         chances = self.problem.chances
@@ -132,6 +164,10 @@ class RobotEnvironment:
             )
             self.rebuild = True
         return self.rebuild
+
+
+def _chances(weights) -> str:
+    return ", ".join(f"{w:.2f} at ({x:.2f}, {y:.2f})" for x, y, w in weights) or "none"
 
 
 def _any_seen_whole(faces, seen) -> bool:
