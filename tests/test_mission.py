@@ -455,12 +455,12 @@ def test_a_look_that_was_to_see_a_face_whole_and_did_not_ends_the_round(tmp_path
         assert not telling_near_here(ctx.failed_looks)
 
 
-def test_a_look_that_makes_a_candidate_likelier_ends_the_round(tmp_path):
+def test_a_look_that_sees_a_candidate_and_makes_it_likelier_ends_the_round(tmp_path):
     """A round's points are weighed by the chances of the target's candidates as the
     round began (search06 seed 2: a look told two of three shapes apart, and the robot
-    drove 90 s more of a tour chosen for the three). A look that makes a candidate
-    likelier ends the round; one that leaves the chances as they were, or only rules a
-    candidate out (its chance goes to the unseen floor the points look at), goes on."""
+    drove 90 s more of a tour chosen for the three). A look that sees a candidate and
+    makes it likelier ends the round; one that leaves the chances as they were, does not
+    see the candidate, or only rules a candidate out, goes on."""
     from types import SimpleNamespace
 
     from kbsearch.mission.environment import RobotEnvironment
@@ -482,13 +482,17 @@ def test_a_look_that_makes_a_candidate_likelier_ends_the_round(tmp_path):
     with _mission_context(tmp_path / "twins.yaml", TWINS) as ctx:
         environment, before = first_look(ctx)
         assert ctx.go_to(Pose2D(4.5, 5.6, -np.pi / 2))  # to see the left face they share
+        unseen = RobotEnvironment(ctx, environment.problem)
+        unseen.weights = environment.weights  # as if the look had seen none of its faces
         assert environment.act(look) and environment.finished() and ctx.outcome is None
         (after,) = [h for h in ctx.belief.target_hypotheses() if h.where == "candidate"]
         assert after.weight > before
         assert ctx.record.events[-1].endswith(
-            f"made a target candidate likelier ({before:.2f} at (4.50, 3.50) to "
+            f"saw a target candidate and made it likelier ({before:.2f} at (4.50, 3.50) to "
             f"{after.weight:.2f} at (4.50, 3.50)): replan"
         )
+        unseen._after_look(1, seen=[])
+        assert not unseen.finished()
     twin_first = {  # the twin shows its blue back first; the target is behind the robot
         **TWINS,
         "objects": [

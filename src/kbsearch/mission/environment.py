@@ -16,8 +16,8 @@ class RobotEnvironment:
 
     The round ends when a move fails, when the target may be somewhere the round's
     plan did not know of (the plan no longer matches the scenes), after a look that
-    made a target candidate likelier (:meth:`_after_look`), and after a look that was
-    to see a target face whole and did not (:meth:`_after_telling_look`).
+    saw a target candidate and made it likelier (:meth:`_after_look`), and after a look
+    that was to see a target face whole and did not (:meth:`_after_telling_look`).
 
     Args:
         telling: for waypoints (indices into the problem's), the (4, 3) corners of the
@@ -44,8 +44,9 @@ class RobotEnvironment:
         if isinstance(step, Navigate):
             return self.go_to(step.end)
         if isinstance(step, SenseViewCone):
-            self._after_telling_look(step.waypoint, self.ctx.sense())
-            self._after_look(step.waypoint)
+            seen = self.ctx.sense()
+            self._after_telling_look(step.waypoint, seen)
+            self._after_look(step.waypoint, seen)
             return True
         if isinstance(step, Locate):  # what the plan knows; the KB says when it is so
             self.ctx.log(f"the plan takes the target to be at candidate c{step.candidate}")
@@ -105,27 +106,35 @@ class RobotEnvironment:
         )
         self.rebuild = True
 
-    def _after_look(self, waypoint: int) -> None:
-        """After a look that made a target candidate likelier (it told it apart from
-        some of the shapes it could be, or ruled out a rival), the round ends: its points
-        were weighed, and its tours ordered, by the chances it began with, and the view
-        that tells the candidate apart now may be none of them. A look that only rules
-        candidates out goes on: their chance goes to the unseen floor, which the
-        round's points look at as they were chosen to."""
+    def _after_look(self, waypoint: int, seen) -> None:
+        """After a look that saw a target candidate (``seen``: the capture's faces) and
+        made it likelier, it was told apart in part from the shapes it could be, and
+        the view that tells it apart now may be none of the round's points: the round
+        ends. A look that only ruled other candidates out goes on, as the round's views
+        of those left still tell them apart."""
         if self.rebuild or not self.weights:
             return
         now = self._candidate_weights()
+        reach = self._target_reach()
+        centres = [f.corners.mean(axis=0)[:2] for f in seen]
         if not any(
-            w > w0 + 1e-6 and np.hypot(x - x0, y - y0) <= self.apart
+            w > w0 + 1e-6
+            and np.hypot(x - x0, y - y0) <= self.apart
+            and any(np.hypot(c[0] - x, c[1] - y) <= reach for c in centres)
             for x, y, w in now
             for x0, y0, w0 in self.weights
         ):
             return
         self.ctx.log(
-            f"the look from w{waypoint} made a target candidate likelier "
+            f"the look from w{waypoint} saw a target candidate and made it likelier "
             f"({_chances(self.weights)} to {_chances(now)}): replan"
         )
         self.rebuild = True
+
+    def _target_reach(self) -> float:
+        """How far from its pose (m, across the floor) a face of the target may lie."""
+        lo, hi = self.ctx.belief.library[self.ctx.belief.target].bounds()
+        return float(np.hypot(*np.maximum(np.abs(lo), np.abs(hi))[:2])) + SEEN_AS_TOKEN_M
 
     def _candidate_weights(self) -> list[tuple[float, float, float]]:
         """(x, y, weight) of each target candidate."""

@@ -11,10 +11,12 @@
   and each branch's tail after its last observation) take the order whose
   expected time to locate the target is least. Replan when a move fails, a
   branch ends in a replan leaf, every point has been visited, the target
-  may be somewhere the round's plan did not know of, or a look that was to
-  see a target face whole left the candidates as they were (kept, so that
-  later rounds look from elsewhere). A planner error falls back to the
-  reactive choice for that round, and says so.
+  may be somewhere the round's plan did not know of, a look saw a target
+  candidate and made it likelier (the round's points were weighed by the
+  chances it began with), or a look that was to see a target face whole
+  left the candidates as they were (kept, so that later rounds look from
+  elsewhere). A planner error falls back to the reactive choice for that
+  round, and says so.
 - ``planned-paper``: the paper's system: ``planned`` with inspection points
   weighted by the voxels their cones see (unknown and occupied count, the
   KB's objects count against) and a large bonus for each target face seen
