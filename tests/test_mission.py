@@ -475,15 +475,16 @@ def test_a_look_that_sees_a_candidate_and_makes_it_likelier_ends_the_round(tmp_p
         (candidate,) = [h for h in hypotheses if h.where == "candidate"]
         assert 0 < candidate.weight < 1
         problem = SearchProblem("looks", (ctx.robot.pose(), ctx.robot.pose()), (), (), 1, ())
-        again = RobotEnvironment(ctx, problem)
+        again = RobotEnvironment(ctx, problem, by_belief=True)
         assert again.act(look) and not again.finished()  # the same view: the same chances
-        return RobotEnvironment(ctx, problem), candidate.weight
+        return RobotEnvironment(ctx, problem, by_belief=True), candidate.weight
 
     with _mission_context(tmp_path / "twins.yaml", TWINS) as ctx:
         environment, before = first_look(ctx)
         assert ctx.go_to(Pose2D(4.5, 5.6, -np.pi / 2))  # to see the left face they share
-        unseen = RobotEnvironment(ctx, environment.problem)
+        unseen = RobotEnvironment(ctx, environment.problem, by_belief=True)
         unseen.weights = environment.weights  # as if the look had seen none of its faces
+        paper = RobotEnvironment(ctx, environment.problem)  # a round not weighed so
         assert environment.act(look) and environment.finished() and ctx.outcome is None
         (after,) = [h for h in ctx.belief.target_hypotheses() if h.where == "candidate"]
         assert after.weight > before
@@ -493,6 +494,8 @@ def test_a_look_that_sees_a_candidate_and_makes_it_likelier_ends_the_round(tmp_p
         )
         unseen._after_look(1, seen=[])
         assert not unseen.finished()
+        paper._after_look(1, seen=ctx.sense())
+        assert not paper.finished()
     twin_first = {  # the twin shows its blue back first; the target is behind the robot
         **TWINS,
         "objects": [

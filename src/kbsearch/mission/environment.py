@@ -15,13 +15,16 @@ class RobotEnvironment:
     """Carries out the search plan's actions on the robot (an Environment).
 
     The round ends when a move fails, when the target may be somewhere the round's
-    plan did not know of (the plan no longer matches the scenes), after a look that
-    saw a target candidate and made it likelier (:meth:`_after_look`), and after a look
-    that was to see a target face whole and did not (:meth:`_after_telling_look`).
+    plan did not know of (the plan no longer matches the scenes), and after a look
+    that was to see a target face whole and did not (:meth:`_after_telling_look`); in
+    a round weighed by the belief, also after a look that saw a target candidate and
+    made it likelier (:meth:`_after_look`).
 
     Args:
         telling: for waypoints (indices into the problem's), the (4, 3) corners of the
             target faces each sees whole in the map as it was when the round was planned.
+        by_belief: the round's points were weighed, and its tours ordered, by the
+            belief over the target's place.
     """
 
     def __init__(
@@ -30,6 +33,7 @@ class RobotEnvironment:
         problem,
         apart: float = NEW_CANDIDATE_M,
         telling: dict[int, tuple[np.ndarray, ...]] | None = None,
+        by_belief: bool = False,
     ):
         self.ctx, self.problem, self.apart = ctx, problem, apart
         self.telling = telling or {}
@@ -37,7 +41,7 @@ class RobotEnvironment:
         self.tokens = {t.name: t for t in problem.tokens}
         self.rebuild = False  # the round ends and the problem is built anew
         self.candidates = self._target_candidates()
-        self.weights = self._candidate_weights()
+        self.weights = self._candidate_weights() if by_belief else []
 
     def act(self, action) -> bool:
         step = search_action(action.schema, action.args)

@@ -304,7 +304,7 @@ def planned(
         ctx.record.round_planning_s.append(ctx.record.planning_s - planning_before)
         _keep_plan(ctx, rounds, problem, path, plan)
         telling = {k + 1: p.faces for k, p in enumerate(points)} if by_belief else None
-        environment = RobotEnvironment(ctx, problem, telling=telling)
+        environment = RobotEnvironment(ctx, problem, telling=telling, by_belief=by_belief)
         try:
             run = run_tree(tree, translation, environment)
         finally:  # the round's time as it turned out, beside the plan's expectation
