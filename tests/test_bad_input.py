@@ -61,7 +61,9 @@ def _check(done, started):
     assert len(lines) == 1, done.stderr[-2000:]
     assert "Traceback" not in done.stderr and lines[0].startswith("kbsearch")
     assert len(lines[0]) < 400, lines[0][:400]
-    assert time.monotonic() - started < 10
+    # promptly, not after a hang (an anchor chain expanded, a worker waited for): the
+    # bound leaves room for a loaded machine, where `report` alone took 13 s to start
+    assert time.monotonic() - started < 30
 
 
 @pytest.mark.parametrize("case", sorted(SCENARIOS))
