@@ -131,7 +131,7 @@ class RobotEnvironment:
             return
         self.ctx.log(
             f"the look from w{waypoint} saw a target candidate and made it likelier "
-            f"({_chances(self.weights)} to {_chances(now)}): replan"
+            f"({_weights_text(self.weights)} to {_weights_text(now)}): replan"
         )
         self.rebuild = True
 
@@ -179,7 +179,8 @@ class RobotEnvironment:
         return self.rebuild
 
 
-def _chances(weights) -> str:
+def _weights_text(weights) -> str:
+    """The candidates' (x, y, weight) as a log line shows them."""
     return ", ".join(f"{w:.2f} at ({x:.2f}, {y:.2f})" for x, y, w in weights) or "none"
 
 
