@@ -42,14 +42,21 @@ def report(results: dict) -> str:
         f"{f['online_time_per_instance_max_s']:.1f} s. Offline: {f['offline_validated']} of "
         f"{f['offline_instances']} validated.",
         "",
-        "Plan length, wumpus, total steps over the first five hidden states:",
+        "Plan length, wumpus, total steps over the first five hidden states (where the "
+        "K-replanner was measured) and over every listed one:",
         "",
-        "| instance | steps | solved | K-replanner |",
-        "|---|---|---|---|",
+        "| instance | steps, first five | solved | K-replanner | steps, every listed state "
+        "| states | per state |",
+        "|---|---|---|---|---|---|---|",
     ]
+    every = f.get("wumpus_steps_every_listed_state", {})
     for name, row in sorted(f["wumpus_steps_first_five"].items()):
+        whole = every.get(name, {})
+        states, steps = whole.get("hidden_states"), whole.get("steps")
+        per_state = steps / states if steps is not None and states else None
         lines.append(
-            f"| {name} | {row['steps']} | {_cell(row['solved'])} | {_cell(row['k_replanner'])} |"
+            f"| {name} | {row['steps']} | {_cell(row['solved'])} | {_cell(row['k_replanner'])} "
+            f"| {_cell(steps)} | {_cell(states)} | {_cell(per_state)} |"
         )
     lines += [
         "",

@@ -52,6 +52,10 @@ OFFLINE = (
 #: states, as measured beside kbsearch for the planner issue.
 K_REPLANNER_STEPS = {"wumpus10": 144, "wumpus15": 260}
 GROWTH_SIZES = (30, 50, 70, 99, 150, 199)
+#: Hidden states, at most, of the plan-length runs over every listed state: the first
+#: five are where the K-replanner was measured, but which of two mirror routes the first
+#: plan takes is a tie that they happen to reward (docs/clg-planner-report.md).
+EVERY_LISTED = 1000
 
 
 def instances(root: Path) -> list[Path]:
@@ -163,6 +167,7 @@ def run(
     )
     rows: list[dict] = []
     lengths: list[dict] = []  # wumpus, first five hidden states
+    every: list[dict] = []  # wumpus, every listed hidden state
     growth: list[dict] = []  # medical, by size
     start_up = planner_start_up_s()
 
@@ -209,6 +214,14 @@ def run(
                 }
                 for r in lengths
             },
+            "wumpus_steps_every_listed_state": {
+                r["instance"]: {
+                    "steps": r.get("steps"),
+                    "solved": r["solved"],
+                    "hidden_states": r.get("hidden_states"),
+                }
+                for r in every
+            },
             "growth": [
                 {
                     key: r.get(key)
@@ -224,6 +237,7 @@ def run(
     began = time.perf_counter()
     runs = [(rows, folder, mode, hidden_states, None) for folder, mode in tasks]
     runs += [(lengths, folder, "online", 5, None) for folder in wumpus]
+    runs += [(every, folder, "online", EVERY_LISTED, None) for folder in wumpus]
     runs += [(growth, folder, "online", hidden_states, folder / "out") for folder in growing]
     for into, folder, mode, states, compiled in runs:
         row = run_instance(folder, mode, states, time_limit, jobs, compiled)
