@@ -404,35 +404,6 @@ def test_a_target_candidate_the_plan_did_not_know_ends_the_round(tmp_path):
         assert not RobotEnvironment(ctx, problem).finished()  # a new round knows it
 
 
-def test_a_target_candidate_seen_on_the_way_stops_the_move_there(tmp_path):
-    """A view on the way that shows where the target may be, which the round's plan
-    did not know, ends the round where the robot is (search18 seed 2: a candidate seen
-    from the road, and the robot drove 43 s on to a goal it could not reach). It is no
-    failed move: no bump, and one replan, the next round's. A round that knows the
-    candidate drives on to the goal."""
-    from types import SimpleNamespace
-
-    from kbsearch.mission.environment import RobotEnvironment
-    from kbsearch.search.problem import SearchProblem
-
-    facing_away = {**TWINS, "robot": [1.5, 3.5, np.pi]}
-    move = SimpleNamespace(name="navigate e0 w0 w1", schema="navigate", args=("e0", "w0", "w1"))
-    with _mission_context(tmp_path / "twins.yaml", facing_away) as ctx:
-        goal = Pose2D(3.5, 3.5, 0.0)
-        problem = SearchProblem("on the way", (ctx.robot.pose(), goal), (), (), 1, ())
-        environment = RobotEnvironment(ctx, problem)
-        assert not environment.candidates
-        assert not environment.act(move) and environment.finished()
-        assert ctx.outcome is None and ctx.belief.target_candidates()
-        assert any("which the round's plan did not know" in e for e in ctx.record.events)
-        assert ctx.record.blocked_moves == 0 and ctx.record.replans == 0
-        here = ctx.robot.pose()
-        assert np.hypot(goal.x - here.x, goal.y - here.y) > 0.4  # stopped short of it
-        knowing = RobotEnvironment(ctx, SearchProblem("on", (here, goal), (), (), 1, ()))
-        assert knowing.act(move) and not knowing.finished()
-        assert np.hypot(goal.x - ctx.robot.pose().x, goal.y - ctx.robot.pose().y) < 0.05
-
-
 def test_a_look_that_was_to_see_a_face_whole_and_did_not_ends_the_round(tmp_path):
     """A point chosen to see a target face whole may not see it (search02 seed 3: a
     container the map did not hold yet hid it, and the robot drove 85 s more of its tour

@@ -56,7 +56,6 @@ class FollowResult:
     failed_step: int | None = None  # index into the path of the pose it could not reach
     distance: float = 0.0  # metres driven
     closed_ahead: bool = False  # stopped, not blocked: the map closed the way ahead
-    interrupted: bool = False  # stopped, not blocked: what a view on the way told ends the move
 
 
 @dataclass(frozen=True)

@@ -274,12 +274,10 @@ class MissionContext:
 
     # ---- moving ------------------------------------------------------------------------
 
-    def go_to(self, goal: Pose2D, until=None) -> bool:
+    def go_to(self, goal: Pose2D) -> bool:
         """Drive to ``goal`` through the navigation grid; False when no path or blocked.
         When what the camera maps on the way closes the path ahead, the robot stops and
-        plans anew from where it stands, up to ``REROUTES`` times. Given ``until``, a
-        check made after each view on the way that gave the belief faces, the robot
-        stops where it is when it says so (False, and the check says why)."""
+        plans anew from where it stands, up to ``REROUTES`` times."""
         self.check_time()
         for _ in range(REROUTES + 1):
             start = time.perf_counter()
@@ -291,9 +289,7 @@ class MissionContext:
             if path is None:
                 self.log(f"no path to ({goal.x:.2f}, {goal.y:.2f})")
                 return False
-            result = self._drive(path, open_then=grid, until=until)
-            if result.interrupted:
-                return False
+            result = self._drive(path, open_then=grid)
             if not result.closed_ahead:
                 return self._moved(here, goal, result)
         self.log(f"the way to ({goal.x:.2f}, {goal.y:.2f}) closed ahead {REROUTES + 1} times")
@@ -341,23 +337,21 @@ class MissionContext:
         self.sense()
         return True
 
-    def _drive(self, path: list[Pose2D], open_then=None, until=None):
+    def _drive(self, path: list[Pose2D], open_then=None):
         """:meth:`follow_mapping`, with the time and the distance it drove recorded."""
         before = self.robot.clock()
         try:
-            result = self.follow_mapping(path, open_then=open_then, until=until)
+            result = self.follow_mapping(path, open_then=open_then)
         finally:
             self.record.motion_s += self.robot.clock() - before
         self.record.path_length_m += result.distance
         return result
 
-    def follow_mapping(self, path: list[Pose2D], every: float = 0.5, open_then=None, until=None):
+    def follow_mapping(self, path: list[Pose2D], every: float = 0.5, open_then=None):
         """Follow ``path`` in pieces of at most ``every`` metres, mapping from the stream.
         The mission's time is checked before each piece: a move is cut short at the limit.
         Given ``open_then``, the navigation grid the path was planned on, the robot stops
-        (``closed_ahead``) where the map now closes a cell of the way ahead it left open;
-        given ``until``, where it says so after a piece whose view gave the belief faces
-        (``interrupted``)."""
+        (``closed_ahead``) where the map now closes a cell of the way ahead it left open."""
         pieces, here = [], self.robot.pose()
         for goal in path:
             n = max(1, int(np.ceil(np.hypot(goal.x - here.x, goal.y - here.y) / every)))
@@ -382,9 +376,7 @@ class MissionContext:
                 if result.completed:  # a blocked piece ends pressed against what stopped it
                     self.voxels.mark_travelled(self.record.track[-1], self.robot.pose())
                 self.record.track.append(self.robot.pose())
-                told = self.glance()
-                if result.completed and told and until is not None and until():
-                    return FollowResult(False, self.robot.pose(), None, distance, interrupted=True)
+                self.glance()
                 ahead = pieces[index:] if result.completed and open_then is not None else []
                 if len(ahead) > 1 and self._closed_ahead(ahead, open_then):
                     return FollowResult(False, self.robot.pose(), None, distance, closed_ahead=True)
@@ -420,10 +412,9 @@ class MissionContext:
         finally:
             self.record.planning_s += time.perf_counter() - start
 
-    def glance(self) -> bool:
+    def glance(self) -> None:
         """Take a frame from the camera's stream while moving: map it and, when
-        ``observe_while_moving``, detect faces in it too (no stop, no dwell). Return
-        whether the belief was given faces."""
+        ``observe_while_moving``, detect faces in it too (no stop, no dwell)."""
         frame = self.robot.scan()
         start = time.perf_counter()
         self.voxels.integrate(frame)
@@ -434,10 +425,8 @@ class MissionContext:
             update = self._update_belief(faces, frame.camera)
             self._record_view(frame, self.robot.pose(), faces, update, capture=False)
             self.check_target()
-            return True
-        # faces the KB was not given are not the mission's
-        self._record_view(frame, self.robot.pose(), [], None, capture=False)
-        return False
+        else:  # faces the KB was not given are not the mission's
+            self._record_view(frame, self.robot.pose(), [], None, capture=False)
 
     def _update_belief(self, faces, camera):
         """Give the belief one view's faces, and record what it did."""

@@ -15,8 +15,7 @@ class RobotEnvironment:
     """Carries out the search plan's actions on the robot (an Environment).
 
     The round ends when a move fails, when the target may be somewhere the round's
-    plan did not know of (the plan no longer matches the scenes; seen on the way, the
-    robot stops there), and after a look
+    plan did not know of (the plan no longer matches the scenes), and after a look
     that was to see a target face whole and did not (:meth:`_after_telling_look`); in
     a round weighed by the belief, also after a look that saw a target candidate and
     made it likelier (:meth:`_after_look`).
@@ -59,21 +58,18 @@ class RobotEnvironment:
         raise PlannerError(f"the search plan cannot act with {action.name!r}")
 
     def go_to(self, waypoint: int) -> bool:
-        """Drive to a waypoint of the problem; a move that fails ends the round, and so
-        does a view on the way after which the round is :meth:`finished`."""
+        """Drive to a waypoint of the problem; a move that fails ends the round."""
         goal = self.problem.waypoints[waypoint]
         bumps = self.ctx.record.blocked_moves
-        if self.ctx.go_to(goal, until=self.finished):
-            return True
         # A blocked move has marked the map; one new path around it may still get there.
         # A way that the map closed, as often as a move re-routes, or no way, ends the round.
-        if not self.rebuild and self.ctx.record.blocked_moves > bumps:
-            if self.ctx.go_to(goal, until=self.finished):
-                return True
-        if not self.rebuild:
+        if not self.ctx.go_to(goal) and not (
+            self.ctx.record.blocked_moves > bumps and self.ctx.go_to(goal)
+        ):
             self.ctx.record.replans += 1
             self.rebuild = True
-        return False
+            return False
+        return True
 
     def observe(self, action) -> bool:
         token = self.tokens[search_action(action.schema, action.args).token]
