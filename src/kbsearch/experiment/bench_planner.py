@@ -54,7 +54,7 @@ K_REPLANNER_STEPS = {"wumpus10": 144, "wumpus15": 260}
 GROWTH_SIZES = (30, 50, 70, 99, 150, 199)
 #: Hidden states, at most, of the plan-length runs over every listed state: the first
 #: five are where the K-replanner was measured, but which of two mirror routes the first
-#: plan takes is a tie that they happen to reward (docs/clg-planner-report.md).
+#: plan takes is a tie that they happen to reward (the README, on plan length).
 EVERY_LISTED = 1000
 
 
